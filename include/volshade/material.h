@@ -1,0 +1,50 @@
+/* material.h - materials and the material table (paper eq. 3).
+ *
+ * A material is Ka, Kd (UQ1.15 in [0, 1]), an RGB colour and an alpha.  The
+ * material table maps (material, N.L level) to the shaded RGBA8 word, so a
+ * kernel needs no multiplication after N.L:
+ *
+ *   level i in 0 .. VSH_NL_LEVELS-1 stands for N.L = i / 2^VSH_OPT_NL_BITS;
+ *   I = min(1, Ka + Kd * N.L);  channel = round(I * colour);  alpha as given.
+ *
+ * computed exactly in integers (uint32, no overflow for VSH_OPT_NL_BITS <= 9).
+ * A kernel rounds its clamped Q1.14 N.L to the nearest level.
+ *
+ * The table has R rows of VSH_NL_LEVELS uint32 words, R the smallest power of
+ * two >= the number of materials, so a kernel masks the voxel's material
+ * index instead of checking it: rows past the last material are 0 (transparent
+ * black), never a read outside the table.
+ */
+#ifndef VSH_MATERIAL_H
+#define VSH_MATERIAL_H
+
+#include "volshade/options.h"
+#include "volshade/types.h"
+
+#define VSH_NL_LEVELS ((1u << VSH_OPT_NL_BITS) + 1u)
+#define VSH_MAX_MATERIALS 256u
+
+typedef struct vsh_material {
+    vsh_uq15 ka;     /* ambient coefficient, 0 .. VSH_UQ15_ONE */
+    vsh_uq15 kd;     /* diffuse coefficient, 0 .. VSH_UQ15_ONE */
+    uint8_t r, g, b; /* colour */
+    uint8_t a;       /* alpha, copied to the output word */
+} vsh_material;
+
+/* Rows of the material table for n materials (the next power of two); 0 when
+ * n is 0 or above 256. */
+uint32_t vsh_material_table_rows(uint32_t n_materials);
+
+/* Bytes of the material table for n materials (4-byte aligned buffer). */
+size_t vsh_material_table_size(uint32_t n_materials);
+
+/* Fills the table.  Errors: NULL, RANGE (n is 0 or > 256, a Ka or Kd above
+ * 1), SIZE, ALIGN. */
+vsh_status vsh_material_table_build(const vsh_material *materials, uint32_t n_materials,
+                                    uint32_t *table, size_t bytes);
+
+/* The RGBA8 word of one material at one N.L level (0 .. VSH_NL_LEVELS-1),
+ * the same arithmetic as the table. */
+uint32_t vsh_material_shade_level(const vsh_material *m, uint32_t level);
+
+#endif /* VSH_MATERIAL_H */

@@ -1,0 +1,76 @@
+/* normalize.h - the paper's preprocessing: scalar volume -> normalized voxels.
+ *
+ * Integer-only (firmware).  For each voxel:
+ *
+ *   gradient  central differences g_a = w_a * (f(a+1) - f(a-1)) along each
+ *             axis a, one-sided w_a * 2 * (f(a+1) - f(a)) (or f(a) - f(a-1))
+ *             at the borders, 0 along an axis of size 1.  That is twice the
+ *             gradient in scalar units per voxel, times a per-axis weight
+ *             w_a in 1..16 (for voxel spacing: CT 1:1:2 -> weights 2, 2, 1).
+ *             Exact in int32: |g_a| <= 16 * 2 * 65535 < 2^21.
+ *   magnitude code = round(|g| / 2^(mag_shift + 1)), i.e. |grad f| / 2^mag_shift,
+ *             saturating at 255; a non-zero gradient gets at least 1, so 0
+ *             means a zero gradient (voxel.h).
+ *   phi, theta  the gradient's direction, coded as in voxel.h (integer
+ *             CORDIC; agrees with the float encoder of host.h to one code).
+ *   material  classify[(value - min_of_type) >> classify_shift], where
+ *             min_of_type is 0 for unsigned and -2^(bits-1) for signed types.
+ */
+#ifndef VSH_NORMALIZE_H
+#define VSH_NORMALIZE_H
+
+#include "volshade/types.h"
+
+typedef enum vsh_scalar {
+    VSH_SCALAR_U8 = 1,
+    VSH_SCALAR_S8 = 2,
+    VSH_SCALAR_U16 = 3,
+    VSH_SCALAR_S16 = 4
+} vsh_scalar;
+
+/* A scalar volume in memory: x fastest, then y, then z, no padding, the
+ * target's byte order, aligned for its type. */
+typedef struct vsh_volume {
+    const void *data;
+    vsh_scalar type;
+    uint32_t nx, ny, nz;
+} vsh_volume;
+
+typedef struct vsh_normalize_params {
+    const uint8_t *classify;  /* vsh_classify_map_length(type, classify_shift) entries */
+    uint32_t classify_shift;  /* 0 .. bits of the type */
+    uint8_t weight[3];        /* gradient weights for x, y, z: 1 .. 16 */
+    uint8_t mag_shift;        /* 0 .. 24 */
+} vsh_normalize_params;
+
+#define VSH_WEIGHT_MAX 16u
+#define VSH_MAG_SHIFT_MAX 24u
+
+/* Entries the classification map needs; 0 for an unknown type or a shift
+ * larger than the type's bits. */
+size_t vsh_classify_map_length(vsh_scalar type, uint32_t classify_shift);
+
+/* nx * ny * nz, checked: Errors: NULL, RANGE (a zero dimension, unknown type),
+ * OVERFLOW (the voxel count, or its byte count as uint32 words, does not fit
+ * size_t on this target). */
+vsh_status vsh_volume_voxels(const vsh_volume *volume, size_t *count);
+
+/* The doubled, weighted central-difference gradient at (x, y, z), exact. */
+vsh_status vsh_gradient(const vsh_volume *volume, const uint8_t weight[3],
+                        uint32_t x, uint32_t y, uint32_t z, int32_t g[3]);
+
+/* Magnitude, phi and theta codes of a gradient g as vsh_gradient returns it
+ * (components in [-2^25, 2^25]), integer-only.  Errors: NULL, RANGE. */
+vsh_status vsh_encode_gradient(const int32_t g[3], uint32_t mag_shift,
+                               uint32_t *magnitude, uint32_t *phi, uint32_t *theta);
+
+/* Normalizes slices z_begin .. z_end-1 (their gradient reads one slice of
+ * halo on each side from the volume) into out, (z_end - z_begin) * nx * ny
+ * words.  vsh_normalize does the whole volume.  Errors: NULL, RANGE, SIZE,
+ * OVERFLOW. */
+vsh_status vsh_normalize_slab(const vsh_volume *volume, const vsh_normalize_params *params,
+                              uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count);
+vsh_status vsh_normalize(const vsh_volume *volume, const vsh_normalize_params *params,
+                         uint32_t *out, size_t out_count);
+
+#endif /* VSH_NORMALIZE_H */

@@ -1,0 +1,41 @@
+/* options.h - volshade's compile-time options, each with its documented default.
+ *
+ * Set an option with -D on the command line, or put the #defines in a header of
+ * your own and build with -DVSH_CONFIG_FILE='"my_volshade_config.h"'; it is read
+ * first.  Every option is named VSH_OPT_*: `grep VSH_OPT_ include/` lists them.
+ * Facts about the platform (byte order, caches, cycle counter, assert hook) are
+ * not options: they live in port/<target>/vsh_port_target.h.
+ */
+#ifndef VSH_OPTIONS_H
+#define VSH_OPTIONS_H
+
+#ifdef VSH_CONFIG_FILE
+#include VSH_CONFIG_FILE
+#endif
+
+/* VSH_OPT_NL_BITS: the material table resolves N.L in [0, 1] into
+ * 2^VSH_OPT_NL_BITS + 1 levels (level i means N.L = i / 2^bits).  8 gives 257
+ * levels, one per output colour step; the table then holds 257 words (1028
+ * bytes) per material.  Range 4..9 (the exact integer shade arithmetic of
+ * material.c needs 2^(23 + bits) * 255 < 2^32). */
+#ifndef VSH_OPT_NL_BITS
+#define VSH_OPT_NL_BITS 8
+#endif
+#if VSH_OPT_NL_BITS < 4 || VSH_OPT_NL_BITS > 9
+#error "VSH_OPT_NL_BITS must be 4..9: set it in your VSH_CONFIG_FILE or with -D"
+#endif
+
+/* VSH_OPT_ASSERT: 1 compiles the library's internal invariant checks
+ * (VSH_ASSERT, routed to the port's assert hook); 0 (release) removes them. */
+#ifndef VSH_OPT_ASSERT
+#define VSH_OPT_ASSERT 0
+#endif
+
+/* VSH_OPT_ROM_TABLES: 1 links the layout tables as const arrays generated at
+ * build time (rom.h), for shading from ROM; 0 leaves them out (vsh_rom_tables
+ * returns NULL) and the caller builds tables in RAM with vsh_tables_build. */
+#ifndef VSH_OPT_ROM_TABLES
+#define VSH_OPT_ROM_TABLES 0
+#endif
+
+#endif /* VSH_OPTIONS_H */

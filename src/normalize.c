@@ -1,0 +1,150 @@
+/* normalize.c - scalar volume -> normalized voxels, integer-only (normalize.h). */
+#include "volshade/normalize.h"
+#include "volshade/voxel.h"
+#include "internal.h"
+
+static uint32_t type_bits(vsh_scalar type)
+{
+    switch (type) {
+    case VSH_SCALAR_U8:
+    case VSH_SCALAR_S8: return 8;
+    case VSH_SCALAR_U16:
+    case VSH_SCALAR_S16: return 16;
+    }
+    return 0;
+}
+
+size_t vsh_classify_map_length(vsh_scalar type, uint32_t classify_shift)
+{
+    uint32_t bits = type_bits(type);
+    if (bits == 0u || classify_shift > bits)
+        return 0;
+    return (size_t)1 << (bits - classify_shift);
+}
+
+vsh_status vsh_volume_voxels(const vsh_volume *volume, size_t *count)
+{
+    size_t n;
+    if (volume == NULL || count == NULL)
+        return VSH_ERR_NULL;
+    if (type_bits(volume->type) == 0u || volume->nx == 0u || volume->ny == 0u || volume->nz == 0u)
+        return VSH_ERR_RANGE;
+    n = volume->nx;
+    if (volume->ny > SIZE_MAX / n)
+        return VSH_ERR_OVERFLOW;
+    n *= volume->ny;
+    if (volume->nz > SIZE_MAX / n)
+        return VSH_ERR_OVERFLOW;
+    n *= volume->nz;
+    if (n > SIZE_MAX / sizeof(uint32_t)) /* the normalized words must be addressable */
+        return VSH_ERR_OVERFLOW;
+    *count = n;
+    return VSH_OK;
+}
+
+/* The scalar at linear index i, offset so the type's minimum is 0. */
+static int32_t sample(const vsh_volume *v, size_t i)
+{
+    switch (v->type) {
+    case VSH_SCALAR_U8: return (int32_t)((const uint8_t *)v->data)[i];
+    case VSH_SCALAR_S8: return (int32_t)((const int8_t *)v->data)[i] + 128;
+    case VSH_SCALAR_U16: return (int32_t)((const uint16_t *)v->data)[i];
+    case VSH_SCALAR_S16: return (int32_t)((const int16_t *)v->data)[i] + 32768;
+    }
+    return 0;
+}
+
+/* Doubled derivative along one axis at position a of size n, stride st. */
+static int32_t axis_diff(const vsh_volume *v, size_t i, uint32_t a, uint32_t n, size_t st)
+{
+    if (n == 1u)
+        return 0;
+    if (a == 0u)
+        return 2 * (sample(v, i + st) - sample(v, i));
+    if (a == n - 1u)
+        return 2 * (sample(v, i) - sample(v, i - st));
+    return sample(v, i + st) - sample(v, i - st);
+}
+
+static int weights_ok(const uint8_t w[3])
+{
+    int a;
+    for (a = 0; a < 3; ++a)
+        if (w[a] < 1u || w[a] > VSH_WEIGHT_MAX)
+            return 0;
+    return 1;
+}
+
+static void gradient_at(const vsh_volume *v, const uint8_t w[3], uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
+{
+    size_t sy = v->nx;
+    size_t sz = (size_t)v->nx * v->ny;
+    size_t i = (size_t)z * sz + (size_t)y * sy + x;
+    g[0] = (int32_t)w[0] * axis_diff(v, i, x, v->nx, 1);
+    g[1] = (int32_t)w[1] * axis_diff(v, i, y, v->ny, sy);
+    g[2] = (int32_t)w[2] * axis_diff(v, i, z, v->nz, sz);
+}
+
+vsh_status vsh_gradient(const vsh_volume *volume, const uint8_t weight[3],
+                        uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
+{
+    size_t n;
+    vsh_status st;
+    if (volume == NULL || weight == NULL || g == NULL || volume->data == NULL)
+        return VSH_ERR_NULL;
+    st = vsh_volume_voxels(volume, &n);
+    if (st != VSH_OK)
+        return st;
+    if (x >= volume->nx || y >= volume->ny || z >= volume->nz || !weights_ok(weight))
+        return VSH_ERR_RANGE;
+    gradient_at(volume, weight, x, y, z, g);
+    return VSH_OK;
+}
+
+vsh_status vsh_normalize_slab(const vsh_volume *volume, const vsh_normalize_params *params,
+                              uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count)
+{
+    size_t n, slice;
+    uint32_t x, y, z, shift;
+    vsh_status st;
+    if (volume == NULL || params == NULL || out == NULL || volume->data == NULL || params->classify == NULL)
+        return VSH_ERR_NULL;
+    st = vsh_volume_voxels(volume, &n);
+    if (st != VSH_OK)
+        return st;
+    shift = params->classify_shift;
+    if (vsh_classify_map_length(volume->type, shift) == 0u || !weights_ok(params->weight)
+        || params->mag_shift > VSH_MAG_SHIFT_MAX || z_begin >= z_end || z_end > volume->nz)
+        return VSH_ERR_RANGE;
+    slice = (size_t)volume->nx * volume->ny;
+    if (out_count < slice * (z_end - z_begin))
+        return VSH_ERR_SIZE;
+    if (!VSH_IS_ALIGNED(out, 4))
+        return VSH_ERR_ALIGN;
+
+    for (z = z_begin; z < z_end; ++z) {
+        for (y = 0; y < volume->ny; ++y) {
+            for (x = 0; x < volume->nx; ++x) {
+                size_t i = (size_t)z * slice + (size_t)y * volume->nx + x;
+                int32_t g[3];
+                uint32_t mag, phi, theta, material;
+                gradient_at(volume, params->weight, x, y, z, g);
+                st = vsh_encode_gradient(g, params->mag_shift, &mag, &phi, &theta);
+                VSH_ASSERT(st == VSH_OK); /* |g| < 2^21 by construction */
+                material = params->classify[(uint32_t)sample(volume, i) >> shift];
+                *out++ = vsh_voxel_pack(material, mag, phi, theta);
+            }
+        }
+    }
+    return VSH_OK;
+}
+
+vsh_status vsh_normalize(const vsh_volume *volume, const vsh_normalize_params *params,
+                         uint32_t *out, size_t out_count)
+{
+    if (volume == NULL)
+        return VSH_ERR_NULL;
+    if (volume->nz == 0u)
+        return VSH_ERR_RANGE;
+    return vsh_normalize_slab(volume, params, 0u, volume->nz, out, out_count);
+}

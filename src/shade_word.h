@@ -1,0 +1,69 @@
+/* shade_word.h - the common tail of every table kernel, inline.
+ *
+ * From a voxel's raw F + G (int32, Q1.14) to its RGBA8 word:
+ *   clamp to [-2^14, 2^14] and apply the sides (one: max(0, .); two: |.|),
+ *   zero-gradient rule (magnitude code 0 -> N.L = 0),
+ *   round to the nearest material level, (nl + 2^(13-B)) >> (14-B),
+ *   read materials[(material & mask) * (2^B + 1) + level] - the row offset
+ *   is (row << B) + row: no multiplication.
+ * `two_sided` is a compile-time constant at every call, so each kernel is
+ * specialised and carries no branch on the sides.
+ */
+#ifndef VSH_SHADE_WORD_H
+#define VSH_SHADE_WORD_H
+
+#include "volshade/material.h"
+#include "volshade/types.h"
+#include "volshade/voxel.h"
+
+static inline int32_t vshi_sided_nl(int32_t nl, int two_sided)
+{
+    if (two_sided) {
+        if (nl < 0)
+            nl = -nl;
+    } else if (nl < 0) {
+        nl = 0;
+    }
+    return nl > VSH_Q14_ONE ? VSH_Q14_ONE : nl;
+}
+
+/* N.L after sides, clamp and the zero-gradient rule: 0 .. 2^14. */
+static inline uint32_t vshi_voxel_nl(int32_t raw, uint32_t voxel, int two_sided)
+{
+    uint32_t nl = (uint32_t)vshi_sided_nl(raw, two_sided);
+    uint32_t has_gradient = ((voxel >> VSH_VOXEL_MAGNITUDE_SHIFT) & VSH_VOXEL_FIELD_MASK) != 0u;
+    return nl & (0u - has_gradient);
+}
+
+static inline uint32_t vshi_shade_word(uint32_t nl, uint32_t voxel, const uint32_t *materials, uint32_t mask)
+{
+    uint32_t level = (nl + (1u << (13 - VSH_OPT_NL_BITS))) >> (14 - VSH_OPT_NL_BITS);
+    uint32_t row = (voxel >> VSH_VOXEL_MATERIAL_SHIFT) & mask;
+    return materials[(row << VSH_OPT_NL_BITS) + row + level];
+}
+
+/* Defines the kernel NAME whose N.L comes from NL(voxel word): the loop is
+ * the same for every table kernel, instantiated once for each sidedness. */
+#define VSHI_DEFINE_KERNEL(NAME, SETUP, NL)                                                    \
+    static inline void NAME##_run(const vsh_shader *s, const uint32_t *in, uint32_t *out,       \
+                                  size_t n, int two_sided)                                      \
+    {                                                                                           \
+        const uint32_t *materials = s->materials;                                               \
+        const uint32_t mask = s->material_mask;                                                 \
+        size_t i;                                                                               \
+        SETUP                                                                                   \
+        for (i = 0; i < n; ++i) {                                                               \
+            uint32_t w = in[i];                                                                 \
+            int32_t raw = NL;                                                                   \
+            out[i] = vshi_shade_word(vshi_voxel_nl(raw, w, two_sided), w, materials, mask);     \
+        }                                                                                       \
+    }                                                                                           \
+    void VSH_COUNTED(NAME)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)    \
+    {                                                                                           \
+        if (s->sides == VSH_TWO_SIDED)                                                          \
+            NAME##_run(s, in, out, n, 1);                                                       \
+        else                                                                                    \
+            NAME##_run(s, in, out, n, 0);                                                       \
+    }
+
+#endif /* VSH_SHADE_WORD_H */

@@ -1,0 +1,55 @@
+#!/bin/sh
+# install-deps.sh - install the Debian packages volshade builds and tests with.
+#
+# As root: installs whatever is missing, naming each package first.
+# Not as root: prints the exact apt-get command to run, and exits 1.
+# Nothing to do: says so and exits 0.  Usage: tools/install-deps.sh [--quiet]
+set -eu
+
+# package            why
+PACKAGES="
+make                 build
+gcc                  host C compiler (the library, the tests)
+g++                  host C++17 compiler (the vsh tool)
+pkg-config           finds OpenImageIO's flags
+libopenimageio-dev   images in and out (PNG, TIFF, DICOM)
+libglm-dev           the float reference of the host tool
+libcli11-dev         the vsh command-line parser
+libcmocka-dev        C unit tests
+gcc-mips-linux-gnu   MIPS I big-endian cross compiler (R3000)
+gcc-mipsel-linux-gnu MIPS I little-endian cross compiler (R3000, MIPS32)
+qemu-user            runs the MIPS self-tests (qemu-mips, qemu-mipsel)
+"
+
+quiet=0
+[ "${1:-}" = "--quiet" ] && quiet=1
+
+missing=""
+for pkg in $(printf '%s\n' "$PACKAGES" | awk 'NF { print $1 }'); do
+    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed'; then
+        missing="$missing $pkg"
+    fi
+done
+
+if [ -z "$missing" ]; then
+    [ "$quiet" -eq 1 ] || echo "install-deps: all Debian packages are present."
+    exit 0
+fi
+
+echo "install-deps: missing Debian packages:"
+for pkg in $missing; do
+    printf '%s\n' "$PACKAGES" | awk -v p="$pkg" '$1 == p { $1 = ""; printf "  %-22s%s\n", p, $0 }'
+done
+
+if [ "$(id -u)" -ne 0 ]; then
+    echo "install-deps: not root; run this, then try again:"
+    echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends$missing"
+    exit 1
+fi
+
+echo "install-deps: installing:$missing"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+# shellcheck disable=SC2086
+apt-get install -y -qq --no-install-recommends $missing
+echo "install-deps: done."

@@ -1,0 +1,71 @@
+// raw_io.cpp - reading and writing raw volume files, with exact size checks and byte swapping.
+#include "raw_io.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+#include <utility>
+
+#include "atomic_file.hpp"
+#include "error.hpp"
+
+namespace vsh {
+namespace {
+
+void swap_pairs(std::vector<uint8_t> &bytes)
+{
+    for (size_t i = 0; i + 1 < bytes.size(); i += 2)
+        std::swap(bytes[i], bytes[i + 1]);
+}
+
+} // namespace
+
+Volume read_raw(const std::string &path, const std::string &name, const std::array<uint32_t, 3> &dims,
+                vsh_scalar type, ByteOrder order, const std::array<double, 3> &aspect)
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(path, ec ? ec.message() : "no such regular file");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec)
+        throw Error(path, "cannot read its size: " + ec.message());
+
+    Volume volume(name, dims[0], dims[1], dims[2], type, aspect);
+    if (size != volume.bytes.size())
+        throw Error(path, "file is " + std::to_string(size) + " bytes, but " + volume.dims_string() + " "
+                              + scalar_name(type) + " needs exactly " + std::to_string(volume.bytes.size())
+                              + " bytes (" + std::to_string(volume.voxels()) + " voxels x "
+                              + std::to_string(scalar_bytes(type)) + ")");
+
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error(path, "cannot open for reading");
+    in.read(reinterpret_cast<char *>(volume.bytes.data()), static_cast<std::streamsize>(volume.bytes.size()));
+    if (static_cast<size_t>(in.gcount()) != volume.bytes.size())
+        throw Error(path, "short read: got " + std::to_string(in.gcount()) + " of "
+                              + std::to_string(volume.bytes.size()) + " bytes");
+    if (scalar_bytes(type) == 2 && order != native_byte_order())
+        swap_pairs(volume.bytes);
+    return volume;
+}
+
+void write_raw(const Volume &volume, const std::string &path, ByteOrder order)
+{
+    std::vector<uint8_t> bytes = volume.bytes;
+    if (scalar_bytes(volume.type) == 2 && order != native_byte_order())
+        swap_pairs(bytes);
+
+    AtomicFile file(path);
+    {
+        std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
+        if (!out)
+            throw Error(path, "cannot create " + file.temp_path().string());
+        out.write(reinterpret_cast<const char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+        out.close();
+        if (!out)
+            throw Error(path, "write failed (disk full?)");
+    }
+    file.commit();
+}
+
+} // namespace vsh

@@ -1,0 +1,21 @@
+// raw_io.hpp - raw (headerless) volume files: read with given dims, type and byte order; write atomically.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "byte_order.hpp"
+#include "volume.hpp"
+
+namespace vsh {
+
+// Reads path as nx*ny*nz samples of `type` in `order`; the file size must equal the byte count
+// exactly.  Throws Error(path, ...) saying what is wrong.
+Volume read_raw(const std::string &path, const std::string &name, const std::array<uint32_t, 3> &dims,
+                vsh_scalar type, ByteOrder order, const std::array<double, 3> &aspect);
+
+// Writes the samples in `order` to a temporary file beside path, renamed to path when complete.
+void write_raw(const Volume &volume, const std::string &path, ByteOrder order);
+
+} // namespace vsh

@@ -1,0 +1,160 @@
+// volume.cpp - the Volume type: allocation, typed sample access, the library view, spacing to gradient weights.
+#include "volume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+#include "error.hpp"
+
+namespace vsh {
+
+size_t scalar_bytes(vsh_scalar type)
+{
+    switch (type) {
+    case VSH_SCALAR_U8:
+    case VSH_SCALAR_S8: return 1;
+    case VSH_SCALAR_U16:
+    case VSH_SCALAR_S16: return 2;
+    }
+    return 0;
+}
+
+bool scalar_is_signed(vsh_scalar type) { return type == VSH_SCALAR_S8 || type == VSH_SCALAR_S16; }
+
+int32_t scalar_min(vsh_scalar type)
+{
+    switch (type) {
+    case VSH_SCALAR_S8: return -128;
+    case VSH_SCALAR_S16: return -32768;
+    default: return 0;
+    }
+}
+
+int32_t scalar_max(vsh_scalar type)
+{
+    switch (type) {
+    case VSH_SCALAR_U8: return 255;
+    case VSH_SCALAR_S8: return 127;
+    case VSH_SCALAR_U16: return 65535;
+    case VSH_SCALAR_S16: return 32767;
+    }
+    return 0;
+}
+
+const char *scalar_name(vsh_scalar type)
+{
+    switch (type) {
+    case VSH_SCALAR_U8: return "u8";
+    case VSH_SCALAR_S8: return "s8";
+    case VSH_SCALAR_U16: return "u16";
+    case VSH_SCALAR_S16: return "s16";
+    }
+    return "?";
+}
+
+Volume::Volume(std::string volume_name, uint32_t x, uint32_t y, uint32_t z, vsh_scalar scalar,
+               std::array<double, 3> spacing)
+    : name(std::move(volume_name)), nx(x), ny(y), nz(z), type(scalar), aspect(spacing)
+{
+    if (nx == 0 || ny == 0 || nz == 0)
+        throw Error(name, "every dimension must be at least 1, got " + dims_string());
+    const size_t bytes_per = scalar_bytes(type);
+    if (bytes_per == 0)
+        throw Error(name, "unknown scalar type");
+    const unsigned long long count = static_cast<unsigned long long>(nx) * ny * nz;
+    // Four bytes per voxel are needed later for the packed words: keep that within size_t too.
+    if (count > std::numeric_limits<size_t>::max() / 16)
+        throw Error(name, "volume " + dims_string() + " is too large for this host");
+    bytes.assign(static_cast<size_t>(count) * bytes_per, 0);
+}
+
+int32_t Volume::get(size_t i) const
+{
+    switch (type) {
+    case VSH_SCALAR_U8: return bytes[i];
+    case VSH_SCALAR_S8: return static_cast<int8_t>(bytes[i]);
+    case VSH_SCALAR_U16: {
+        uint16_t v;
+        std::memcpy(&v, &bytes[2 * i], 2);
+        return v;
+    }
+    case VSH_SCALAR_S16: {
+        int16_t v;
+        std::memcpy(&v, &bytes[2 * i], 2);
+        return v;
+    }
+    }
+    return 0;
+}
+
+void Volume::set(size_t i, int32_t value)
+{
+    value = std::clamp(value, scalar_min(type), scalar_max(type));
+    switch (type) {
+    case VSH_SCALAR_U8:
+    case VSH_SCALAR_S8: bytes[i] = static_cast<uint8_t>(value & 0xFF); break;
+    case VSH_SCALAR_U16: {
+        const uint16_t v = static_cast<uint16_t>(value);
+        std::memcpy(&bytes[2 * i], &v, 2);
+        break;
+    }
+    case VSH_SCALAR_S16: {
+        const int16_t v = static_cast<int16_t>(value);
+        std::memcpy(&bytes[2 * i], &v, 2);
+        break;
+    }
+    }
+}
+
+std::vector<int32_t> Volume::values() const
+{
+    std::vector<int32_t> out(voxels());
+    for (size_t i = 0; i < out.size(); ++i)
+        out[i] = get(i);
+    return out;
+}
+
+vsh_volume Volume::view() const
+{
+    vsh_volume v;
+    v.data = bytes.data();
+    v.type = type;
+    v.nx = nx;
+    v.ny = ny;
+    v.nz = nz;
+    return v;
+}
+
+std::string Volume::dims_string() const
+{
+    return std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz);
+}
+
+std::string Volume::aspect_string() const
+{
+    std::ostringstream s;
+    s << aspect[0] << ':' << aspect[1] << ':' << aspect[2];
+    return s.str();
+}
+
+std::array<uint8_t, 3> gradient_weights(const std::array<double, 3> &aspect, const std::string &subject)
+{
+    const double largest = std::max({aspect[0], aspect[1], aspect[2]});
+    std::array<uint8_t, 3> w{};
+    for (int a = 0; a < 3; ++a) {
+        if (!(aspect[a] > 0.0) || !std::isfinite(aspect[a]))
+            throw Error(subject, "every spacing must be a positive number");
+        const double ratio = largest / aspect[a];
+        const double rounded = std::round(ratio);
+        if (std::fabs(ratio - rounded) > 1e-6 * ratio || rounded < 1.0 || rounded > VSH_WEIGHT_MAX)
+            throw Error(subject, "the largest spacing divided by each spacing must be an integer 1.."
+                                     + std::to_string(VSH_WEIGHT_MAX) + " (the gradient weights)");
+        w[static_cast<size_t>(a)] = static_cast<uint8_t>(rounded);
+    }
+    return w;
+}
+
+} // namespace vsh

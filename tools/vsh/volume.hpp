@@ -1,0 +1,53 @@
+// volume.hpp - a scalar volume held by the tool: dimensions, scalar type, voxel spacing, native-order samples.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vsh_api.hpp"
+
+namespace vsh {
+
+// Bytes per sample, signedness and value range of a library scalar type.
+size_t scalar_bytes(vsh_scalar type);
+bool scalar_is_signed(vsh_scalar type);
+int32_t scalar_min(vsh_scalar type);
+int32_t scalar_max(vsh_scalar type);
+const char *scalar_name(vsh_scalar type); // "u8", "s8", "u16", "s16"
+
+struct Volume {
+    std::string name;
+    uint32_t nx = 0, ny = 0, nz = 0;
+    vsh_scalar type = VSH_SCALAR_U8;
+    std::array<double, 3> aspect{1.0, 1.0, 1.0}; // voxel spacing x : y : z
+    std::vector<uint8_t> bytes;                  // samples, x fastest, native byte order
+
+    Volume() = default;
+    // Allocates zeroed samples; throws Error(name, ...) on a zero or oversized dimension.
+    Volume(std::string volume_name, uint32_t x, uint32_t y, uint32_t z, vsh_scalar scalar,
+           std::array<double, 3> spacing);
+
+    size_t voxels() const { return static_cast<size_t>(nx) * ny * nz; }
+    size_t index(uint32_t x, uint32_t y, uint32_t z) const
+    {
+        return (static_cast<size_t>(z) * ny + y) * nx + x;
+    }
+    int32_t get(size_t i) const;
+    void set(size_t i, int32_t value); // clamps to the type's range
+    std::vector<int32_t> values() const;
+
+    // The library's view of the samples (valid while this Volume lives unchanged).
+    vsh_volume view() const;
+
+    std::string dims_string() const;   // "256x256x113"
+    std::string aspect_string() const; // "1:1:2"
+};
+
+// Gradient weights for a voxel spacing: w_a = max spacing / spacing_a, which must be an
+// integer 1..16 (1:1:2 -> 2, 2, 1).  Throws Error(subject, ...) otherwise.
+std::array<uint8_t, 3> gradient_weights(const std::array<double, 3> &aspect, const std::string &subject);
+
+} // namespace vsh
