@@ -9,6 +9,7 @@
 # One configuration point: options with -D in VSH_DEFS (see
 # include/volshade/options.h); port facts in port/<target>/.
 
+TARGET  ?= host
 PREFIX  ?= /usr/local
 DESTDIR ?=
 BUILD   ?= build
@@ -61,8 +62,12 @@ TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(patsubst tests/%.c,$(HOST)/tests/%,$(TEST_SRC))
 TEST_SUPPORT := $(wildcard tests/support/*.c)
 
-.PHONY: all lib tools deps check test demo install clean
+.PHONY: all lib tools deps check test demo install clean firmware cross intcheck target-test size
+ifeq ($(TARGET),host)
 .DEFAULT_GOAL := all
+else
+.DEFAULT_GOAL := firmware
+endif
 
 all: lib tools
 
@@ -126,10 +131,81 @@ test: $(TEST_BIN)
 check: deps
 	@$(MAKE) --no-print-directory all
 	@$(MAKE) --no-print-directory test
+	@$(MAKE) --no-print-directory intcheck
+	@$(MAKE) --no-print-directory target-test
 
 demo: deps
 	@$(MAKE) --no-print-directory all
 	$(VSH) demo --out $(BUILD)/demo
+
+# ---- firmware targets (port/targets.mk) ---------------------------------
+ifneq ($(TARGET),host)
+include port/targets.mk
+ifeq ($(FW_PORT),)
+$(error unknown TARGET=$(TARGET): use host or one of r3000-be r3000-le mips32-le (port/targets.mk))
+endif
+endif
+FW_TARGETS ?= r3000-be r3000-le mips32-le
+FW        := $(BUILD)/$(TARGET)
+FW_CC     := $(CROSS_COMPILE)gcc
+FW_CFLAGS := -std=c99 $(OPT) $(WARN) $(FW_ARCH) -Iinclude -Iport -Iport/$(FW_PORT) -DVSH_OPT_ROM_TABLES=1 $(VSH_DEFS)
+FW_OBJ    := $(patsubst src/%.c,$(FW)/obj/%.o,$(CORE_SRC)) $(FW)/obj/gen/vsh_rom_tables.o
+FW_LIB    := $(FW)/libvolshade.a
+SELFTEST  := $(FW)/selftest
+GOLDEN_C  := $(HOST)/gen/golden_vectors.c
+GOLDEN_NVOL := $(HOST)/gen/golden_norm.vshn
+GEN_GOLDEN := $(HOST)/gen_golden
+
+ifneq ($(TARGET),host)
+firmware: $(FW_LIB)
+
+$(FW)/obj/%.o: src/%.c $(wildcard include/volshade/*.h src/*.h port/*.h port/$(FW_PORT)/*.h)
+	@mkdir -p $(@D)
+	$(FW_CC) $(FW_CFLAGS) -c $< -o $@
+
+$(FW)/obj/gen/vsh_rom_tables.o: $(ROM_C)
+	@mkdir -p $(@D)
+	$(FW_CC) $(FW_CFLAGS) -c $< -o $@
+
+$(FW_LIB): $(FW_OBJ)
+	@rm -f $@
+	$(CROSS_COMPILE)ar rcs $@ $^
+
+# Golden vectors: computed by the host build, checked bit for bit on target.
+$(GEN_GOLDEN): tests/target/gen_golden.c tests/target/golden.h $(HOST_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) -Itests/target $< $(HOST_LIB) -lm -o $@
+
+$(GOLDEN_C): $(GEN_GOLDEN)
+	@mkdir -p $(@D)
+	$(GEN_GOLDEN) -o $@ --nvol $(GOLDEN_NVOL)
+
+# The self-test runner: no libc, raw Linux syscalls, MIPS I like the library.
+SELFTEST_SRC := tests/target/selftest.c tests/target/sys_linux_mips.c
+$(SELFTEST): $(SELFTEST_SRC) $(GOLDEN_C) $(FW_LIB) tests/target/golden.h tests/target/sys.h
+	$(FW_CC) $(FW_CFLAGS) -Itests/target -nostdlib -static -Wl,-e,vsh_selftest_start \
+	    $(SELFTEST_SRC) $(GOLDEN_C) $(FW_LIB) -lgcc -o $@
+
+target-test: $(SELFTEST)
+	$(FW_QEMU) $(SELFTEST) $(GOLDEN_NVOL)
+
+intcheck: $(FW_LIB)
+	@sh tools/check-integer-only.sh $(FW_LIB) $(CROSS_COMPILE)
+
+size: $(FW_LIB) $(GENTABLES)
+	@sh tools/size-report.sh $(TARGET) $(FW_LIB) $(CROSS_COMPILE) $(GENTABLES)
+else
+# From the host, each of these runs for every firmware target.
+cross:
+	@for t in $(FW_TARGETS); do $(MAKE) --no-print-directory TARGET=$$t firmware || exit 1; done
+target-test: lib
+	@for t in $(FW_TARGETS); do echo "== self-test $$t"; $(MAKE) --no-print-directory TARGET=$$t target-test || exit 1; done
+intcheck:
+	@for t in $(FW_TARGETS); do $(MAKE) --no-print-directory TARGET=$$t intcheck || exit 1; done
+	@sh tools/check-integer-only.sh --prove-it-fails
+size:
+	@for t in $(FW_TARGETS); do $(MAKE) --no-print-directory TARGET=$$t size || exit 1; done
+endif
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)

@@ -14,6 +14,7 @@
 #include "volshade/shade.h"
 #include "volshade/trad.h"
 #include "volshade/rom.h"
+#include "volshade/nvol.h"
 
 #define VSH_VERSION_MAJOR 0
 #define VSH_VERSION_MINOR 1

@@ -2,7 +2,6 @@
 #ifndef VSH_INTERNAL_H
 #define VSH_INTERNAL_H
 
-#include <limits.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -16,7 +15,7 @@
  * (C99 leaves it implementation-defined); every supported compiler does it. */
 VSH_STATIC_ASSERT((-1 >> 1) == -1, right_shift_of_int_must_be_arithmetic);
 VSH_STATIC_ASSERT(((int64_t)-1 >> 1) == -1, right_shift_of_int64_must_be_arithmetic);
-VSH_STATIC_ASSERT(sizeof(uint32_t) == 4 && CHAR_BIT == 8, needs_8_bit_bytes);
+VSH_STATIC_ASSERT(sizeof(uint32_t) == 4 && (unsigned char)-1 == 255u, needs_8_bit_bytes);
 
 /* Internal invariants: compiled out unless VSH_OPT_ASSERT=1. */
 #if VSH_OPT_ASSERT

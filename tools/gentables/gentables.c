@@ -3,11 +3,14 @@
  * Runs the library's own integer builder (vsh_tables_build) for every layout
  * and writes one C file of const arrays.  Usage: gentables -o FILE.c
  * The file is written to FILE.c.tmp and renamed when complete.
+ * gentables --sizes prints the RAM bytes of each table (for make size).
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "volshade/material.h"
+#include "volshade/shade.h"
 #include "volshade/tables.h"
 
 static int emit(FILE *f, const char *name, vsh_layout layout)
@@ -32,8 +35,16 @@ int main(int argc, char **argv)
     char tmp[4096];
     FILE *f;
     if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
-        printf("usage: gentables -o FILE.c\n"
-               "Writes the F/G tables of every layout as const C arrays (ROM tables).\n");
+        printf("usage: gentables -o FILE.c | --sizes\n"
+               "Writes the F/G tables of every layout as const C arrays (ROM tables),\n"
+               "or prints the bytes each table needs in RAM.\n");
+        return 0;
+    }
+    if (argc == 2 && strcmp(argv[1], "--sizes") == 0) {
+        int l;
+        for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l)
+            printf("%s %zu\n", vsh_layout_name((vsh_layout)l), vsh_tables_size((vsh_layout)l));
+        printf("lut %u\nmaterial_row %zu\n", VSH_LUT_BYTES, (size_t)VSH_NL_LEVELS * sizeof(uint32_t));
         return 0;
     }
     if (argc != 3 || strcmp(argv[1], "-o") != 0) {

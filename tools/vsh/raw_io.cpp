@@ -51,6 +51,12 @@ Volume read_raw(const std::string &path, const std::string &name, const std::arr
 
 void write_raw(const Volume &volume, const std::string &path, ByteOrder order)
 {
+    const std::filesystem::path target(path);
+    const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec))
+        throw Error(path, "folder " + folder.string() + " does not exist");
+
     std::vector<uint8_t> bytes = volume.bytes;
     if (scalar_bytes(volume.type) == 2 && order != native_byte_order())
         swap_pairs(bytes);

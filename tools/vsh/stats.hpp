@@ -1,6 +1,7 @@
 // stats.hpp - error statistics of a kernel against the reference, and agreement of two normalizations.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -1,0 +1,161 @@
+/* test_material.c - materials and the material table (paper eq. 3) against exact double arithmetic. */
+#include "support/testutil.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "support/oracle.h"
+#include "volshade.h"
+
+#define NLB VSH_OPT_NL_BITS
+
+static const vsh_material fixed_materials[] = {
+    {0, 32768, 255, 128, 1, 10},       /* Ka = 0, Kd = 1 */
+    {32768, 0, 255, 7, 0, 200},        /* Ka = 1, Kd = 0 */
+    {0, 0, 255, 255, 255, 77},         /* black whatever the light */
+    {16384, 16384, 255, 255, 255, 255}, /* Ka + Kd = 1 exactly */
+    {20000, 20000, 255, 37, 200, 1},   /* Ka + Kd > 1: clamps */
+    {32768, 32768, 90, 180, 255, 0},   /* both at the maximum */
+    {12345, 6789, 17, 250, 99, 128},
+    {1, 1, 255, 255, 255, 255},        /* smallest non-zero coefficients */
+    {32767, 1, 1, 2, 3, 4},
+};
+#define N_FIXED (sizeof fixed_materials / sizeof fixed_materials[0])
+
+static void random_material(tu_rng *r, vsh_material *m)
+{
+    m->ka = (vsh_uq15)tu_below(r, 32769);
+    m->kd = (vsh_uq15)tu_below(r, 32769);
+    m->r = (uint8_t)tu_below(r, 256);
+    m->g = (uint8_t)tu_below(r, 256);
+    m->b = (uint8_t)tu_below(r, 256);
+    m->a = (uint8_t)tu_below(r, 256);
+}
+
+static uint32_t expected_word(const vsh_material *m, uint32_t level)
+{
+    return vsh_rgba_pack(or_channel_level(m->ka, m->kd, level, NLB, m->r), or_channel_level(m->ka, m->kd, level, NLB, m->g),
+                         or_channel_level(m->ka, m->kd, level, NLB, m->b), m->a);
+}
+
+/* Exact integer arithmetic: equality with the double formula at every level. */
+static void test_shade_level_exact(void **state)
+{
+    (void)state;
+    assert_int_equal(VSH_NL_LEVELS, (1u << NLB) + 1u);
+    tu_tally t;
+    tu_tally_init(&t, "shade_level == round(min(1, Ka + Kd level/2^bits) colour)");
+    tu_rng r;
+    tu_seed(&r, 0x6D6174u);
+    for (unsigned i = 0; i < N_FIXED + 2000u; i++) {
+        vsh_material m;
+        if (i < N_FIXED) m = fixed_materials[i];
+        else random_material(&r, &m);
+        for (uint32_t level = 0; level < VSH_NL_LEVELS; level++) {
+            uint32_t got = vsh_material_shade_level(&m, level);
+            uint32_t want = expected_word(&m, level);
+            TU_CHECK(&t, got == want, "ka=%u kd=%u rgba=(%u,%u,%u,%u) level %u: got 0x%08x want 0x%08x", m.ka, m.kd,
+                     m.r, m.g, m.b, m.a, level, got, want);
+        }
+    }
+    tu_tally_done(&t);
+    /* the named edge cases, spelled out */
+    assert_int_equal(vsh_material_shade_level(&fixed_materials[3], VSH_NL_LEVELS - 1u), 0xFFFFFFFFu);
+    assert_int_equal(vsh_material_shade_level(&fixed_materials[3], 0), vsh_rgba_pack(128, 128, 128, 255));
+    assert_int_equal(vsh_material_shade_level(&fixed_materials[0], 0), vsh_rgba_pack(0, 0, 0, 10));
+    assert_int_equal(vsh_material_shade_level(&fixed_materials[0], VSH_NL_LEVELS - 1u), vsh_rgba_pack(255, 128, 1, 10));
+    assert_int_equal(vsh_material_shade_level(&fixed_materials[2], VSH_NL_LEVELS - 1u), vsh_rgba_pack(0, 0, 0, 77));
+    for (uint32_t level = 0; level < VSH_NL_LEVELS; level++) {
+        assert_int_equal(vsh_material_shade_level(&fixed_materials[1], level), vsh_rgba_pack(255, 7, 0, 200));
+        assert_int_equal(vsh_material_shade_level(&fixed_materials[5], level), vsh_rgba_pack(90, 180, 255, 0));
+    }
+}
+
+static uint32_t next_pow2(uint32_t n)
+{
+    uint32_t p = 1;
+    while (p < n) p <<= 1;
+    return p;
+}
+
+/* Rows are the next power of two; rows past the last material are 0; the
+ * build writes nothing past its size. */
+static void test_table_rows_and_padding(void **state)
+{
+    (void)state;
+    assert_int_equal(vsh_material_table_rows(0), 0);
+    assert_int_equal(vsh_material_table_rows(257), 0);
+    assert_int_equal(vsh_material_table_rows(100000), 0);
+    assert_int_equal(vsh_material_table_size(0), 0);
+    assert_int_equal(vsh_material_table_size(257), 0);
+    tu_rng r;
+    tu_seed(&r, 0x726F7773u);
+    static vsh_material mats[256];
+    for (unsigned i = 0; i < 256; i++) {
+        if (i < N_FIXED) mats[i] = fixed_materials[i];
+        else random_material(&r, &mats[i]);
+    }
+    tu_tally t;
+    tu_tally_init(&t, "material table: rows, entries, padding, guard");
+    for (uint32_t n = 1; n <= 256u; n++) {
+        uint32_t rows = vsh_material_table_rows(n);
+        TU_CHECK(&t, rows == next_pow2(n), "rows(%u) = %u", n, rows);
+        size_t sz = vsh_material_table_size(n);
+        TU_CHECK(&t, sz == (size_t)next_pow2(n) * VSH_NL_LEVELS * 4u, "size(%u) = %zu", n, sz);
+        if (n > 12 && n % 17 != 0 && n != 128 && n != 129 && n != 255 && n != 256) continue;
+        size_t words = sz / 4u;
+        uint32_t *tab = tu_alloc(sz + 64u);
+        for (size_t j = 0; j < words + 16u; j++) tab[j] = 0xDEADBEEFu;
+        assert_int_equal(vsh_material_table_build(mats, n, tab, sz), VSH_OK);
+        for (uint32_t row = 0; row < rows; row++) {
+            for (uint32_t level = 0; level < VSH_NL_LEVELS; level++) {
+                uint32_t got = tab[row * VSH_NL_LEVELS + level];
+                uint32_t want = row < n ? expected_word(&mats[row], level) : 0u;
+                TU_CHECK(&t, got == want, "n=%u row %u level %u: 0x%08x want 0x%08x", n, row, level, got, want);
+            }
+        }
+        for (size_t j = words; j < words + 16u; j++) TU_CHECK(&t, tab[j] == 0xDEADBEEFu, "n=%u guard %zu", n, j);
+        free(tab);
+    }
+    tu_tally_done(&t);
+}
+
+static void test_table_errors(void **state)
+{
+    (void)state;
+    vsh_material m[3] = {fixed_materials[0], fixed_materials[1], fixed_materials[2]};
+    size_t sz = vsh_material_table_size(3);
+    uint32_t *tab = tu_alloc(sz + 16u);
+    assert_int_equal(vsh_material_table_build(m, 3, tab, sz), VSH_OK);
+    assert_int_equal(vsh_material_table_build(NULL, 3, tab, sz), VSH_ERR_NULL);
+    assert_int_equal(vsh_material_table_build(m, 3, NULL, sz), VSH_ERR_NULL);
+    assert_int_equal(vsh_material_table_build(m, 0, tab, sz), VSH_ERR_RANGE);
+    assert_int_equal(vsh_material_table_build(m, 257, tab, sz), VSH_ERR_RANGE);
+    assert_int_equal(vsh_material_table_build(m, 3, tab, sz - 1u), VSH_ERR_SIZE);
+    assert_int_equal(vsh_material_table_build(m, 3, tab, sz - 4u), VSH_ERR_SIZE);
+    assert_int_equal(vsh_material_table_build(m, 3, tab, 0), VSH_ERR_SIZE);
+    assert_int_equal(vsh_material_table_build(m, 3, (uint32_t *)tu_offset(tab, 2), sz + 8u), VSH_ERR_ALIGN);
+    assert_int_equal(vsh_material_table_build(m, 3, (uint32_t *)tu_offset(tab, 1), sz + 8u), VSH_ERR_ALIGN);
+    m[1].ka = 32769;
+    assert_int_equal(vsh_material_table_build(m, 3, tab, sz), VSH_ERR_RANGE);
+    m[1].ka = 32768;
+    m[2].kd = 65535;
+    assert_int_equal(vsh_material_table_build(m, 3, tab, sz), VSH_ERR_RANGE);
+    m[2].kd = 32768;
+    assert_int_equal(vsh_material_table_build(m, 3, tab, sz), VSH_OK);
+    /* a bad coefficient beyond n is not read */
+    m[2].ka = 40000;
+    assert_int_equal(vsh_material_table_build(m, 2, tab, sz), VSH_OK);
+    free(tab);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_shade_level_exact),
+        cmocka_unit_test(test_table_rows_and_padding),
+        cmocka_unit_test(test_table_errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,184 @@
+// cmd_demo.cpp - `vsh demo`: options, the list of volumes (built-in, CT head, --raw), the shared tables and light.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <system_error>
+
+#include "commands.hpp"
+#include "demo.hpp"
+#include "error.hpp"
+#include "generate.hpp"
+#include "parse.hpp"
+#include "progress.hpp"
+#include "raw_io.hpp"
+#include "text_table.hpp"
+
+namespace vsh {
+namespace {
+
+const char *const cthead_file = "data/cthead/cthead_256x256x113_int16be.raw";
+
+std::filesystem::path shared_dir(const DemoOptions &o)
+{
+    if (!o.shared_dir.empty())
+        return o.shared_dir;
+    if (const char *env = std::getenv("VSH_SHARED_DIR"); env && *env)
+        return env;
+    return "../shared";
+}
+
+struct Selection {
+    bool sphere = false, phantom = false, cthead = false;
+};
+
+Selection parse_selection(const std::string &list)
+{
+    Selection s;
+    std::string item;
+    std::istringstream in(list);
+    while (std::getline(in, item, ',')) {
+        if (item == "sphere")
+            s.sphere = true;
+        else if (item == "phantom")
+            s.phantom = true;
+        else if (item == "cthead")
+            s.cthead = true;
+        else if (!item.empty())
+            throw Error("--volumes", "unknown volume '" + item + "' (known: sphere, phantom, cthead)");
+    }
+    return s;
+}
+
+int resolved_runs(const DemoOptions &o)
+{
+    const bool given = o.runs_option && o.runs_option->count() > 0;
+    if (given && o.runs < 1)
+        throw Error("--runs", "must be at least 1, got " + std::to_string(o.runs));
+    if (given)
+        return o.runs;
+    return o.quick ? 1 : 7;
+}
+
+void print_setup(const LightSetup &l, const LayoutTables &tables, vsh_sides sides, int runs)
+{
+    std::cout << "light: towards (" << fixed(l.requested.x, 4) << ", " << fixed(l.requested.y, 4) << ", "
+              << fixed(l.requested.z, 4) << "), integer vector (" << l.integer[0] << ", " << l.integer[1] << ", "
+              << l.integer[2] << ") -> codes phi " << int(l.light.phi) << ", theta " << int(l.light.theta)
+              << "; grid direction (" << fixed(l.grid.x, 4) << ", " << fixed(l.grid.y, 4) << ", " << fixed(l.grid.z, 4)
+              << ") is " << fixed(l.error_degrees, 3) << " degrees from the requested one; Q1.14 (" << l.q14[0] << ", "
+              << l.q14[1] << ", " << l.q14[2] << ")\n";
+    std::cout << "lighting: " << (sides == VSH_TWO_SIDED ? "two-sided |N·L|" : "one-sided max(0, N·L)")
+              << "; timing: median of " << runs << " run" << (runs == 1 ? "" : "s") << "\n";
+    std::cout << "tables:";
+    for (vsh_layout layout : LayoutTables::layouts()) {
+        const char *name = vsh_layout_name(layout);
+        std::cout << " " << (name ? name : "?") << " " << tables.bytes(layout) << " B;";
+    }
+    std::cout << " lut " << VSH_LUT_BYTES << " B per light (rebuilt from quarter tables)\n\n";
+}
+
+} // namespace
+
+CLI::App *add_demo_command(CLI::App &app, DemoOptions &o)
+{
+    CLI::App *demo = app.add_subcommand(
+        "demo", "Normalize, shade with every kernel, compare with a float reference; print tables, write PNGs");
+    demo->add_option("--out", o.out_dir, "folder for the PNGs")->capture_default_str();
+    o.runs_option = demo->add_option("--runs", o.runs, "timed runs per kernel; the median is reported (default 7)");
+    demo->add_flag("--quick", o.quick, "one timed run per kernel unless --runs is given (for tests)");
+    demo->add_option("--shared", o.shared_dir,
+                     "shared folder holding data/cthead/ (default: $VSH_SHARED_DIR, else ../shared)");
+    demo->add_flag("--two-sided", o.two_sided, "two-sided lighting |N·L| instead of one-sided max(0, N·L)");
+    demo->add_option("--light", o.light, "light direction X,Y,Z (any scale)")->capture_default_str();
+    demo->add_option("--raw", o.raw, "also shade this raw volume (needs --dims and --type)");
+    demo->add_option("--dims", o.dims, "dimensions of --raw, NXxNYxNZ (e.g. 256x256x113)");
+    demo->add_option("--type", o.type, "sample type of --raw: u8, s8, u16, s16");
+    demo->add_option("--endian", o.endian, "byte order of --raw: little or big")->capture_default_str();
+    demo->add_option("--aspect", o.aspect, "voxel spacing of --raw, X:Y:Z (e.g. 1:1:2)")->capture_default_str();
+    demo->add_option("--volumes", o.volumes,
+                     "comma-separated built-in volumes to shade: sphere, phantom, cthead (may be empty)")
+        ->capture_default_str();
+    return demo;
+}
+
+void run_demo(const DemoOptions &o)
+{
+    const int runs = resolved_runs(o);
+    const vsh_sides sides = o.two_sided ? VSH_TWO_SIDED : VSH_ONE_SIDED;
+    const LightSetup light = make_light(parse_vector(o.light, "--light"), "--light");
+
+    const Selection wanted = parse_selection(o.volumes);
+
+    // The --raw volume is read (and its size checked) before any long step starts.
+    std::optional<Volume> raw;
+    if (!o.raw.empty()) {
+        if (o.dims.empty())
+            throw Error("--dims", "required with --raw (e.g. --dims 256x256x113)");
+        if (o.type.empty())
+            throw Error("--type", "required with --raw (u8, s8, u16 or s16)");
+        const auto dims = parse_dims(o.dims, "--dims");
+        const vsh_scalar type = parse_scalar(o.type, "--type");
+        const ByteOrder order = parse_byte_order(o.endian, "--endian");
+        const auto aspect = parse_aspect(o.aspect, "--aspect");
+        gradient_weights(aspect, "--aspect");
+        progress("reading " + o.raw);
+        const std::string stem = std::filesystem::path(o.raw).stem().string();
+        raw = read_raw(o.raw, "raw_" + stem, dims, type, order, aspect);
+    } else if (!o.dims.empty() || !o.type.empty()) {
+        throw Error(o.dims.empty() ? "--type" : "--dims", "only means something with --raw FILE");
+    }
+
+    const std::filesystem::path out_dir = o.out_dir;
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec)
+        throw Error(o.out_dir, "cannot create the output folder: " + ec.message());
+
+    progress("building the tables of every layout");
+    const LayoutTables tables;
+    print_setup(light, tables, sides, runs);
+
+    DemoContext ctx;
+    ctx.out_dir = out_dir;
+    ctx.runs = runs;
+    ctx.sides = sides;
+    ctx.light = &light;
+    ctx.tables = &tables;
+
+    bool all_ok = true;
+    int shaded = 0;
+    auto run = [&](Volume volume) {
+        all_ok = demo_volume(make_scene(std::move(volume)), ctx, std::cout) && all_ok;
+        ++shaded;
+    };
+
+    if (wanted.sphere) {
+        progress("generating sphere");
+        run(make_sphere());
+    }
+    if (wanted.phantom) {
+        progress("generating phantom");
+        run(make_phantom());
+    }
+    if (wanted.cthead) {
+        const std::filesystem::path ct = shared_dir(o) / cthead_file;
+        if (std::filesystem::exists(ct, ec)) {
+            progress("reading " + ct.string());
+            run(read_raw(ct.string(), "cthead", {256, 256, 113}, VSH_SCALAR_S16, ByteOrder::big, {1.0, 1.0, 2.0}));
+        } else {
+            std::cout << "== cthead: " << ct.string() << " not found; skipped (set --shared or VSH_SHARED_DIR)\n\n";
+        }
+    }
+    if (raw)
+        run(std::move(*raw));
+
+    if (shaded == 0)
+        std::cout << "no volume shaded (see --volumes and --raw)\n";
+    else
+        std::cout << "all " << shaded << " volumes: every table kernel within 1.05 x the floor's RMSE N·L: "
+                  << (all_ok ? "yes" : "NO") << "\n";
+}
+
+} // namespace vsh

@@ -1,0 +1,39 @@
+// main.cpp - the vsh host tool: CLI11 setup, dispatch to a subcommand, and the one place errors become exit status 1.
+#include <exception>
+#include <iostream>
+#include <new>
+
+#include "commands.hpp"
+#include "error.hpp"
+
+int main(int argc, char **argv)
+{
+    try {
+        CLI::App app{"vsh - host tool of volshade, fixed-point volume shading without multiplications"};
+        app.require_subcommand(1);
+        vsh::GenOptions gen_options;
+        vsh::DemoOptions demo_options;
+        CLI::App *gen = vsh::add_gen_command(app, gen_options);
+        CLI::App *demo = vsh::add_demo_command(app, demo_options);
+        try {
+            app.parse(argc, argv);
+        } catch (const CLI::ParseError &e) {
+            if (e.get_exit_code() == 0)
+                return app.exit(e); // --help
+            std::cerr << "vsh: command line: " << e.what() << "\n";
+            return 1;
+        }
+        if (gen->parsed())
+            vsh::run_gen(gen_options);
+        else if (demo->parsed())
+            vsh::run_demo(demo_options);
+        return 0;
+    } catch (const vsh::Error &e) {
+        std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";
+    } catch (const std::bad_alloc &) {
+        std::cerr << "vsh: memory: out of memory\n";
+    } catch (const std::exception &e) {
+        std::cerr << "vsh: internal error: " << e.what() << "\n";
+    }
+    return 1;
+}
