@@ -121,7 +121,14 @@ $(HOST)/tests/%: tests/%.c $(TEST_SUPPORT) $(HOST_LIB) $(wildcard tests/support/
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) $< $(TEST_SUPPORT) $(HOST_LIB) -lcmocka -lm -o $@
 
-test: $(TEST_BIN)
+EXAMPLE := $(HOST)/examples/shade_span
+$(EXAMPLE): tools/examples/shade_span.c $(HOST_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) $< $(HOST_LIB) -o $@
+
+test: $(TEST_BIN) $(EXAMPLE)
+	@sh tools/check-readme-example.sh
+	@$(EXAMPLE)
 	@failed=0; for t in $(TEST_BIN); do \
 	    echo "== $$t"; \
 	    VSH_SHARED_DIR=$(CURDIR)/../shared $$t || failed=1; \

@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "volshade/material.h"
 #include "volshade/options.h"
 #include "vsh_port.h"
 
@@ -45,5 +46,10 @@ static inline int32_t vshi_mul_q30(int32_t a, int32_t b)
 {
     return (int32_t)(((int64_t)a * (int64_t)b + ((int64_t)1 << 29)) >> 30);
 }
+
+/* Checks a material array as every material-table builder must: pointers,
+ * 1..256 materials, Ka and Kd at most 1.  Sets *rows (material.h). */
+vsh_status vshi_check_materials(const vsh_material *materials, uint32_t n_materials, const void *out,
+                                uint32_t *rows);
 
 #endif /* VSH_INTERNAL_H */

@@ -45,18 +45,28 @@ uint32_t vsh_material_shade_level(const vsh_material *m, uint32_t level)
             | ((uint32_t)m->a << 24));
 }
 
-vsh_status vsh_material_table_build(const vsh_material *materials, uint32_t n_materials,
-                                    uint32_t *table, size_t bytes)
+vsh_status vshi_check_materials(const vsh_material *materials, uint32_t n_materials, const void *out,
+                                uint32_t *rows)
 {
-    uint32_t rows = vsh_material_table_rows(n_materials);
-    uint32_t m, level;
-    if (materials == NULL || table == NULL)
+    uint32_t m;
+    if (materials == NULL || out == NULL)
         return VSH_ERR_NULL;
-    if (rows == 0u)
+    *rows = vsh_material_table_rows(n_materials);
+    if (*rows == 0u)
         return VSH_ERR_RANGE;
     for (m = 0; m < n_materials; ++m)
         if (materials[m].ka > VSH_UQ15_ONE || materials[m].kd > VSH_UQ15_ONE)
             return VSH_ERR_RANGE;
+    return VSH_OK;
+}
+
+vsh_status vsh_material_table_build(const vsh_material *materials, uint32_t n_materials,
+                                    uint32_t *table, size_t bytes)
+{
+    uint32_t rows, m, level;
+    vsh_status st = vshi_check_materials(materials, n_materials, table, &rows);
+    if (st != VSH_OK)
+        return st;
     if (bytes < vsh_material_table_size(n_materials))
         return VSH_ERR_SIZE;
     if (!VSH_IS_ALIGNED(table, 4))

@@ -2,6 +2,7 @@
 #include "volshade/normalize.h"
 #include "volshade/voxel.h"
 #include "internal.h"
+#include "normalize_internal.h"
 
 static uint32_t type_bits(vsh_scalar type)
 {
@@ -42,8 +43,7 @@ vsh_status vsh_volume_voxels(const vsh_volume *volume, size_t *count)
     return VSH_OK;
 }
 
-/* The scalar at linear index i, offset so the type's minimum is 0. */
-static int32_t sample(const vsh_volume *v, size_t i)
+int32_t vshi_sample(const vsh_volume *v, size_t i)
 {
     switch (v->type) {
     case VSH_SCALAR_U8: return (int32_t)((const uint8_t *)v->data)[i];
@@ -60,10 +60,10 @@ static int32_t axis_diff(const vsh_volume *v, size_t i, uint32_t a, uint32_t n, 
     if (n == 1u)
         return 0;
     if (a == 0u)
-        return 2 * (sample(v, i + st) - sample(v, i));
+        return 2 * (vshi_sample(v, i + st) - vshi_sample(v, i));
     if (a == n - 1u)
-        return 2 * (sample(v, i) - sample(v, i - st));
-    return sample(v, i + st) - sample(v, i - st);
+        return 2 * (vshi_sample(v, i) - vshi_sample(v, i - st));
+    return vshi_sample(v, i + st) - vshi_sample(v, i - st);
 }
 
 static int weights_ok(const uint8_t w[3])
@@ -75,7 +75,7 @@ static int weights_ok(const uint8_t w[3])
     return 1;
 }
 
-static void gradient_at(const vsh_volume *v, const uint8_t w[3], uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
+void vshi_gradient_at(const vsh_volume *v, const uint8_t w[3], uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
 {
     size_t sy = v->nx;
     size_t sz = (size_t)v->nx * v->ny;
@@ -97,24 +97,51 @@ vsh_status vsh_gradient(const vsh_volume *volume, const uint8_t weight[3],
         return st;
     if (x >= volume->nx || y >= volume->ny || z >= volume->nz || !weights_ok(weight))
         return VSH_ERR_RANGE;
-    gradient_at(volume, weight, x, y, z, g);
+    vshi_gradient_at(volume, weight, x, y, z, g);
     return VSH_OK;
 }
 
-vsh_status vsh_normalize_slab(const vsh_volume *volume, const vsh_normalize_params *params,
-                              uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count)
+uint32_t vshi_classify(const vsh_volume *volume, const vsh_normalize_params *params, size_t i)
 {
-    size_t n, slice;
-    uint32_t x, y, z, shift;
+    return params->classify[(uint32_t)vshi_sample(volume, i) >> params->classify_shift];
+}
+
+static vsh_status check_params(const vsh_volume *volume, const vsh_normalize_params *params, size_t *count)
+{
     vsh_status st;
-    if (volume == NULL || params == NULL || out == NULL || volume->data == NULL || params->classify == NULL)
+    if (volume == NULL || params == NULL || volume->data == NULL || params->classify == NULL)
         return VSH_ERR_NULL;
-    st = vsh_volume_voxels(volume, &n);
+    st = vsh_volume_voxels(volume, count);
     if (st != VSH_OK)
         return st;
-    shift = params->classify_shift;
-    if (vsh_classify_map_length(volume->type, shift) == 0u || !weights_ok(params->weight)
-        || params->mag_shift > VSH_MAG_SHIFT_MAX || z_begin >= z_end || z_end > volume->nz)
+    if (vsh_classify_map_length(volume->type, params->classify_shift) == 0u || !weights_ok(params->weight)
+        || params->mag_shift > VSH_MAG_SHIFT_MAX)
+        return VSH_ERR_RANGE;
+    return VSH_OK;
+}
+
+vsh_status vshi_check_normalize(const vsh_volume *volume, const vsh_normalize_params *params,
+                                size_t out_count, size_t *count)
+{
+    vsh_status st = check_params(volume, params, count);
+    if (st != VSH_OK)
+        return st;
+    return out_count < *count ? VSH_ERR_SIZE : VSH_OK;
+}
+
+vsh_status vshi_normalize_slab_with(const vsh_volume *volume, const vsh_normalize_params *params,
+                                    uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count,
+                                    vshi_encoder encode)
+{
+    size_t n, slice;
+    uint32_t x, y, z;
+    vsh_status st;
+    if (out == NULL)
+        return VSH_ERR_NULL;
+    st = check_params(volume, params, &n);
+    if (st != VSH_OK)
+        return st;
+    if (z_begin >= z_end || z_end > volume->nz)
         return VSH_ERR_RANGE;
     slice = (size_t)volume->nx * volume->ny;
     if (out_count < slice * (z_end - z_begin))
@@ -128,15 +155,24 @@ vsh_status vsh_normalize_slab(const vsh_volume *volume, const vsh_normalize_para
                 size_t i = (size_t)z * slice + (size_t)y * volume->nx + x;
                 int32_t g[3];
                 uint32_t mag, phi, theta, material;
-                gradient_at(volume, params->weight, x, y, z, g);
-                st = vsh_encode_gradient(g, params->mag_shift, &mag, &phi, &theta);
+                vshi_gradient_at(volume, params->weight, x, y, z, g);
+                g[0] = -g[0]; /* the normal is -grad f */
+                g[1] = -g[1];
+                g[2] = -g[2];
+                st = encode(g, params->mag_shift, &mag, &phi, &theta);
                 VSH_ASSERT(st == VSH_OK); /* |g| < 2^21 by construction */
-                material = params->classify[(uint32_t)sample(volume, i) >> shift];
+                material = vshi_classify(volume, params, i);
                 *out++ = vsh_voxel_pack(material, mag, phi, theta);
             }
         }
     }
     return VSH_OK;
+}
+
+vsh_status vsh_normalize_slab(const vsh_volume *volume, const vsh_normalize_params *params,
+                              uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count)
+{
+    return vshi_normalize_slab_with(volume, params, z_begin, z_end, out, out_count, vsh_encode_gradient);
 }
 
 vsh_status vsh_normalize(const vsh_volume *volume, const vsh_normalize_params *params,

@@ -19,8 +19,9 @@ vsh_status vsh_encode_gradient_float(const int32_t g[3], uint32_t mag_shift,
 vsh_status vsh_normalize_float(const vsh_volume *volume, const vsh_normalize_params *params,
                                uint32_t *out, size_t out_count);
 
-/* Unit normal of each voxel's exact (unquantized) gradient, for the
- * traditional kernels: float, and rounded to Q15 (round(n * 32767)). */
+/* Unit normal -grad f / |grad f| of each voxel's exact (unquantized)
+ * gradient, for the traditional kernels: float, and rounded to Q15
+ * (round(n * 32767)). */
 typedef struct vsh_float_voxel {
     float n[3];        /* unit normal, or 0,0,0 for a zero gradient */
     uint8_t material;

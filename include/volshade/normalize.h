@@ -11,7 +11,9 @@
  *   magnitude code = round(|g| / 2^(mag_shift + 1)), i.e. |grad f| / 2^mag_shift,
  *             saturating at 255; a non-zero gradient gets at least 1, so 0
  *             means a zero gradient (voxel.h).
- *   phi, theta  the gradient's direction, coded as in voxel.h (integer
+ *   phi, theta  the surface normal N = -grad f / |grad f|, coded as in
+ *             voxel.h: the normal points from higher to lower values, out of
+ *             a dense object, so a lit surface faces the light (integer
  *             CORDIC; agrees with the float encoder of host.h to one code).
  *   material  classify[(value - min_of_type) >> classify_shift], where
  *             min_of_type is 0 for unsigned and -2^(bits-1) for signed types.
@@ -59,8 +61,9 @@ vsh_status vsh_volume_voxels(const vsh_volume *volume, size_t *count);
 vsh_status vsh_gradient(const vsh_volume *volume, const uint8_t weight[3],
                         uint32_t x, uint32_t y, uint32_t z, int32_t g[3]);
 
-/* Magnitude, phi and theta codes of a gradient g as vsh_gradient returns it
- * (components in [-2^25, 2^25]), integer-only.  Errors: NULL, RANGE. */
+/* Magnitude code of |g|, and the phi and theta codes of the direction of g
+ * itself (components in [-2^25, 2^25]), integer-only; vsh_normalize passes
+ * -g, the normal.  Errors: NULL, RANGE. */
 vsh_status vsh_encode_gradient(const int32_t g[3], uint32_t mag_shift,
                                uint32_t *magnitude, uint32_t *phi, uint32_t *theta);
 

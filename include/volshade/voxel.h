@@ -12,6 +12,8 @@
  * magnitude  gradient magnitude code: 0 means exactly zero gradient (flat
  *            region) and nothing else; a non-zero gradient gets 1..255
  *            (round(|grad f| / 2^mag_shift), at least 1, saturating at 255).
+ * phi, theta  the direction of the surface normal N = -grad f / |grad f|
+ *            (normalize.h): out of a dense object, towards lower values.
  * phi        polar angle from +z, 256 bins of width pi/256: code p covers
  *            [p, p+1) * pi/256 and stands for its centre (p + 1/2) * pi/256.
  *            The poles themselves are never a code centre, so no two codes

@@ -2,6 +2,7 @@
 #include <math.h>
 
 #include "volshade/host.h"
+#include "../internal.h"
 
 #define PI 3.14159265358979323846
 
@@ -13,15 +14,10 @@ size_t vsh_trad_float_materials_size(uint32_t n_materials)
 vsh_status vsh_trad_float_materials_build(const vsh_material *materials, uint32_t n_materials,
                                           vsh_trad_float_material *out, size_t bytes)
 {
-    uint32_t rows = vsh_material_table_rows(n_materials);
-    uint32_t m;
-    if (materials == NULL || out == NULL)
-        return VSH_ERR_NULL;
-    if (rows == 0u)
-        return VSH_ERR_RANGE;
-    for (m = 0; m < n_materials; ++m)
-        if (materials[m].ka > VSH_UQ15_ONE || materials[m].kd > VSH_UQ15_ONE)
-            return VSH_ERR_RANGE;
+    uint32_t rows, m;
+    vsh_status st = vshi_check_materials(materials, n_materials, out, &rows);
+    if (st != VSH_OK)
+        return st;
     if (bytes < vsh_trad_float_materials_size(n_materials))
         return VSH_ERR_SIZE;
     for (m = 0; m < rows; ++m) {

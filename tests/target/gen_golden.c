@@ -56,16 +56,6 @@ static void die(const char *what, vsh_status st)
     exit(1);
 }
 
-static uint32_t fnv_q14(uint32_t h, const vsh_q14 *t, size_t n)
-{
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        uint32_t w = (uint32_t)(uint16_t)t[i];
-        h = vsh_fnv1a_words(h, &w, 1);
-    }
-    return h;
-}
-
 static void make_tables(void)
 {
     int l;
@@ -77,7 +67,7 @@ static void make_tables(void)
             die("malloc", VSH_ERR_NULL);
         if ((st = vsh_tables_build((vsh_layout)l, tables[l], bytes)) != VSH_OK)
             die("vsh_tables_build", st);
-        table_fnv[l] = fnv_q14(VSH_FNV_OFFSET, tables[l], bytes / 2);
+        table_fnv[l] = golden_fnv_q14(tables[l], bytes / 2);
     }
     if ((st = vsh_material_table_build(materials, GOLDEN_MATERIALS, mtab, sizeof mtab)) != VSH_OK)
         die("vsh_material_table_build", st);

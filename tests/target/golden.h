@@ -57,4 +57,16 @@ extern const int32_t golden_light_in[GOLDEN_LIGHT_VECTORS][3];
 extern const uint32_t golden_light_out[GOLDEN_LIGHT_VECTORS]; /* phi << 8 | theta, plus q14 FNV below */
 extern const uint32_t golden_light_q14_fnv;
 
+/* FNV-1a of a table's entries, each as its 16-bit pattern (endian-free). */
+static inline uint32_t golden_fnv_q14(const vsh_q14 *t, size_t n)
+{
+    uint32_t h = VSH_FNV_OFFSET;
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        uint32_t w = (uint32_t)(uint16_t)t[i];
+        h = vsh_fnv1a_words(h, &w, 1);
+    }
+    return h;
+}
+
 #endif /* VSH_GOLDEN_H */

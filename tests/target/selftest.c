@@ -45,17 +45,6 @@ static vsh_q14 *layout_tables(int layout)
     return layout == VSH_LAYOUT_PAPER768 ? t768 : layout == VSH_LAYOUT_PAPER128 ? t128 : tq;
 }
 
-static uint32_t fnv_q14(const vsh_q14 *t, size_t n)
-{
-    uint32_t h = VSH_FNV_OFFSET;
-    size_t i;
-    for (i = 0; i < n; ++i) {
-        uint32_t w = (uint32_t)(uint16_t)t[i];
-        h = vsh_fnv1a_words(h, &w, 1);
-    }
-    return h;
-}
-
 static void check_tables(void)
 {
     int l;
@@ -64,9 +53,9 @@ static void check_tables(void)
         const vsh_q14 *rom = vsh_rom_tables((vsh_layout)l);
         uint32_t h;
         check(vsh_tables_build((vsh_layout)l, layout_tables(l), bytes) == VSH_OK, "tables_build", (uint32_t)l, 0, 0);
-        h = fnv_q14(layout_tables(l), bytes / 2);
+        h = golden_fnv_q14(layout_tables(l), bytes / 2);
         check(h == golden_table_fnv[l], "table checksum (run time)", (uint32_t)l, h, golden_table_fnv[l]);
-        h = rom != NULL ? fnv_q14(rom, bytes / 2) : 0u;
+        h = rom != NULL ? golden_fnv_q14(rom, bytes / 2) : 0u;
         check(h == golden_table_fnv[l], "table checksum (ROM)", (uint32_t)l, h, golden_table_fnv[l]);
     }
     check(vsh_material_table_build(golden_materials, GOLDEN_MATERIALS, mtab, sizeof mtab) == VSH_OK, "materials", 0, 0, 0);

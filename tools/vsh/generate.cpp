@@ -57,7 +57,7 @@ Volume make_phantom()
     const glm::dvec3 skin(90.0, 108.0, 100.0);
     const glm::dvec3 skull_out(84.0, 102.0, 94.0);
     const glm::dvec3 skull_in(77.0, 95.0, 87.0);
-    const glm::dvec3 eye_centre[2] = {{-32.0, -86.0, 10.0}, {32.0, -86.0, 10.0}};
+    const glm::dvec3 eye_centre[2] = {{-32.0, -86.0, 0.0}, {32.0, -86.0, 0.0}};
     const double eye_radius = 12.0;
     const double half_width = 1.5;
 

@@ -62,9 +62,12 @@ public:
             });
             check(status, "vsh_shader_set_light", name);
             const char *layout_name = vsh_layout_name(lut_source_layout);
-            char line[160];
-            std::snprintf(line, sizeof line, "lut: per-light rebuild %.1f us (%u entries from %s tables, %u bytes)",
-                          rebuild_seconds_ * 1e6, VSH_LUT_ENTRIES, layout_name ? layout_name : "?", VSH_LUT_BYTES);
+            char line[200];
+            std::snprintf(line, sizeof line,
+                          "lut: per-light rebuild %.1f us (%u entries from %s tables, %u bytes), "
+                          "i.e. +%.3f ns/voxel for one light over this volume",
+                          rebuild_seconds_ * 1e6, VSH_LUT_ENTRIES, layout_name ? layout_name : "?", VSH_LUT_BYTES,
+                          n_ ? rebuild_seconds_ * 1e9 / double(n_) : 0.0);
             note_ = line;
         } else {
             check(vsh_shader_set_light(&shader_, in.light), "vsh_shader_set_light", name);

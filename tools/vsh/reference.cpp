@@ -81,7 +81,7 @@ Reference compute_reference(const Scene &scene, const glm::dvec3 &light, vsh_sid
                 if (g != glm::dvec3(0.0)) {
                     r.nonzero[i] = 1;
                     ++r.nonzero_count;
-                    nl = apply_sides(glm::dot(glm::normalize(g), light), sides);
+                    nl = apply_sides(glm::dot(-glm::normalize(g), light), sides); // the normal is -grad f
                 }
                 const uint8_t m = scene.material_of(f[i]);
                 r.material[i] = m;
