@@ -13,7 +13,13 @@ TARGET  ?= host
 PREFIX  ?= /usr/local
 DESTDIR ?=
 BUILD   ?= build
-HOST    := $(BUILD)/host
+# SAN=1: the host library and tests again, under AddressSanitizer and
+# UndefinedBehaviorSanitizer with no recovery (a signed overflow, a shift out
+# of range or a read outside a table is a failure), into build/host-san/.
+SAN     ?=
+HOST    := $(BUILD)/host$(if $(SAN),-san)
+SANITIZERS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+SAN_FLAGS := $(if $(SAN),$(SANITIZERS))
 
 CC  ?= gcc
 CXX ?= g++
@@ -28,9 +34,9 @@ endif
 WARN    := -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
 OPT     ?= -O2
 VSH_DEFS ?=
-CORE_CFLAGS := -std=c99 $(OPT) $(WARN) -ffreestanding -Iinclude -Iport -Iport/posix $(VSH_DEFS)
-HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix $(VSH_DEFS)
-TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(VSH_DEFS)
+CORE_CFLAGS := -std=c99 $(OPT) $(WARN) -ffreestanding -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
+HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
+TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(VSH_DEFS) $(SAN_FLAGS)
 CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh
 
 # The firmware core: freestanding, integer-only.
@@ -138,6 +144,8 @@ test: $(TEST_BIN) $(EXAMPLE)
 check: deps
 	@$(MAKE) --no-print-directory all
 	@$(MAKE) --no-print-directory test
+	@echo "== the same tests under AddressSanitizer + UndefinedBehaviorSanitizer (build/host-san)"
+	@$(MAKE) --no-print-directory SAN=1 test
 	@$(MAKE) --no-print-directory intcheck
 	@$(MAKE) --no-print-directory target-test
 
@@ -213,6 +221,9 @@ intcheck:
 size:
 	@for t in $(FW_TARGETS); do $(MAKE) --no-print-directory TARGET=$$t size || exit 1; done
 endif
+
+# ---- the cross-check harness (tools/crosscheck/crosscheck.mk) ------------
+-include tools/crosscheck/crosscheck.mk
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)

@@ -1,12 +1,14 @@
 /* encode.c - integer-only gradient encoder: magnitude, phi and theta codes.
  *
- * The gradient is scaled by a power of two 2^s so its largest component lies
- * in [2^26, 2^27) (exact: a left shift), then
- *   theta = atan2(gy, gx)                 CORDIC, giving also K * rho
+ * Each CORDIC works on inputs scaled by a power of two (an exact left shift)
+ * so the larger lies in [2^26, 2^27):
+ *   theta = atan2(gy, gx)                 CORDIC on (gx, gy), giving also K rho
  *   phi   = atan2(rho, gz) = atan2(K rho, K gz)   CORDIC, giving K^2 |g|
+ * (rho brought to the scale of gz by a rounded right shift).
  * and the codes follow voxel.h: theta rounds to the nearest of 256, phi
  * takes the bin it falls in.  A gradient along the z axis (rho = 0) is coded
- * exactly: phi 0 or 255, theta 0.  Binary angles are kept in uint32.
+ * exactly: phi 0 or 255, theta 0, and so are the three phi bin edges an
+ * integer vector can hit.  Binary angles are kept in uint32.
  */
 #include "volshade/normalize.h"
 #include "cordic.h"
@@ -57,7 +59,7 @@ vsh_status vsh_encode_gradient(const int32_t g[3], uint32_t mag_shift,
                                uint32_t *magnitude, uint32_t *phi, uint32_t *theta)
 {
     uint32_t ax, ay, az, m;
-    int32_t s, x, y, z, rho_k, len_k2;
+    int32_t s, st, x, y, z, rho_k, len_k2;
     uint32_t theta_brad, phi_brad;
 
     if (g == NULL || magnitude == NULL || phi == NULL || theta == NULL)
@@ -83,21 +85,35 @@ vsh_status vsh_encode_gradient(const int32_t g[3], uint32_t mag_shift,
         return VSH_OK;
     }
 
+    /* theta: scale (gx, gy) by 2^st so the larger lies in [2^26, 2^27) - its
+     * precision must not depend on gz */
     m = ax > ay ? ax : ay;
+    for (st = 0; (m << st) < (1u << 26); ++st) {
+    }
+    x = scale_up(g[0], st);
+    y = scale_up(g[1], st);
+    theta_brad = vshi_cordic_atan2(y, x, &rho_k); /* rho_k = K rho 2^st < 2^28.3 */
+
+    /* phi: rho and gz on a common scale 2^s, s <= st, the largest in [2^26, 2^27) */
     if (az > m)
         m = az;
     for (s = 0; (m << s) < (1u << 26); ++s) {
     }
-    x = scale_up(g[0], s);
-    y = scale_up(g[1], s);
+    if (st > s)
+        rho_k = (int32_t)(((uint32_t)rho_k + (1u << (st - s - 1))) >> (st - s));
     z = scale_up(g[2], s);
-
-    theta_brad = vshi_cordic_atan2(y, x, &rho_k);            /* rho_k = K rho 2^s < 2^28.3 */
     z = (int32_t)(((int64_t)z * VSHI_CORDIC_GAIN_Q30 + ((int64_t)1 << 29)) >> 30); /* K gz 2^s */
     phi_brad = vshi_cordic_atan2(rho_k, z, &len_k2);          /* len_k2 = K^2 |g| 2^s */
 
     *theta = ((theta_brad + (1u << 23)) >> 24) & 255u;
     *phi = phi_code(phi_brad);
+    /* The only directions of an integer vector that fall exactly on a phi bin
+     * edge are phi = pi/4, pi/2 and 3pi/4 (cos^2 phi rational); take them
+     * exactly, as the bins are half-open [p, p+1). */
+    if (g[2] == 0)
+        *phi = 128u;
+    else if ((uint64_t)ax * ax + (uint64_t)ay * ay == (uint64_t)az * az)
+        *phi = g[2] > 0 ? 64u : 192u;
     {
         uint32_t len = (uint32_t)(((int64_t)len_k2 * VSHI_CORDIC_INV_GAIN2_Q30 + ((int64_t)1 << 29)) >> 30);
         *magnitude = magnitude_code(len, s, mag_shift);

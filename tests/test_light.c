@@ -83,14 +83,12 @@ static void check_vector(vec_stats *s, int32_t x, int32_t y, int32_t z)
     }
 }
 
-static void expect_codes(int32_t x, int32_t y, int32_t z, int phi, int theta)
+static void expect_codes(tu_tally *t, int32_t x, int32_t y, int32_t z, int phi, int theta)
 {
     vsh_light l;
-    assert_int_equal(vsh_light_from_vector(x, y, z, &l), VSH_OK);
-    if (l.phi != phi || (theta >= 0 && l.theta != theta))
-        printf("  (%d,%d,%d): got (%u,%u), want (%d,%d)\n", x, y, z, l.phi, l.theta, phi, theta);
-    assert_int_equal(l.phi, phi);
-    if (theta >= 0) assert_int_equal(l.theta, theta);
+    vsh_status st = vsh_light_from_vector(x, y, z, &l);
+    TU_CHECK(t, st == VSH_OK && l.phi == phi && (theta < 0 || l.theta == theta), "(%d,%d,%d): got (%u,%u), want (%d,%d)",
+             x, y, z, l.phi, l.theta, phi, theta);
 }
 
 /* Axis vectors and the exact phi ties (z = 0, |z| = |(x,y)|): half-open bins
@@ -98,22 +96,25 @@ static void expect_codes(int32_t x, int32_t y, int32_t z, int phi, int theta)
 static void test_from_vector_axes(void **state)
 {
     (void)state;
-    static const int32_t scales[] = {1, 3, 1000, 1 << 24};
-    for (unsigned i = 0; i < 4; i++) {
+    tu_tally t;
+    tu_tally_init(&t, "light_from_vector: axes and exact phi ties");
+    static const int32_t scales[] = {1, 3, 38, 1000, 1 << 24};
+    for (unsigned i = 0; i < sizeof scales / sizeof scales[0]; i++) {
         int32_t s = scales[i];
-        expect_codes(s, 0, 0, 128, 0);
-        expect_codes(0, s, 0, 128, 64);
-        expect_codes(-s, 0, 0, 128, 128);
-        expect_codes(0, -s, 0, 128, 192);
-        expect_codes(0, 0, s, 0, -1); /* theta: any code is equally near at a pole */
-        expect_codes(0, 0, -s, 255, -1);
-        expect_codes(s, 0, s, 64, 0);
-        expect_codes(s, 0, -s, 192, 0);
-        expect_codes(0, s, s, 64, 64);
-        expect_codes(-s, 0, s, 64, 128);
-        expect_codes(s, s, 0, 128, 32);
-        expect_codes(-s, -s, 0, 128, 160);
+        expect_codes(&t, s, 0, 0, 128, 0);
+        expect_codes(&t, 0, s, 0, 128, 64);
+        expect_codes(&t, -s, 0, 0, 128, 128);
+        expect_codes(&t, 0, -s, 0, 128, 192);
+        expect_codes(&t, 0, 0, s, 0, -1); /* theta: any code is equally near at a pole */
+        expect_codes(&t, 0, 0, -s, 255, -1);
+        expect_codes(&t, s, 0, s, 64, 0);
+        expect_codes(&t, s, 0, -s, 192, 0);
+        expect_codes(&t, 0, s, s, 64, 64);
+        expect_codes(&t, -s, 0, s, 64, 128);
+        expect_codes(&t, s, s, 0, 128, 32);
+        expect_codes(&t, -s, -s, 0, 128, 160);
     }
+    tu_tally_done(&t);
 }
 
 static void test_from_vector_random(void **state)

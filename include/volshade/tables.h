@@ -9,7 +9,10 @@
  *
  * Every entry of every layout is E(k, d) = round(2^14 cos(k u) cos^2(d u)),
  * Q1.14 (vsh_q14), rounded half away from zero from an integer-only cosine
- * (vsh_cos_q30) - so all layouts hold the same numbers and give the same N.L
+ * (vsh_cos_q30, within 1.2 LSB of Q2.30).  That is the correctly rounded
+ * value except where the exact one lies within 7e-5 LSB of a tie (one entry
+ * value, 12762.49998 at k = 43, d = 26 and its mirrors, rounds up; the tests
+ * measure this).  All layouts hold the same numbers and give the same N.L
  * bits; they differ only in how many bytes they take and how much index
  * arithmetic folds an index into them.  |E| <= 2^14, and N.L = F + G is summed
  * in 32 bits and clamped to [-2^14, 2^14] by the kernels.

@@ -39,6 +39,11 @@ vsh_status vsh_encode_gradient_float(const int32_t g[3], uint32_t mag_shift,
         double p = floor(atan2(rho, gz) * 256.0 / PI);
         double t = floor(atan2(gy, gx) * 128.0 / PI + 0.5);
         *phi = p < 0.0 ? 0u : p > 255.0 ? 255u : (uint32_t)p;
+        /* phi exactly on a bin edge (pi/4, pi/2, 3pi/4): the upper bin, exactly */
+        if (gz == 0.0)
+            *phi = 128u;
+        else if (gx * gx + gy * gy == gz * gz)
+            *phi = gz > 0.0 ? 64u : 192u;
         *theta = (uint32_t)((int32_t)t & 255);
     }
     return VSH_OK;
