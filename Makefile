@@ -43,13 +43,15 @@ CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Ip
 CORE_SRC := $(wildcard src/*.c)
 # Host-only float paths (volshade/host.h) and the mult counter.
 HOSTONLY_SRC := $(wildcard src/host/*.c)
-# Kernel sources compiled a second time with VSH_COUNT_MULS (volshade/mulcount.h).
+# Kernel sources compiled again with VSH_COUNT_MULS (volshade/mulcount.h) and
+# with VSH_TRACE_MEM (volshade/tracemem.h).
 COUNTED_SRC := src/kernel_paper768.c src/kernel_paper128.c src/kernel_quarter.c \
                src/kernel_lut.c src/kernel_trad_fixed.c src/host/kernel_trad_float.c
 
 CORE_OBJ     := $(patsubst src/%.c,$(HOST)/obj/%.o,$(CORE_SRC))
 HOSTONLY_OBJ := $(patsubst src/host/%.c,$(HOST)/obj/host/%.o,$(HOSTONLY_SRC))
 COUNTED_OBJ  := $(patsubst src/%.c,$(HOST)/obj-counted/%.o,$(COUNTED_SRC))
+TRACED_OBJ   := $(patsubst src/%.c,$(HOST)/obj-traced/%.o,$(COUNTED_SRC))
 ROM_C        := $(HOST)/gen/vsh_rom_tables.c
 ROM_OBJ      := $(HOST)/obj/gen/vsh_rom_tables.o
 HOST_LIB     := $(HOST)/libvolshade.a
@@ -96,6 +98,10 @@ $(HOST)/obj-counted/%.o: src/%.c
 	@mkdir -p $(@D)
 	$(CC) $(HOST_CFLAGS) -DVSH_COUNT_MULS -c $< -o $@
 
+$(HOST)/obj-traced/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(HOST_CFLAGS) -DVSH_TRACE_MEM -c $< -o $@
+
 $(GENTABLES): $(GENTABLES_SRC) $(wildcard include/volshade/*.h) $(wildcard src/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(HOST_CFLAGS) -DVSH_OPT_ROM_TABLES=0 $(GENTABLES_SRC) -o $@
@@ -108,11 +114,11 @@ $(ROM_OBJ): $(ROM_C)
 	@mkdir -p $(@D)
 	$(CC) $(CORE_CFLAGS) -DVSH_OPT_ROM_TABLES=1 -c $< -o $@
 
-$(HOST_LIB): $(CORE_OBJ) $(HOSTONLY_OBJ) $(COUNTED_OBJ) $(ROM_OBJ)
+$(HOST_LIB): $(CORE_OBJ) $(HOSTONLY_OBJ) $(COUNTED_OBJ) $(TRACED_OBJ) $(ROM_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
-$(CORE_OBJ) $(HOSTONLY_OBJ) $(COUNTED_OBJ): $(wildcard include/volshade/*.h include/*.h src/*.h port/*.h port/posix/*.h)
+$(CORE_OBJ) $(HOSTONLY_OBJ) $(COUNTED_OBJ) $(TRACED_OBJ): $(wildcard include/volshade/*.h include/*.h src/*.h port/*.h port/posix/*.h)
 
 # ---- host tool ----------------------------------------------------------
 $(HOST)/obj/vsh/%.o: tools/vsh/%.cpp $(wildcard tools/vsh/*.hpp) $(wildcard include/volshade/*.h)

@@ -25,16 +25,35 @@ VSH_STATIC_ASSERT(sizeof(uint32_t) == 4 && (unsigned char)-1 == 255u, needs_8_bi
 #define VSH_ASSERT(cond) ((void)0)
 #endif
 
-/* Every multiplication in a kernel source goes through VSH_MUL.  The counted
- * build (VSH_COUNT_MULS, host only) also counts it, and renames the kernel
- * with VSH_COUNTED so both builds link into one program (mulcount.h). */
-#ifdef VSH_COUNT_MULS
+/* Every multiplication in a kernel source goes through VSH_MUL, and every
+ * memory access of a kernel through VSH_LD / VSH_ST.  Host-only variant
+ * builds compile the kernel sources again and rename each kernel with
+ * VSH_VARIANT, so all variants link into one program:
+ *   VSH_COUNT_MULS  VSH_MUL also counts (vsh_mul_count), suffix _counted
+ *                   (volshade/mulcount.h);
+ *   VSH_TRACE_MEM   VSH_LD / VSH_ST also report each access to
+ *                   vsh_trace_access, suffix _traced (volshade/tracemem.h).
+ * The plain build has neither: the macros are the bare operations. */
+#if defined(VSH_COUNT_MULS)
 extern unsigned long long vsh_mul_count;
 #define VSH_MUL(a, b) (vsh_mul_count++, (a) * (b))
-#define VSH_COUNTED(name) name##_counted
+#define VSH_VARIANT(name) name##_counted
 #else
 #define VSH_MUL(a, b) ((a) * (b))
-#define VSH_COUNTED(name) name
+#endif
+
+#if defined(VSH_TRACE_MEM)
+void vsh_trace_access(const void *address, uint32_t bytes, uint32_t is_write);
+#define VSH_LD(p) (vsh_trace_access((p), (uint32_t)sizeof *(p), 0u), *(p))
+#define VSH_ST(p, v) (*(p) = (v), vsh_trace_access((p), (uint32_t)sizeof *(p), 1u))
+#define VSH_VARIANT(name) name##_traced
+#else
+#define VSH_LD(p) (*(p))
+#define VSH_ST(p, v) ((void)(*(p) = (v)))
+#endif
+
+#ifndef VSH_VARIANT
+#define VSH_VARIANT(name) name
 #endif
 
 /* Pointer alignment (uintptr_t is optional in C99 but present on every

@@ -12,4 +12,4 @@
 
 VSHI_DEFINE_KERNEL(vsh_kernel_lut,
                    const vsh_q14 *lut = s->lut;,
-                   (int32_t)lut[vsh_voxel_normal_code(w)])
+                   (int32_t)VSH_LD(&lut[vsh_voxel_normal_code(w)]))

@@ -4,7 +4,8 @@
  * (|sum| < 3 * 2^29: cannot overflow for any input); N.L after sides clamped
  * to 2^29 and rounded to Q15 (0 .. 2^15); per channel, uint32:
  * KaC (Q23) + KdC (Q8) * N.L (Q15) <= 2^31 + 2^31, clamped to colour (Q23),
- * rounded to 8 bits.  6 multiplications per voxel, each through VSH_MUL.
+ * rounded to 8 bits.  6 multiplications per voxel, each through VSH_MUL;
+ * every memory access through VSH_LD / VSH_ST.
  */
 #include "volshade/trad.h"
 #include "internal.h"
@@ -18,9 +19,10 @@ static inline void run_trad(const vsh_trad_shader *s, const vsh_trad_voxel *in, 
     size_t i;
     for (i = 0; i < n; ++i) {
         const vsh_trad_voxel *v = &in[i];
-        const vsh_trad_material *m = &materials[v->material & mask];
-        int32_t d = VSH_MUL((int32_t)v->n[0], lx) + VSH_MUL((int32_t)v->n[1], ly) + VSH_MUL((int32_t)v->n[2], lz);
-        uint32_t nl, word = m->alpha;
+        const vsh_trad_material *m = &materials[VSH_LD(&v->material) & mask];
+        int32_t d = VSH_MUL((int32_t)VSH_LD(&v->n[0]), lx) + VSH_MUL((int32_t)VSH_LD(&v->n[1]), ly)
+                  + VSH_MUL((int32_t)VSH_LD(&v->n[2]), lz);
+        uint32_t nl, word = VSH_LD(&m->alpha);
         int c;
         if (d < 0)
             d = two_sided ? -d : 0;
@@ -28,16 +30,17 @@ static inline void run_trad(const vsh_trad_shader *s, const vsh_trad_voxel *in, 
             d = 1 << 29;
         nl = ((uint32_t)d + (1u << 13)) >> 14; /* Q15 */
         for (c = 0; c < 3; ++c) {
-            uint32_t ch = m->ka_col[c] + VSH_MUL(m->kd_col[c], nl);
-            if (ch > m->limit[c])
-                ch = m->limit[c];
+            uint32_t ch = VSH_LD(&m->ka_col[c]) + VSH_MUL(VSH_LD(&m->kd_col[c]), nl);
+            uint32_t limit = VSH_LD(&m->limit[c]);
+            if (ch > limit)
+                ch = limit;
             word |= ((ch + (1u << 22)) >> 23) << (c << 3);
         }
-        out[i] = word;
+        VSH_ST(&out[i], word);
     }
 }
 
-vsh_status VSH_COUNTED(vsh_shade_trad_fixed)(const vsh_trad_shader *s, const vsh_trad_voxel *voxels,
+vsh_status VSH_VARIANT(vsh_shade_trad_fixed)(const vsh_trad_shader *s, const vsh_trad_voxel *voxels,
                                              uint32_t *rgba, size_t n)
 {
     if (s == NULL || voxels == NULL || rgba == NULL)

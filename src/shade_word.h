@@ -15,6 +15,7 @@
 #include "volshade/material.h"
 #include "volshade/types.h"
 #include "volshade/voxel.h"
+#include "internal.h"
 
 static inline int32_t vshi_sided_nl(int32_t nl, int two_sided)
 {
@@ -39,7 +40,7 @@ static inline uint32_t vshi_shade_word(uint32_t nl, uint32_t voxel, const uint32
 {
     uint32_t level = (nl + (1u << (13 - VSH_OPT_NL_BITS))) >> (14 - VSH_OPT_NL_BITS);
     uint32_t row = (voxel >> VSH_VOXEL_MATERIAL_SHIFT) & mask;
-    return materials[(row << VSH_OPT_NL_BITS) + row + level];
+    return VSH_LD(&materials[(row << VSH_OPT_NL_BITS) + row + level]);
 }
 
 /* Defines the kernel NAME whose N.L comes from NL(voxel word): the loop is
@@ -53,12 +54,12 @@ static inline uint32_t vshi_shade_word(uint32_t nl, uint32_t voxel, const uint32
         size_t i;                                                                               \
         SETUP                                                                                   \
         for (i = 0; i < n; ++i) {                                                               \
-            uint32_t w = in[i];                                                                 \
+            uint32_t w = VSH_LD(&in[i]);                                                        \
             int32_t raw = NL;                                                                   \
-            out[i] = vshi_shade_word(vshi_voxel_nl(raw, w, two_sided), w, materials, mask);     \
+            VSH_ST(&out[i], vshi_shade_word(vshi_voxel_nl(raw, w, two_sided), w, materials, mask)); \
         }                                                                                       \
     }                                                                                           \
-    void VSH_COUNTED(NAME)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)    \
+    void VSH_VARIANT(NAME)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)    \
     {                                                                                           \
         if (s->sides == VSH_TWO_SIDED)                                                          \
             NAME##_run(s, in, out, n, 1);                                                       \

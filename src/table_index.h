@@ -1,7 +1,8 @@
 /* table_index.h - N.L from each table layout: the index folding, inline.
  *
  * Shared by the kernels, the shader's single-code query and the LUT builder,
- * so all of them do exactly the same arithmetic.  Inputs: the light's codes
+ * so all of them do exactly the same arithmetic.  Table reads go through
+ * VSH_LD, so the traced kernel build records them (internal.h).  Inputs: the light's codes
  * (pl, tl) and a normal code's (p, t); output: F + G as int32 (Q1.14, not yet
  * clamped; |F + G| <= 2^14 + 1 by construction of the entries).  No
  * multiplication: a row stride of 129 is (k << 7) + k.
@@ -10,6 +11,7 @@
 #define VSH_TABLE_INDEX_H
 
 #include "volshade/tables.h"
+#include "internal.h"
 
 /* paper768: F rows k + 256 for k = pl - p in [-255, 255]; G rows k + 256 for
  * k = pl + p + 1 in [1, 511]; 256 delta-theta columns, no folding. */
@@ -18,7 +20,7 @@ static inline int32_t vshi_nl_paper768(const vsh_q14 *tables, uint32_t pl, uint3
     const vsh_q14 *f = tables;
     const vsh_q14 *g = tables + VSH_PAPER768_ROWS * VSH_PAPER768_COLS;
     uint32_t d = (tl - t) & 255u;
-    return (int32_t)f[((pl + 256u - p) << 8) | d] + (int32_t)g[((pl + p + 257u) << 8) | d];
+    return (int32_t)VSH_LD(&f[((pl + 256u - p) << 8) | d]) + (int32_t)VSH_LD(&g[((pl + p + 257u) << 8) | d]);
 }
 
 /* paper128: T[k][d] for k in [0, 256]: |pl - p| for F; pl + p + 1 folded
@@ -29,7 +31,7 @@ static inline int32_t vshi_nl_paper128(const vsh_q14 *tables, uint32_t pl, uint3
     uint32_t kf = pl >= p ? pl - p : p - pl;
     uint32_t s = pl + p + 1u;
     uint32_t kg = s <= 256u ? s : 512u - s;
-    return (int32_t)tables[(kf << 8) | d] + (int32_t)tables[(kg << 8) | ((d + 128u) & 255u)];
+    return (int32_t)VSH_LD(&tables[(kf << 8) | d]) + (int32_t)VSH_LD(&tables[(kg << 8) | ((d + 128u) & 255u)]);
 }
 
 /* quarter: Q[k][d] for k, d in [0, 128]; k above 128 reads row 256 - k with
@@ -37,9 +39,9 @@ static inline int32_t vshi_nl_paper128(const vsh_q14 *tables, uint32_t pl, uint3
 static inline int32_t vshi_quarter_term(const vsh_q14 *tables, uint32_t k, uint32_t d)
 {
     if (k <= 128u)
-        return (int32_t)tables[(k << 7) + k + d];
+        return (int32_t)VSH_LD(&tables[(k << 7) + k + d]);
     k = 256u - k;
-    return -(int32_t)tables[(k << 7) + k + d];
+    return -(int32_t)VSH_LD(&tables[(k << 7) + k + d]);
 }
 
 static inline int32_t vshi_nl_quarter(const vsh_q14 *tables, uint32_t pl, uint32_t tl, uint32_t p, uint32_t t)

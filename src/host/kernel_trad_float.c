@@ -2,7 +2,8 @@
  *
  * in: float unit normal; N.L = n . l (3 multiplications), sides, clamp to 1;
  * per channel min(colour, KaC + KdC * N.L) (3 multiplications), rounded to
- * 8 bits.  6 multiplications per voxel, each through VSH_MUL.
+ * 8 bits.  6 multiplications per voxel, each through VSH_MUL; every memory
+ * access through VSH_LD / VSH_ST.
  */
 #include "volshade/host.h"
 #include "../internal.h"
@@ -16,25 +17,26 @@ static inline void run_trad_float(const vsh_trad_float_shader *s, const vsh_floa
     size_t i;
     for (i = 0; i < n; ++i) {
         const vsh_float_voxel *v = &in[i];
-        const vsh_trad_float_material *m = &materials[v->material & mask];
-        float d = VSH_MUL(v->n[0], lx) + VSH_MUL(v->n[1], ly) + VSH_MUL(v->n[2], lz);
-        uint32_t word = m->alpha;
+        const vsh_trad_float_material *m = &materials[VSH_LD(&v->material) & mask];
+        float d = VSH_MUL(VSH_LD(&v->n[0]), lx) + VSH_MUL(VSH_LD(&v->n[1]), ly) + VSH_MUL(VSH_LD(&v->n[2]), lz);
+        uint32_t word = VSH_LD(&m->alpha);
         int c;
         if (d < 0.0f)
             d = two_sided ? -d : 0.0f;
         if (d > 1.0f)
             d = 1.0f;
         for (c = 0; c < 3; ++c) {
-            float ch = m->ka_col[c] + VSH_MUL(m->kd_col[c], d);
-            if (ch > m->limit[c])
-                ch = m->limit[c];
+            float ch = VSH_LD(&m->ka_col[c]) + VSH_MUL(VSH_LD(&m->kd_col[c]), d);
+            float limit = VSH_LD(&m->limit[c]);
+            if (ch > limit)
+                ch = limit;
             word |= (uint32_t)(ch + 0.5f) << (c << 3);
         }
-        out[i] = word;
+        VSH_ST(&out[i], word);
     }
 }
 
-vsh_status VSH_COUNTED(vsh_shade_trad_float)(const vsh_trad_float_shader *s, const vsh_float_voxel *voxels,
+vsh_status VSH_VARIANT(vsh_shade_trad_float)(const vsh_trad_float_shader *s, const vsh_float_voxel *voxels,
                                              uint32_t *rgba, size_t n)
 {
     if (s == NULL || voxels == NULL || rgba == NULL)

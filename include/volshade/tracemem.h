@@ -1,0 +1,30 @@
+/* tracemem.h - address-traced builds of the kernels (host library only).
+ *
+ * Each kernel source is compiled once more with VSH_TRACE_MEM: every load and
+ * store the kernel makes (packed voxels or trad voxels, table entries, LUT
+ * entries, material-table words, output words) is reported, in program order,
+ * to vsh_trace_access, which the program linking a traced kernel must define.
+ * The traced kernels carry the suffix _traced and are otherwise the same code
+ * as the plain ones, so the recorded stream is the real kernel's (the cache
+ * profiler feeds it to its simulator).
+ */
+#ifndef VSH_TRACEMEM_H
+#define VSH_TRACEMEM_H
+
+#include "volshade/host.h"
+#include "volshade/shade.h"
+#include "volshade/trad.h"
+
+/* Defined by the program: one call per access, is_write 0 for a load. */
+void vsh_trace_access(const void *address, uint32_t bytes, uint32_t is_write);
+
+void vsh_kernel_paper768_traced(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
+void vsh_kernel_paper128_traced(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
+void vsh_kernel_quarter_traced(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
+void vsh_kernel_lut_traced(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
+vsh_status vsh_shade_trad_fixed_traced(const vsh_trad_shader *shader, const vsh_trad_voxel *voxels,
+                                       uint32_t *rgba, size_t n);
+vsh_status vsh_shade_trad_float_traced(const vsh_trad_float_shader *shader, const vsh_float_voxel *voxels,
+                                       uint32_t *rgba, size_t n);
+
+#endif /* VSH_TRACEMEM_H */
