@@ -37,7 +37,7 @@ VSH_DEFS ?=
 CORE_CFLAGS := -std=c99 $(OPT) $(WARN) -ffreestanding -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
 HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
 TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(VSH_DEFS) $(SAN_FLAGS)
-CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh
+CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh $(SAN_FLAGS)
 
 # The firmware core: freestanding, integer-only.
 CORE_SRC := $(wildcard src/*.c)
@@ -68,6 +68,11 @@ OIIO_LIBS   = $(shell pkg-config --libs OpenImageIO 2>/dev/null)
 
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(patsubst tests/%.c,$(HOST)/tests/%,$(TEST_SRC))
+# C++ tests (tests/test_*.cpp) of the host tool's parts: linked with every
+# tool object except main.o.
+TEST_CXX_SRC := $(wildcard tests/test_*.cpp)
+TEST_CXX_BIN := $(patsubst tests/%.cpp,$(HOST)/tests/%,$(TEST_CXX_SRC))
+TOOL_PART_OBJ = $(filter-out $(HOST)/obj/vsh/main.o,$(TOOL_OBJ))
 TEST_SUPPORT := $(wildcard tests/support/*.c)
 
 .PHONY: all lib tools deps check test demo install clean firmware cross intcheck target-test size
@@ -126,7 +131,7 @@ $(HOST)/obj/vsh/%.o: tools/vsh/%.cpp $(wildcard tools/vsh/*.hpp) $(wildcard incl
 	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) -c $< -o $@
 
 $(VSH): $(TOOL_OBJ) $(HOST_LIB)
-	$(CXX) $(TOOL_OBJ) $(HOST_LIB) $(OIIO_LIBS) -o $@
+	$(CXX) $(SAN_FLAGS) $(TOOL_OBJ) $(HOST_LIB) $(OIIO_LIBS) -o $@
 
 # ---- tests --------------------------------------------------------------
 $(HOST)/tests/%: tests/%.c $(TEST_SUPPORT) $(HOST_LIB) $(wildcard tests/support/*.h)
@@ -138,10 +143,14 @@ $(EXAMPLE): tools/examples/shade_span.c $(HOST_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) $< $(HOST_LIB) -o $@
 
-test: $(TEST_BIN) $(EXAMPLE)
+$(HOST)/tests/%: tests/%.cpp $(TOOL_PART_OBJ) $(HOST_LIB) $(wildcard tests/support/*.h)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) -Itests $< $(TOOL_PART_OBJ) $(HOST_LIB) $(OIIO_LIBS) -lcmocka -o $@
+
+test: $(TEST_BIN) $(TEST_CXX_BIN) $(EXAMPLE)
 	@sh tools/check-readme-example.sh
 	@$(EXAMPLE)
-	@failed=0; for t in $(TEST_BIN); do \
+	@failed=0; for t in $(TEST_BIN) $(TEST_CXX_BIN); do \
 	    echo "== $$t"; \
 	    VSH_SHARED_DIR=$(CURDIR)/../shared $$t || failed=1; \
 	done; \
