@@ -15,6 +15,7 @@
 #include "volshade/trad.h"
 #include "volshade/rom.h"
 #include "volshade/nvol.h"
+#include "volshade/plan.h"
 
 #define VSH_VERSION_MAJOR 0
 #define VSH_VERSION_MINOR 1

@@ -56,6 +56,14 @@ void vsh_trace_access(const void *address, uint32_t bytes, uint32_t is_write);
 #define VSH_VARIANT(name) name
 #endif
 
+/* Kernel bodies instantiated with constant flags must be inlined, or the
+ * flags would become run-time tests in the loop. */
+#if defined(__GNUC__)
+#define VSH_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define VSH_ALWAYS_INLINE inline
+#endif
+
 /* Pointer alignment (uintptr_t is optional in C99 but present on every
  * target we support; its absence is a compile error here, not a silent bug). */
 #define VSH_IS_ALIGNED(ptr, a) ((((uintptr_t)(const void *)(ptr)) & ((uintptr_t)(a) - 1u)) == 0u)

@@ -46,7 +46,7 @@ static inline uint32_t vshi_shade_word(uint32_t nl, uint32_t voxel, const uint32
 /* Defines the kernel NAME whose N.L comes from NL(voxel word): the loop is
  * the same for every table kernel, instantiated once for each sidedness. */
 #define VSHI_DEFINE_KERNEL(NAME, SETUP, NL)                                                    \
-    static inline void NAME##_run(const vsh_shader *s, const uint32_t *in, uint32_t *out,       \
+    static VSH_ALWAYS_INLINE void NAME##_run(const vsh_shader *s, const uint32_t *in, uint32_t *out,       \
                                   size_t n, int two_sided)                                      \
     {                                                                                           \
         const uint32_t *materials = s->materials;                                               \

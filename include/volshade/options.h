@@ -38,4 +38,25 @@
 #define VSH_OPT_ROM_TABLES 0
 #endif
 
+/* VSH_OPT_PLAN_LAYOUTS: which table layouts the shading plans (plan.h) get
+ * specialised kernels for, a bit mask of 1 << layout (paper768 = 2,
+ * paper128 = 4, quarter = 8).  Each layout costs 24 kernels (15 to 22 KB of
+ * MIPS I code); firmware that uses one layout keeps only that one.  A plan for
+ * a layout left out fails with VSH_ERR_LAYOUT. */
+#ifndef VSH_OPT_PLAN_LAYOUTS
+#define VSH_OPT_PLAN_LAYOUTS 0x0Eu
+#endif
+
+/* VSH_OPT_SPEC_BITS: the plans' specular power table resolves N.H into
+ * 2^bits + 1 levels.  (N.H)^n changes n times faster than N.H near 1, so it
+ * needs finer levels than diffuse: 10 gives steps of 1/1024, at most n/8
+ * output levels of error for shininess n (8 KiB per material and light).
+ * Range 6..12. */
+#ifndef VSH_OPT_SPEC_BITS
+#define VSH_OPT_SPEC_BITS 10
+#endif
+#if VSH_OPT_SPEC_BITS < 6 || VSH_OPT_SPEC_BITS > 12
+#error "VSH_OPT_SPEC_BITS must be 6..12: set it in your VSH_CONFIG_FILE or with -D"
+#endif
+
 #endif /* VSH_OPTIONS_H */
