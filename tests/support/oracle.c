@@ -120,6 +120,25 @@ uint32_t or_magnitude_code(const int32_t g[3], uint32_t shift, uint32_t *alt)
     return code;
 }
 
+void or_gradient(const int32_t *f, const uint32_t n[3], const uint32_t w[3], uint32_t x, uint32_t y, uint32_t z,
+                 int64_t g[3])
+{
+    const uint32_t p[3] = {x, y, z};
+    const int64_t stride[3] = {1, (int64_t)n[0], (int64_t)n[0] * (int64_t)n[1]};
+    int64_t at = (int64_t)x + (int64_t)y * stride[1] + (int64_t)z * stride[2];
+    for (int a = 0; a < 3; a++) {
+        if (n[a] == 1u) {
+            g[a] = 0;
+        } else if (p[a] == 0u) {
+            g[a] = (int64_t)w[a] * 2 * ((int64_t)f[at + stride[a]] - f[at]);
+        } else if (p[a] == n[a] - 1u) {
+            g[a] = (int64_t)w[a] * 2 * ((int64_t)f[at] - f[at - stride[a]]);
+        } else {
+            g[a] = (int64_t)w[a] * ((int64_t)f[at + stride[a]] - f[at - stride[a]]);
+        }
+    }
+}
+
 double or_cos_q30(int64_t k)
 {
     int64_t r = ((k % 1024) + 1024) % 1024;

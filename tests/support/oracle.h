@@ -54,6 +54,13 @@ uint32_t or_theta_diff(uint32_t a, uint32_t b);
  * same code. */
 uint32_t or_magnitude_code(const int32_t g[3], uint32_t shift, uint32_t *alt);
 
+/* normalize.h's gradient at (x, y, z) of a volume given as samples f (x
+ * fastest, dimensions n), in int64: w_a (f(a+1) - f(a-1)) inside, w_a 2
+ * (f(a+1) - f(a)) and w_a 2 (f(a) - f(a-1)) at the two borders, 0 along an
+ * axis of size 1. */
+void or_gradient(const int32_t *f, const uint32_t n[3], const uint32_t w[3], uint32_t x, uint32_t y, uint32_t z,
+                 int64_t g[3]);
+
 /* ---- trigonometry and tables (tables.h) ---------------------------------- */
 
 /* 2^30 cos(k pi / 512), k reduced modulo 1024 before the libm call. */

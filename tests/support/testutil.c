@@ -88,6 +88,12 @@ void tu_worst_print(const tu_worst *w, const char *unit)
     fflush(stdout);
 }
 
+void tu_worst_bound_print(const tu_worst *w, double bound, const char *unit)
+{
+    printf("  bound %-44s worst %.6g %s <= %.6g  (%s)\n", w->what, w->worst, unit, bound, w->seen ? w->where : "none");
+    fflush(stdout);
+}
+
 void *tu_alloc(size_t bytes)
 {
     void *p = malloc(bytes ? bytes : 1u);

@@ -48,6 +48,8 @@ typedef struct tu_worst {
 void tu_worst_init(tu_worst *w, const char *what);
 void tu_worst_add(tu_worst *w, double value, const char *fmt, ...);
 void tu_worst_print(const tu_worst *w, const char *unit);
+/* One line: the worst value beside its derived bound (for the hard cases). */
+void tu_worst_bound_print(const tu_worst *w, double bound, const char *unit);
 
 /* malloc that fails the test instead of returning NULL. */
 void *tu_alloc(size_t bytes);

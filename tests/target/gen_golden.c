@@ -5,7 +5,9 @@
  * the normalized test volume in the file format of nvol.h, big-endian, for
  * the target to read back.
  * Inputs are pseudo-random from a fixed seed, with the hard cases (poles, the
- * theta seam, zero gradients, masked materials, extreme gradients) forced in.
+ * theta seam, zero gradients, masked materials, extreme gradients) forced in;
+ * and the hard-case set of golden.h (tests/test_hardcases*.c's cases), which
+ * the generator refuses to write if it breaks one of the suite's invariants.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -257,6 +259,401 @@ static void light_cases(void)
     light_q14_fnv = h;
 }
 
+
+/* ---- the hard-case set (golden.h; the properties are tests/test_hardcases*.c's) ---- */
+
+static const vsh_material hard_materials[GOLDEN_HARD_MATERIALS] = {
+    { 0, 32768, 255, 255, 255, 255 },     /* Ka 0, Kd 1, white */
+    { 32768, 0, 10, 20, 30, 0 },          /* Ka 1, Kd 0, alpha 0 */
+    { 0, 0, 255, 255, 255, 255 },         /* Ka = Kd = 0 */
+    { 16384, 16384, 255, 255, 255, 255 }, /* Ka + Kd = 1, white */
+    { 32768, 32768, 255, 0, 128, 128 },   /* Ka + Kd = 2: clamps */
+    { 16384, 16384, 0, 0, 0, 0 },         /* black, alpha 0 */
+    { 1, 32767, 255, 255, 255, 255 },     /* Ka + Kd = 1, lopsided */
+    { 6554, 19661, 200, 100, 50, 77 },    /* Ka 0.2, Kd 0.6 */
+};
+
+static uint32_t hard_mtab[GOLDEN_HARD_MATERIALS * VSH_NL_LEVELS];
+static vsh_trad_material hard_ttab[GOLDEN_HARD_MATERIALS];
+static uint32_t hard_material_fnv;
+static golden_light hard_lights[GOLDEN_HARD_LIGHTS];
+static uint32_t hard_voxels[GOLDEN_HARD_VOXELS];
+static int16_t hard_nl[GOLDEN_HARD_CASES];
+static uint32_t hard_rgba[GOLDEN_HARD_SHADERS][GOLDEN_HARD_CASES];
+static int16_t hard_sat_nl[GOLDEN_HARD_CASES];
+static uint32_t hard_sat_rgba[GOLDEN_HARD_CASES];
+static golden_trad_case hard_trad[GOLDEN_HARD_TRAD_CASES];
+static int16_t hard_trad_nl[GOLDEN_HARD_TRAD_CASES];
+static golden_encode_case hard_enc[GOLDEN_HARD_ENCODES];
+static golden_hard_volume hard_vols[GOLDEN_HARD_VOLUMES];
+static int32_t hard_samples[GOLDEN_HARD_SAMPLES];
+static uint8_t hard_classify[256];
+static uint32_t hard_words[GOLDEN_HARD_SAMPLES];
+static golden_shape hard_shapes[GOLDEN_HARD_SHAPES];
+static int32_t hard_light_in[GOLDEN_HARD_LIGHT_VECTORS][3];
+static uint32_t hard_light_out[GOLDEN_HARD_LIGHT_VECTORS];
+static int16_t hard_light_q14[GOLDEN_HARD_LIGHT_VECTORS][3];
+
+static void hard_setup(void)
+{
+    static const uint8_t lp[6] = { 0, 1, 127, 128, 254, 255 }, lt[5] = { 0, 1, 128, 254, 255 };
+    static const uint8_t np[8] = { 0, 1, 2, 127, 128, 253, 254, 255 }, nt[8] = { 0, 1, 64, 127, 128, 192, 254, 255 };
+    vsh_status st;
+    int i;
+    if ((st = vsh_material_table_build(hard_materials, GOLDEN_HARD_MATERIALS, hard_mtab, sizeof hard_mtab)) != VSH_OK)
+        die("hard material table", st);
+    if ((st = vsh_trad_materials_build(hard_materials, GOLDEN_HARD_MATERIALS, hard_ttab, sizeof hard_ttab)) != VSH_OK)
+        die("hard trad materials", st);
+    hard_material_fnv = vsh_fnv1a_words(VSH_FNV_OFFSET, hard_mtab, GOLDEN_HARD_MATERIALS * VSH_NL_LEVELS);
+    for (i = 0; i < GOLDEN_HARD_LIGHTS; ++i) {
+        hard_lights[i].phi = lp[i / 5];
+        hard_lights[i].theta = lt[i % 5];
+        hard_lights[i].sides = 0;
+        hard_lights[i].pad = 0;
+    }
+    for (i = 0; i < 64; ++i) /* pole, seam and equator codes, the index extremes */
+        hard_voxels[i] = vsh_voxel_pack((uint32_t)i & 7u, 1u + (uint32_t)(i * 37) % 255u, np[i / 8], nt[i % 8]);
+    for (i = 64; i < 72; ++i) /* zero gradients, canonical */
+        hard_voxels[i] = vsh_voxel_pack((uint32_t)i & 7u, 0, 0, 0);
+    for (i = 72; i < 80; ++i) /* magnitude 0 with any phi and theta: still ambient only */
+        hard_voxels[i] = vsh_voxel_pack((uint32_t)i & 7u, 0, next() & 255u, next() & 255u);
+    for (i = 80; i < GOLDEN_HARD_VOXELS; ++i) { /* random, materials past 7 masked */
+        uint32_t w = next();
+        if (((w >> 16) & 255u) == 0u)
+            w |= 1u << 16;
+        hard_voxels[i] = w;
+    }
+}
+
+static void hard_shader(vsh_shader *s, int k, vsh_q14 *const *tabs, vsh_sides sides)
+{
+    vsh_shader_config c;
+    vsh_status st;
+    memset(&c, 0, sizeof c);
+    c.kernel = k < 3 ? (vsh_kernel)(k + 1) : VSH_KERNEL_LUT;
+    c.layout = (vsh_layout)(k % 3 + 1);
+    c.tables = tabs[c.layout];
+    c.table_bytes = vsh_tables_size(c.layout);
+    c.lut = lut;
+    c.lut_bytes = sizeof lut;
+    c.materials = hard_mtab;
+    c.material_bytes = sizeof hard_mtab;
+    c.n_materials = GOLDEN_HARD_MATERIALS;
+    c.sides = sides;
+    if ((st = vsh_shader_init(s, &c)) != VSH_OK)
+        die("hard shader", st);
+}
+
+/* All six shaders on the real tables, then on the saturating tables; the
+ * generator refuses vectors that break the suite's invariants. */
+static void hard_table_cases(void)
+{
+    vsh_q14 *sign[VSH_LAYOUT_LAST + 1] = { NULL };
+    int16_t nl[GOLDEN_HARD_VOXELS];
+    int l, k, li, sides, i;
+    for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l) {
+        sign[l] = malloc(vsh_tables_size((vsh_layout)l));
+        if (sign[l] == NULL)
+            die("malloc", VSH_ERR_NULL);
+        golden_sign_tables((vsh_layout)l, sign[l]);
+    }
+    for (k = 0; k < GOLDEN_HARD_SHADERS; ++k)
+        for (li = 0; li < GOLDEN_HARD_LIGHTS; ++li)
+            for (sides = 0; sides < 2; ++sides) {
+                const size_t at = ((size_t)li * 2 + (size_t)sides) * GOLDEN_HARD_VOXELS;
+                vsh_shader s;
+                vsh_light light;
+                uint32_t sat[GOLDEN_HARD_VOXELS];
+                (void)vsh_light_from_codes(hard_lights[li].phi, hard_lights[li].theta, &light);
+                hard_shader(&s, k, tables, (vsh_sides)sides);
+                (void)vsh_shader_set_light(&s, light);
+                (void)vsh_shade(&s, hard_voxels, hard_rgba[k] + at, GOLDEN_HARD_VOXELS);
+                (void)vsh_shade_nl(&s, hard_voxels, nl, GOLDEN_HARD_VOXELS);
+                for (i = 0; i < GOLDEN_HARD_VOXELS; ++i) {
+                    uint32_t w = hard_voxels[i], m = vsh_voxel_material(w) & (GOLDEN_HARD_MATERIALS - 1u);
+                    if (k == 0)
+                        hard_nl[at + (size_t)i] = nl[i];
+                    else if (nl[i] != hard_nl[at + (size_t)i])
+                        die("hard cases: the table shaders disagree on N.L", VSH_ERR_RANGE);
+                    if (vsh_voxel_magnitude(w) == 0u
+                        && (nl[i] != 0 || hard_rgba[k][at + (size_t)i] != vsh_material_shade_level(&hard_materials[m], 0)))
+                        die("hard cases: a zero gradient is not ambient only", VSH_ERR_RANGE);
+                }
+                hard_shader(&s, k, sign, (vsh_sides)sides);
+                (void)vsh_shader_set_light(&s, light);
+                (void)vsh_shade(&s, hard_voxels, sat, GOLDEN_HARD_VOXELS);
+                (void)vsh_shade_nl(&s, hard_voxels, nl, GOLDEN_HARD_VOXELS);
+                for (i = 0; i < GOLDEN_HARD_VOXELS; ++i) {
+                    uint32_t w = hard_voxels[i], p = vsh_voxel_phi(w);
+                    int32_t sum = golden_sign_entry((int32_t)light.phi - (int32_t)p)
+                                + golden_sign_entry((int32_t)(light.phi + p + 1u));
+                    int32_t want = sum > 16384 ? 16384 : sum < -16384 ? -16384 : sum;
+                    if (want < 0)
+                        want = sides ? -want : 0;
+                    if (vsh_voxel_magnitude(w) == 0u)
+                        want = 0;
+                    if (nl[i] != want)
+                        die("hard cases: N.L on the saturating tables is not clamp(F + G)", VSH_ERR_RANGE);
+                    if (k == 0) {
+                        hard_sat_nl[at + (size_t)i] = nl[i];
+                        hard_sat_rgba[at + (size_t)i] = sat[i];
+                    } else if (sat[i] != hard_sat_rgba[at + (size_t)i]) {
+                        die("hard cases: the shaders disagree on the saturating tables", VSH_ERR_RANGE);
+                    }
+                }
+            }
+    for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l)
+        free(sign[l]);
+}
+
+static int16_t q15_of(double v)
+{
+    return (int16_t)(v < 0 ? -(int32_t)(-v * 32767.0 + 0.5) : (int32_t)(v * 32767.0 + 0.5));
+}
+
+static void hard_trad_cases(void)
+{
+    static const int16_t fixed[10][3] = {
+        { 0, 0, 0 }, { 0, 0, 32767 }, { 0, 0, -32767 }, { 0, 0, -32768 }, { 32767, 0, 0 },
+        { -32767, 0, 0 }, { 0, 32767, 0 }, { 0, -32768, 0 }, { 32767, 32767, 32767 }, { -32768, -32768, -32768 },
+    };
+    static const uint16_t codes[6] = { 0x0000, 0xFF80, 0x8000, 0x80FF, 0x01FF, 0xFE01 };
+    vsh_trad_voxel n[GOLDEN_HARD_TRAD_NORMALS];
+    int i, a, li, sides;
+    for (i = 0; i < GOLDEN_HARD_TRAD_NORMALS; ++i) {
+        if (i < 10) {
+            for (a = 0; a < 3; ++a)
+                n[i].n[a] = fixed[i][a];
+        } else { /* the direction a pole or seam code stands for (voxel.h) */
+            double pi = 3.14159265358979323846, p = ((codes[i - 10] >> 8) + 0.5) * pi / 256.0;
+            double t = (codes[i - 10] & 255u) * 2.0 * pi / 256.0;
+            n[i].n[0] = q15_of(__builtin_sin(p) * __builtin_cos(t));
+            n[i].n[1] = q15_of(__builtin_sin(p) * __builtin_sin(t));
+            n[i].n[2] = q15_of(__builtin_cos(p));
+        }
+        n[i].material = (uint8_t)(i & 7);
+        n[i].magnitude = (uint8_t)(i == 0 ? 0 : 200);
+    }
+    for (li = 0; li < GOLDEN_HARD_LIGHTS; ++li)
+        for (sides = 0; sides < 2; ++sides)
+            for (i = 0; i < GOLDEN_HARD_TRAD_NORMALS; ++i) {
+                size_t at = ((size_t)li * 2 + (size_t)sides) * GOLDEN_HARD_TRAD_NORMALS + (size_t)i;
+                golden_trad_case *t = &hard_trad[at];
+                vsh_trad_shader s;
+                vsh_light light;
+                vsh_status st;
+                t->voxel = n[i];
+                t->light = hard_lights[li];
+                t->light.sides = (uint8_t)sides;
+                (void)vsh_light_from_codes(t->light.phi, t->light.theta, &light);
+                if ((st = vsh_trad_shader_init(&s, &light, (vsh_sides)sides, hard_ttab, sizeof hard_ttab,
+                                               GOLDEN_HARD_MATERIALS)) != VSH_OK)
+                    die("hard trad shader", st);
+                (void)vsh_shade_trad_fixed(&s, &t->voxel, &t->rgba, 1);
+                (void)vsh_shade_nl_trad_fixed(&s, &t->voxel, &hard_trad_nl[at], 1);
+                if (i == 0 && t->rgba != vsh_material_shade_level(&hard_materials[0], 0))
+                    die("hard cases: trad_fixed zero normal is not ambient only", VSH_ERR_RANGE);
+            }
+}
+
+static void hard_encode_cases(void)
+{
+    static const int32_t lim[3] = { -(1 << 25), 0, 1 << 25 }, big[3] = { -2097120, 0, 2097120 };
+    static const int32_t seam_x[6] = { 256, -256, 65535, -65535, 1 << 25, -(1 << 25) };
+    static const uint32_t shifts[4] = { 0, 12, 13, 24 };
+    int k = 0, i, a, b, c;
+    for (i = 0; i < 343; ++i) /* [-3, 3]^3, zero included */
+        for (a = 0; a < 2; ++a, ++k) {
+            hard_enc[k].g[0] = i / 49 - 3;
+            hard_enc[k].g[1] = (i / 7) % 7 - 3;
+            hard_enc[k].g[2] = i % 7 - 3;
+            hard_enc[k].mag_shift = a ? 24u : 0u;
+        }
+    for (i = 0; i < 4; ++i, ++k) { /* the poles */
+        hard_enc[k].g[0] = hard_enc[k].g[1] = 0;
+        hard_enc[k].g[2] = (i & 1 ? -1 : 1) * (i & 2 ? 1 << 25 : 1);
+        hard_enc[k].mag_shift = 0;
+    }
+    for (i = 0; i < 18; ++i, ++k) { /* either side of the theta seam, and of theta = pi */
+        hard_enc[k].g[0] = seam_x[i / 3];
+        hard_enc[k].g[1] = i % 3 - 1;
+        hard_enc[k].g[2] = 7;
+        hard_enc[k].mag_shift = 0;
+    }
+    for (a = 0; a < 3; ++a)
+        for (b = 0; b < 3; ++b)
+            for (c = 0; c < 3; ++c) {
+                if (a == 1 && b == 1 && c == 1)
+                    continue;
+                hard_enc[k].g[0] = lim[a]; /* the encoder's limit */
+                hard_enc[k].g[1] = lim[b];
+                hard_enc[k].g[2] = lim[c];
+                hard_enc[k].mag_shift = shifts[k & 3];
+                ++k;
+                hard_enc[k].g[0] = big[a]; /* the largest gradient normalization forms */
+                hard_enc[k].g[1] = big[b];
+                hard_enc[k].g[2] = big[c];
+                hard_enc[k].mag_shift = shifts[k & 3];
+                ++k;
+            }
+    while (k < GOLDEN_HARD_ENCODES) {
+        for (a = 0; a < 3; ++a)
+            hard_enc[k].g[a] = (int32_t)(next() % 33u) - 16;
+        hard_enc[k].mag_shift = next() % 25u;
+        ++k;
+    }
+    if (k != GOLDEN_HARD_ENCODES)
+        die("hard encode cases: count", VSH_ERR_SIZE);
+    for (k = 0; k < GOLDEN_HARD_ENCODES; ++k) {
+        uint32_t mag, phi, theta;
+        vsh_status st = vsh_encode_gradient(hard_enc[k].g, hard_enc[k].mag_shift, &mag, &phi, &theta);
+        if (st != VSH_OK)
+            die("hard vsh_encode_gradient", st);
+        hard_enc[k].expect = mag << 16 | phi << 8 | theta;
+    }
+}
+
+static int32_t type_lo(int type)
+{
+    return type == VSH_SCALAR_S8 ? -128 : type == VSH_SCALAR_S16 ? -32768 : 0;
+}
+
+static int32_t type_hi(int type)
+{
+    return type == VSH_SCALAR_U8 ? 255 : type == VSH_SCALAR_S8 ? 127 : type == VSH_SCALAR_U16 ? 65535 : 32767;
+}
+
+static void hard_volume_cases(void)
+{
+    static const struct {
+        uint8_t type, mag_shift, w[3];
+        uint32_t n[3];
+    } spec[GOLDEN_HARD_VOLUMES] = {
+        { VSH_SCALAR_U16, 0, { 16, 16, 16 }, { 2, 2, 2 } },  /* 0: 0 beside 65535, corner */
+        { VSH_SCALAR_S16, 12, { 16, 16, 16 }, { 2, 2, 2 } }, /* 1: -32768 beside 32767, corner */
+        { VSH_SCALAR_U16, 13, { 1, 16, 2 }, { 5, 4, 3 } },   /* 2: 0 / 65535 steps */
+        { VSH_SCALAR_U8, 2, { 3, 1, 16 }, { 4, 3, 5 } },     /* 3: constant 255: zero gradients */
+        { VSH_SCALAR_S8, 2, { 3, 1, 16 }, { 5, 5, 5 } },     /* 4: spike: zero gradient at the centre */
+        { VSH_SCALAR_U16, 3, { 2, 2, 1 }, { 9, 7, 5 } },     /* 5: one-LSB noise */
+        { VSH_SCALAR_S16, 24, { 16, 16, 16 }, { 9, 7, 5 } }, /* 6: one-LSB noise around -1 */
+        { VSH_SCALAR_U8, 0, { 1, 1, 1 }, { 1, 1, 1 } },      /* 7: 1x1x1 */
+        { VSH_SCALAR_S8, 5, { 7, 2, 9 }, { 1, 6, 5 } },      /* 8: 1xNxM */
+        { VSH_SCALAR_U16, 1, { 4, 11, 16 }, { 17, 2, 3 } },  /* 9: odd, non-cubic, extremes */
+    };
+    uint32_t first = 0, v, i, x, y, z;
+    vsh_status st;
+    for (i = 0; i < 256u; ++i)
+        hard_classify[i] = (uint8_t)((i * 151u + 7u) ^ (i >> 3));
+    for (v = 0; v < GOLDEN_HARD_VOLUMES; ++v) {
+        golden_hard_volume *h = &hard_vols[v];
+        const int type = spec[v].type;
+        const int32_t lo = type_lo(type), hi = type_hi(type);
+        uint32_t n = spec[v].n[0] * spec[v].n[1] * spec[v].n[2];
+        void *data;
+        vsh_volume vol;
+        vsh_normalize_params p;
+        memset(h, 0, sizeof *h);
+        h->type = spec[v].type;
+        h->classify_shift = (uint8_t)(type == VSH_SCALAR_U8 || type == VSH_SCALAR_S8 ? 0 : 8);
+        h->mag_shift = spec[v].mag_shift;
+        memcpy(h->weight, spec[v].w, 3);
+        h->nx = spec[v].n[0];
+        h->ny = spec[v].n[1];
+        h->nz = spec[v].n[2];
+        h->first = first;
+        if (first + n > GOLDEN_HARD_SAMPLES)
+            die("hard volumes: too many samples", VSH_ERR_SIZE);
+        for (z = 0, i = first; z < h->nz; ++z)
+            for (y = 0; y < h->ny; ++y)
+                for (x = 0; x < h->nx; ++x, ++i) {
+                    int32_t s;
+                    switch (v) {
+                    case 0: case 1: s = x + y + z >= 1 ? hi : lo; break;
+                    case 2: s = (x >= 2) != (y >= 2 && z != 1) ? hi : lo; break;
+                    case 3: s = hi; break;
+                    case 4: s = x == 2 && y == 2 && z == 2 ? lo : hi; break;
+                    case 5: s = 40000 + (int32_t)(next() & 1u); break;
+                    case 6: s = -1 + (int32_t)(next() & 1u); break;
+                    case 7: s = 9; break;
+                    default: s = i % 7u == 3u ? (i & 1u ? hi : lo) : lo + (int32_t)(next() % (uint32_t)(hi - lo + 1)); break;
+                    }
+                    hard_samples[i] = s;
+                }
+        data = malloc((size_t)n * 2u);
+        if (data == NULL)
+            die("malloc", VSH_ERR_NULL);
+        for (i = 0; i < n; ++i) {
+            int32_t s = hard_samples[first + i];
+            switch (type) {
+            case VSH_SCALAR_U8: ((uint8_t *)data)[i] = (uint8_t)s; break;
+            case VSH_SCALAR_S8: ((int8_t *)data)[i] = (int8_t)s; break;
+            case VSH_SCALAR_U16: ((uint16_t *)data)[i] = (uint16_t)s; break;
+            default: ((int16_t *)data)[i] = (int16_t)s; break;
+            }
+        }
+        vol.data = data;
+        vol.type = (vsh_scalar)type;
+        vol.nx = h->nx;
+        vol.ny = h->ny;
+        vol.nz = h->nz;
+        p.classify = hard_classify;
+        p.classify_shift = h->classify_shift;
+        memcpy(p.weight, h->weight, 3);
+        p.mag_shift = h->mag_shift;
+        if ((st = vsh_normalize(&vol, &p, hard_words + first, n)) != VSH_OK)
+            die("hard vsh_normalize", st);
+        free(data);
+        first += n;
+    }
+    if (first != GOLDEN_HARD_SAMPLES)
+        die("hard volumes: sample count", VSH_ERR_SIZE);
+}
+
+/* The statuses a 32-bit size_t must give, in 128-bit arithmetic. */
+static void hard_shape_cases(void)
+{
+    static const uint32_t n[GOLDEN_HARD_SHAPES][3] = {
+        { 1024, 1024, 1024 }, { 4, 268435456, 1 }, { 3, 357913941, 1 }, { 5, 214748363, 1 },
+        { 8, 134217727, 1 }, { 2, 2, 268435455 }, { 65536, 65536, 1 }, { 65537, 65537, 1 },
+        { 65535, 65537, 1 }, { 2048, 2048, 1024 }, { 1625, 1625, 1627 }, { 65536, 65536, 65536 },
+        { 1, 1, 0xFFFFFFFFu }, { 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu },
+    };
+    __extension__ typedef unsigned __int128 u128;
+    const u128 size_max32 = 0xFFFFFFFFu;
+    int i;
+    for (i = 0; i < GOLDEN_HARD_SHAPES; ++i) {
+        u128 voxels = (u128)n[i][0] * n[i][1] * n[i][2];
+        golden_shape *s = &hard_shapes[i];
+        s->nx = n[i][0];
+        s->ny = n[i][1];
+        s->nz = n[i][2];
+        s->volume_status = voxels * 4u <= size_max32 ? VSH_OK : VSH_ERR_OVERFLOW;
+        s->nvol_status = voxels * 4u + VSH_NVOL_HEADER_BYTES <= size_max32 ? (voxels == 1u ? VSH_OK : VSH_ERR_SIZE)
+                                                                           : VSH_ERR_OVERFLOW;
+        s->voxels = s->volume_status == VSH_OK ? (uint32_t)voxels : 0u;
+    }
+}
+
+static void hard_light_cases(void)
+{
+    static const int32_t in[GOLDEN_HARD_LIGHT_VECTORS][3] = {
+        { 0, 0, 1 }, { 0, 0, -1 }, { 0, 0, 1 << 24 }, { 0, 0, -(1 << 24) },
+        { 1 << 24, 0, 0 }, { 1 << 24, -1, 0 }, { 1 << 24, 1, 0 }, { -(1 << 24), 0, 0 },
+        { -(1 << 24), -1, 0 }, { -(1 << 24), 1, 0 }, { 1 << 24, 1 << 24, 1 << 24 }, { -(1 << 24), -(1 << 24), -(1 << 24) },
+        { 1, 0, 1 << 24 }, { 0, -1, -(1 << 24) }, { 1 << 24, -(1 << 24), 0 }, { 1, 1, 0 },
+    };
+    int k;
+    for (k = 0; k < GOLDEN_HARD_LIGHT_VECTORS; ++k) {
+        vsh_light light;
+        vsh_status st;
+        memcpy(hard_light_in[k], in[k], sizeof in[k]);
+        if ((st = vsh_light_from_vector(in[k][0], in[k][1], in[k][2], &light)) != VSH_OK)
+            die("hard vsh_light_from_vector", st);
+        hard_light_out[k] = (uint32_t)light.phi << 8 | light.theta;
+        (void)vsh_light_vector_q14(&light, hard_light_q14[k]);
+    }
+}
+
 #define EMIT_ARRAY(f, decl, n, fmt, ...)                                   \
     do {                                                                    \
         size_t i_;                                                          \
@@ -304,6 +701,54 @@ static void emit(FILE *f)
                light_in[i_][0], light_in[i_][1], light_in[i_][2]);
     EMIT_ARRAY(f, "const uint32_t golden_light_out[GOLDEN_LIGHT_VECTORS]", GOLDEN_LIGHT_VECTORS, "0x%04xu", light_out[i_]);
     fprintf(f, "const uint32_t golden_light_q14_fnv = %uu;\n", light_q14_fnv);
+
+    fprintf(f, "\n/* ---- the hard-case set ---- */\n");
+    fprintf(f, "const vsh_material golden_hard_materials[GOLDEN_HARD_MATERIALS] = {\n");
+    for (k = 0; k < GOLDEN_HARD_MATERIALS; ++k)
+        fprintf(f, "    { %u, %u, %u, %u, %u, %u },\n", hard_materials[k].ka, hard_materials[k].kd, hard_materials[k].r,
+                hard_materials[k].g, hard_materials[k].b, hard_materials[k].a);
+    fprintf(f, "};\n");
+    fprintf(f, "const uint32_t golden_hard_material_fnv = %uu;\n", hard_material_fnv);
+    EMIT_ARRAY(f, "const golden_light golden_hard_lights[GOLDEN_HARD_LIGHTS]", GOLDEN_HARD_LIGHTS, "{ %u, %u, %u, 0 }",
+               hard_lights[i_].phi, hard_lights[i_].theta, hard_lights[i_].sides);
+    EMIT_ARRAY(f, "const uint32_t golden_hard_voxels[GOLDEN_HARD_VOXELS]", GOLDEN_HARD_VOXELS, "0x%08xu", hard_voxels[i_]);
+    EMIT_ARRAY(f, "const int16_t golden_hard_nl[GOLDEN_HARD_CASES]", GOLDEN_HARD_CASES, "%d", hard_nl[i_]);
+    fprintf(f, "const uint32_t golden_hard_rgba[GOLDEN_HARD_SHADERS][GOLDEN_HARD_CASES] = {");
+    for (k = 0; k < GOLDEN_HARD_SHADERS; ++k) {
+        size_t i;
+        fprintf(f, "\n  {");
+        for (i = 0; i < GOLDEN_HARD_CASES; ++i)
+            fprintf(f, "%s0x%08xu,", i % 8 == 0 ? "\n    " : " ", hard_rgba[k][i]);
+        fprintf(f, "\n  },");
+    }
+    fprintf(f, "\n};\n");
+    EMIT_ARRAY(f, "const int16_t golden_hard_sat_nl[GOLDEN_HARD_CASES]", GOLDEN_HARD_CASES, "%d", hard_sat_nl[i_]);
+    EMIT_ARRAY(f, "const uint32_t golden_hard_sat_rgba[GOLDEN_HARD_CASES]", GOLDEN_HARD_CASES, "0x%08xu", hard_sat_rgba[i_]);
+    EMIT_ARRAY(f, "const golden_trad_case golden_hard_trad[GOLDEN_HARD_TRAD_CASES]", GOLDEN_HARD_TRAD_CASES,
+               "{ { { %d, %d, %d }, %u, %u }, { %u, %u, %u, 0 }, 0x%08xu }", hard_trad[i_].voxel.n[0],
+               hard_trad[i_].voxel.n[1], hard_trad[i_].voxel.n[2], hard_trad[i_].voxel.material,
+               hard_trad[i_].voxel.magnitude, hard_trad[i_].light.phi, hard_trad[i_].light.theta,
+               hard_trad[i_].light.sides, hard_trad[i_].rgba);
+    EMIT_ARRAY(f, "const int16_t golden_hard_trad_nl[GOLDEN_HARD_TRAD_CASES]", GOLDEN_HARD_TRAD_CASES, "%d", hard_trad_nl[i_]);
+    EMIT_ARRAY(f, "const golden_encode_case golden_hard_encode[GOLDEN_HARD_ENCODES]", GOLDEN_HARD_ENCODES,
+               "{ { %d, %d, %d }, %u, 0x%06xu }", hard_enc[i_].g[0], hard_enc[i_].g[1], hard_enc[i_].g[2],
+               hard_enc[i_].mag_shift, hard_enc[i_].expect);
+    EMIT_ARRAY(f, "const golden_hard_volume golden_hard_volumes[GOLDEN_HARD_VOLUMES]", GOLDEN_HARD_VOLUMES,
+               "{ %u, %u, %u, 0, { %u, %u, %u }, 0, %uu, %uu, %uu, %uu }", hard_vols[i_].type, hard_vols[i_].classify_shift,
+               hard_vols[i_].mag_shift, hard_vols[i_].weight[0], hard_vols[i_].weight[1], hard_vols[i_].weight[2],
+               hard_vols[i_].nx, hard_vols[i_].ny, hard_vols[i_].nz, hard_vols[i_].first);
+    EMIT_ARRAY(f, "const int32_t golden_hard_samples[GOLDEN_HARD_SAMPLES]", GOLDEN_HARD_SAMPLES, "%d", hard_samples[i_]);
+    EMIT_ARRAY(f, "const uint8_t golden_hard_classify[256]", 256, "%u", hard_classify[i_]);
+    EMIT_ARRAY(f, "const uint32_t golden_hard_words[GOLDEN_HARD_SAMPLES]", GOLDEN_HARD_SAMPLES, "0x%08xu", hard_words[i_]);
+    EMIT_ARRAY(f, "const golden_shape golden_hard_shapes[GOLDEN_HARD_SHAPES]", GOLDEN_HARD_SHAPES,
+               "{ %uu, %uu, %uu, %d, %d, %uu }", hard_shapes[i_].nx, hard_shapes[i_].ny, hard_shapes[i_].nz,
+               hard_shapes[i_].volume_status, hard_shapes[i_].nvol_status, hard_shapes[i_].voxels);
+    EMIT_ARRAY(f, "const int32_t golden_hard_light_in[GOLDEN_HARD_LIGHT_VECTORS][3]", GOLDEN_HARD_LIGHT_VECTORS,
+               "{ %d, %d, %d }", hard_light_in[i_][0], hard_light_in[i_][1], hard_light_in[i_][2]);
+    EMIT_ARRAY(f, "const uint32_t golden_hard_light_out[GOLDEN_HARD_LIGHT_VECTORS]", GOLDEN_HARD_LIGHT_VECTORS, "0x%04xu",
+               hard_light_out[i_]);
+    EMIT_ARRAY(f, "const int16_t golden_hard_light_q14[GOLDEN_HARD_LIGHT_VECTORS][3]", GOLDEN_HARD_LIGHT_VECTORS,
+               "{ %d, %d, %d }", hard_light_q14[i_][0], hard_light_q14[i_][1], hard_light_q14[i_][2]);
 }
 
 static int write_nvol(const char *path)
@@ -340,6 +785,13 @@ int main(int argc, char **argv)
     encode_cases();
     normalize_case();
     light_cases();
+    hard_setup();
+    hard_table_cases();
+    hard_trad_cases();
+    hard_encode_cases();
+    hard_volume_cases();
+    hard_shape_cases();
+    hard_light_cases();
     snprintf(tmp, sizeof tmp, "%s.tmp", argv[2]);
     f = fopen(tmp, "w");
     if (f == NULL) {

@@ -57,6 +57,102 @@ extern const int32_t golden_light_in[GOLDEN_LIGHT_VECTORS][3];
 extern const uint32_t golden_light_out[GOLDEN_LIGHT_VECTORS]; /* phi << 8 | theta, plus q14 FNV below */
 extern const uint32_t golden_light_q14_fnv;
 
+/* ---- the hard-case set (tests/test_hardcases*.c), re-checked bit for bit --
+ *
+ * Table shaders, in order: paper768, paper128, quarter, and the LUT built
+ * from each of the three layouts.  Lights: phi {0, 1, 127, 128, 254, 255} x
+ * theta {0, 1, 128, 254, 255} (poles, the theta seam, the equator), each
+ * one-sided then two-sided; voxels: pole and seam normal codes, zero
+ * gradients (magnitude 0, canonical and not), masked materials.  Case index
+ * ((light * 2 + sides) * GOLDEN_HARD_VOXELS + voxel).  The same cases again
+ * on the saturating tables (golden_sign_tables), whose F + G reaches +-2^15. */
+#define GOLDEN_HARD_MATERIALS 8
+#define GOLDEN_HARD_SHADERS 6
+#define GOLDEN_HARD_LIGHTS 30
+#define GOLDEN_HARD_VOXELS 128
+#define GOLDEN_HARD_CASES (GOLDEN_HARD_LIGHTS * 2 * GOLDEN_HARD_VOXELS)
+/* trad_fixed: 16 Q15 normals (zero, the poles, the axes, non-unit, -32768,
+ * pole and seam code directions) x the hard lights x both sides */
+#define GOLDEN_HARD_TRAD_NORMALS 16
+#define GOLDEN_HARD_TRAD_CASES (GOLDEN_HARD_TRAD_NORMALS * GOLDEN_HARD_LIGHTS * 2)
+/* gradients: [-3, 3]^3 at shifts 0 and 24, poles, seam, the encoder's limit,
+ * the largest normalization gradient, tiny random */
+#define GOLDEN_HARD_ENCODES 768
+/* volumes: 0 beside 65535 (u16, s16), steps, constant, spike, one-LSB noise,
+ * 1x1x1, 1xNxM, odd sizes */
+#define GOLDEN_HARD_VOLUMES 10
+#define GOLDEN_HARD_SAMPLES 1024
+#define GOLDEN_HARD_SHAPES 14
+#define GOLDEN_HARD_LIGHT_VECTORS 16
+
+extern const vsh_material golden_hard_materials[GOLDEN_HARD_MATERIALS];
+extern const uint32_t golden_hard_material_fnv; /* FNV-1a of their material table */
+extern const golden_light golden_hard_lights[GOLDEN_HARD_LIGHTS];
+extern const uint32_t golden_hard_voxels[GOLDEN_HARD_VOXELS];
+/* N.L after sides (the same bits from every shader: gen_golden checks) and RGBA per shader */
+extern const int16_t golden_hard_nl[GOLDEN_HARD_CASES];
+extern const uint32_t golden_hard_rgba[GOLDEN_HARD_SHADERS][GOLDEN_HARD_CASES];
+/* on the saturating tables: N.L and RGBA, the same from every shader */
+extern const int16_t golden_hard_sat_nl[GOLDEN_HARD_CASES];
+extern const uint32_t golden_hard_sat_rgba[GOLDEN_HARD_CASES];
+extern const golden_trad_case golden_hard_trad[GOLDEN_HARD_TRAD_CASES];
+extern const int16_t golden_hard_trad_nl[GOLDEN_HARD_TRAD_CASES];
+extern const golden_encode_case golden_hard_encode[GOLDEN_HARD_ENCODES];
+
+typedef struct golden_hard_volume {
+    uint8_t type, classify_shift, mag_shift, pad;
+    uint8_t weight[3], pad2;
+    uint32_t nx, ny, nz;
+    uint32_t first; /* its first sample in golden_hard_samples, first word in golden_hard_words */
+} golden_hard_volume;
+extern const golden_hard_volume golden_hard_volumes[GOLDEN_HARD_VOLUMES];
+extern const int32_t golden_hard_samples[GOLDEN_HARD_SAMPLES]; /* in each type's own range */
+extern const uint8_t golden_hard_classify[256];                /* classify_shift gives 256 entries */
+extern const uint32_t golden_hard_words[GOLDEN_HARD_SAMPLES];
+
+/* Shapes near and past the 32-bit limits, with the statuses a 32-bit size_t
+ * must give (the host computes them in 128-bit arithmetic, independently of
+ * the library): vsh_volume_voxels (and its count), and .vshn header parsing
+ * of a file one word long (VSH_ERR_SIZE when the count fits). */
+typedef struct golden_shape {
+    uint32_t nx, ny, nz;
+    int32_t volume_status, nvol_status;
+    uint32_t voxels;
+} golden_shape;
+extern const golden_shape golden_hard_shapes[GOLDEN_HARD_SHAPES];
+
+/* Lights from vectors at the poles and the seam, their codes and Q1.14 vectors. */
+extern const int32_t golden_hard_light_in[GOLDEN_HARD_LIGHT_VECTORS][3];
+extern const uint32_t golden_hard_light_out[GOLDEN_HARD_LIGHT_VECTORS];
+extern const int16_t golden_hard_light_q14[GOLDEN_HARD_LIGHT_VECTORS][3];
+
+/* The saturating tables of the hard-case set, laid out as tables.h describes
+ * each layout, with E'(k, d) = 2^14 sign(cos(k pi/256)) in place of E(k, d)
+ * (the same construction as tests/support/fixture.c, written again here for
+ * the freestanding target). */
+static inline vsh_q14 golden_sign_entry(int32_t k)
+{
+    uint32_t r = (uint32_t)k & 511u;
+    if (r == 128u || r == 384u)
+        return 0;
+    return (vsh_q14)((r < 128u || r > 384u) ? 16384 : -16384);
+}
+
+static inline void golden_sign_tables(vsh_layout layout, vsh_q14 *t)
+{
+    uint32_t rows = layout == VSH_LAYOUT_PAPER768 ? VSH_PAPER768_ROWS
+                  : layout == VSH_LAYOUT_PAPER128 ? VSH_PAPER128_ROWS : VSH_QUARTER_ROWS;
+    uint32_t cols = layout == VSH_LAYOUT_PAPER768 ? VSH_PAPER768_COLS
+                  : layout == VSH_LAYOUT_PAPER128 ? VSH_PAPER128_COLS : VSH_QUARTER_COLS;
+    uint32_t halves = layout == VSH_LAYOUT_PAPER768 ? 2u : 1u; /* F, then G */
+    int32_t k0 = layout == VSH_LAYOUT_PAPER768 ? -256 : 0;
+    uint32_t h, r, c;
+    for (h = 0; h < halves; ++h)
+        for (r = 0; r < rows; ++r)
+            for (c = 0; c < cols; ++c)
+                *t++ = golden_sign_entry(k0 + (int32_t)r);
+}
+
 /* FNV-1a of a table's entries, each as its 16-bit pattern (endian-free). */
 static inline uint32_t golden_fnv_q14(const vsh_q14 *t, size_t n)
 {

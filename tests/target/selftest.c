@@ -3,7 +3,9 @@
  * Usage: selftest [FILE.vshn]   Recomputes every golden result with the
  * target build and compares bits; with a file, also reads a normalized volume
  * that the host wrote and compares it with the target's own normalization.
- * Ends with "N passed, N failed"; exit status 1 on any failure.
+ * The hard-case set (golden.h) also reports its own "hard cases: N passed,
+ * N failed" line.  Ends with "N passed, N failed"; exit status 1 on any
+ * failure.
  */
 #include "golden.h"
 #include "sys.h"
@@ -167,6 +169,244 @@ static void check_lights(void)
     check(h == golden_light_q14_fnv, "light_vector_q14 checksum", 0, h, golden_light_q14_fnv);
 }
 
+/* ---- the hard-case set (golden.h) ------------------------------------------ */
+
+static vsh_q14 s768[VSH_PAPER768_ENTRIES], s128[VSH_PAPER128_ENTRIES], sq[VSH_QUARTER_ENTRIES];
+static uint32_t hard_mtab[GOLDEN_HARD_MATERIALS * VSH_NL_LEVELS];
+static vsh_trad_material hard_ttab[GOLDEN_HARD_MATERIALS];
+static uint32_t hard_rgba[GOLDEN_HARD_VOXELS];
+static int16_t hard_nl[GOLDEN_HARD_VOXELS];
+static union {
+    uint8_t u8[512];
+    int8_t s8[512];
+    uint16_t u16[512];
+    int16_t s16[512];
+} hard_vol;
+static uint32_t hard_norm[512], hard_slab[512];
+
+static vsh_q14 *sign_tables(int layout)
+{
+    return layout == VSH_LAYOUT_PAPER768 ? s768 : layout == VSH_LAYOUT_PAPER128 ? s128 : sq;
+}
+
+static int hard_shader(vsh_shader *s, uint32_t k, int sat, vsh_sides sides)
+{
+    vsh_shader_config c = { 0 };
+    c.kernel = k < 3u ? (vsh_kernel)(k + 1u) : VSH_KERNEL_LUT;
+    c.layout = (vsh_layout)(k % 3u + 1u);
+    c.tables = sat ? sign_tables(c.layout) : layout_tables(c.layout);
+    c.table_bytes = vsh_tables_size(c.layout);
+    c.lut = lut;
+    c.lut_bytes = sizeof lut;
+    c.materials = hard_mtab;
+    c.material_bytes = sizeof hard_mtab;
+    c.n_materials = GOLDEN_HARD_MATERIALS;
+    c.sides = sides;
+    return vsh_shader_init(s, &c) == VSH_OK;
+}
+
+/* Pole, seam, zero-gradient and index-extreme voxels under the pole and
+ * seam lights, on the real and on the saturating tables, all six shaders. */
+static void check_hard_tables(void)
+{
+    static const char *names[2][GOLDEN_HARD_SHADERS] = {
+        { "hard paper768", "hard paper128", "hard quarter", "hard lut/paper768", "hard lut/paper128", "hard lut/quarter" },
+        { "hard sat paper768", "hard sat paper128", "hard sat quarter", "hard sat lut/paper768", "hard sat lut/paper128",
+          "hard sat lut/quarter" },
+    };
+    uint32_t h, k, li, i;
+    int l, sat, sides;
+    check(vsh_material_table_build(golden_hard_materials, GOLDEN_HARD_MATERIALS, hard_mtab, sizeof hard_mtab) == VSH_OK,
+          "hard materials", 0, 0, 0);
+    check(vsh_trad_materials_build(golden_hard_materials, GOLDEN_HARD_MATERIALS, hard_ttab, sizeof hard_ttab) == VSH_OK,
+          "hard trad materials", 0, 0, 0);
+    h = vsh_fnv1a_words(VSH_FNV_OFFSET, hard_mtab, GOLDEN_HARD_MATERIALS * VSH_NL_LEVELS);
+    check(h == golden_hard_material_fnv, "hard material table checksum", 0, h, golden_hard_material_fnv);
+    for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l)
+        golden_sign_tables((vsh_layout)l, sign_tables(l));
+    for (sat = 0; sat < 2; ++sat)
+        for (k = 0; k < GOLDEN_HARD_SHADERS; ++k)
+            for (li = 0; li < GOLDEN_HARD_LIGHTS; ++li)
+                for (sides = 0; sides < 2; ++sides) {
+                    const uint32_t at = (li * 2u + (uint32_t)sides) * GOLDEN_HARD_VOXELS;
+                    vsh_shader s;
+                    vsh_light light;
+                    if (!hard_shader(&s, k, sat, (vsh_sides)sides)
+                        || vsh_light_from_codes(golden_hard_lights[li].phi, golden_hard_lights[li].theta, &light) != VSH_OK
+                        || vsh_shader_set_light(&s, light) != VSH_OK
+                        || vsh_shade(&s, golden_hard_voxels, hard_rgba, GOLDEN_HARD_VOXELS) != VSH_OK
+                        || vsh_shade_nl(&s, golden_hard_voxels, hard_nl, GOLDEN_HARD_VOXELS) != VSH_OK) {
+                        check(0, names[sat][k], at, 0, 0);
+                        continue;
+                    }
+                    for (i = 0; i < GOLDEN_HARD_VOXELS; ++i) {
+                        uint32_t want = sat ? golden_hard_sat_rgba[at + i] : golden_hard_rgba[k][at + i];
+                        int16_t want_nl = sat ? golden_hard_sat_nl[at + i] : golden_hard_nl[at + i];
+                        check(hard_rgba[i] == want, names[sat][k], at + i, hard_rgba[i], want);
+                        check(hard_nl[i] == want_nl, names[sat][k], at + i, (uint32_t)(uint16_t)hard_nl[i],
+                              (uint32_t)(uint16_t)want_nl);
+                    }
+                }
+}
+
+static void check_hard_trad(void)
+{
+    uint32_t k;
+    for (k = 0; k < GOLDEN_HARD_TRAD_CASES; ++k) {
+        const golden_trad_case *t = &golden_hard_trad[k];
+        vsh_trad_shader s;
+        vsh_light light;
+        uint32_t out = 0;
+        vsh_q14 nlq = 0;
+        (void)vsh_light_from_codes(t->light.phi, t->light.theta, &light);
+        check(vsh_trad_shader_init(&s, &light, (vsh_sides)t->light.sides, hard_ttab, sizeof hard_ttab,
+                                   GOLDEN_HARD_MATERIALS) == VSH_OK, "hard trad shader", k, 0, 0);
+        (void)vsh_shade_trad_fixed(&s, &t->voxel, &out, 1);
+        (void)vsh_shade_nl_trad_fixed(&s, &t->voxel, &nlq, 1);
+        check(out == t->rgba, "hard trad_fixed", k, out, t->rgba);
+        check(nlq == golden_hard_trad_nl[k], "hard trad_fixed N.L", k, (uint32_t)(uint16_t)nlq,
+              (uint32_t)(uint16_t)golden_hard_trad_nl[k]);
+    }
+}
+
+static void check_hard_encode(void)
+{
+    uint32_t k;
+    for (k = 0; k < GOLDEN_HARD_ENCODES; ++k) {
+        const golden_encode_case *e = &golden_hard_encode[k];
+        uint32_t mag = 0, phi = 0, theta = 0, got;
+        check(vsh_encode_gradient(e->g, e->mag_shift, &mag, &phi, &theta) == VSH_OK, "hard encode status", k, 0, 0);
+        got = mag << 16 | phi << 8 | theta;
+        check(got == e->expect, "hard encode_gradient", k, got, e->expect);
+    }
+}
+
+/* The 0/65535 gradient volumes, flat, spike, noise and degenerate shapes,
+ * normalized whole and slab by slab. */
+static void check_hard_volumes(void)
+{
+    uint32_t v, i, z;
+    for (v = 0; v < GOLDEN_HARD_VOLUMES; ++v) {
+        const golden_hard_volume *h = &golden_hard_volumes[v];
+        const uint32_t n = h->nx * h->ny * h->nz, slice = h->nx * h->ny;
+        vsh_volume vol;
+        vsh_normalize_params p;
+        for (i = 0; i < n; ++i) {
+            int32_t sample = golden_hard_samples[h->first + i];
+            switch (h->type) {
+            case VSH_SCALAR_U8: hard_vol.u8[i] = (uint8_t)sample; break;
+            case VSH_SCALAR_S8: hard_vol.s8[i] = (int8_t)sample; break;
+            case VSH_SCALAR_U16: hard_vol.u16[i] = (uint16_t)sample; break;
+            default: hard_vol.s16[i] = (int16_t)sample; break;
+            }
+        }
+        vol.data = &hard_vol;
+        vol.type = (vsh_scalar)h->type;
+        vol.nx = h->nx;
+        vol.ny = h->ny;
+        vol.nz = h->nz;
+        p.classify = golden_hard_classify;
+        p.classify_shift = h->classify_shift;
+        p.weight[0] = h->weight[0];
+        p.weight[1] = h->weight[1];
+        p.weight[2] = h->weight[2];
+        p.mag_shift = h->mag_shift;
+        check(vsh_normalize(&vol, &p, hard_norm, n) == VSH_OK, "hard normalize status", v, 0, 0);
+        for (z = 0; z < h->nz; ++z)
+            check(vsh_normalize_slab(&vol, &p, z, z + 1u, hard_slab + z * slice, slice) == VSH_OK, "hard slab status", v, z, 0);
+        for (i = 0; i < n; ++i) {
+            check(hard_norm[i] == golden_hard_words[h->first + i], "hard normalize", h->first + i, hard_norm[i],
+                  golden_hard_words[h->first + i]);
+            check(hard_slab[i] == hard_norm[i], "hard normalize slab", h->first + i, hard_slab[i], hard_norm[i]);
+        }
+    }
+}
+
+/* On a 32-bit size_t the shapes past 2^32 bytes are refused, never wrapped. */
+static void check_hard_shapes(void)
+{
+    static uint16_t dummy[8];
+    uint32_t k, out[4] = { 0, 0, 0, 0 };
+    check(sizeof(size_t) == 4u, "size_t is 32 bits on this target", 0, (uint32_t)sizeof(size_t), 4u);
+    for (k = 0; k < GOLDEN_HARD_SHAPES; ++k) {
+        const golden_shape *g = &golden_hard_shapes[k];
+        vsh_volume v;
+        vsh_normalize_params p;
+        vsh_nvol_info info;
+        uint8_t hdr[VSH_NVOL_HEADER_BYTES];
+        const uint32_t dims[3] = { g->nx, g->ny, g->nz };
+        size_t count = 0;
+        vsh_status st, want;
+        int a, b;
+        v.data = dummy;
+        v.type = VSH_SCALAR_U16;
+        v.nx = g->nx;
+        v.ny = g->ny;
+        v.nz = g->nz;
+        st = vsh_volume_voxels(&v, &count);
+        check(st == g->volume_status, "hard shape: vsh_volume_voxels", k, (uint32_t)st, (uint32_t)g->volume_status);
+        if (st == VSH_OK)
+            check((uint32_t)count == g->voxels, "hard shape: voxel count", k, (uint32_t)count, g->voxels);
+        p.classify = golden_hard_classify;
+        p.classify_shift = 8;
+        p.weight[0] = p.weight[1] = p.weight[2] = 1;
+        p.mag_shift = 0;
+        want = g->volume_status == VSH_OK ? VSH_ERR_SIZE : VSH_ERR_OVERFLOW;
+        st = vsh_normalize(&v, &p, out, 1);
+        check(st == want, "hard shape: vsh_normalize", k, (uint32_t)st, (uint32_t)want);
+        st = vsh_normalize_slab(&v, &p, 0, 1, out, 1);
+        check(st == want, "hard shape: vsh_normalize_slab", k, (uint32_t)st, (uint32_t)want);
+        if (g->volume_status != VSH_OK) {
+            int32_t grad[3];
+            static const uint8_t w[3] = { 1, 1, 1 };
+            st = vsh_gradient(&v, w, 0, 0, 0, grad);
+            check(st == VSH_ERR_OVERFLOW, "hard shape: vsh_gradient", k, (uint32_t)st, (uint32_t)VSH_ERR_OVERFLOW);
+        }
+        check(vsh_nvol_make_header(1, 1, 1, VSH_NVOL_BIG_ENDIAN, out, hdr) == VSH_OK, "hard shape: header", k, 0, 0);
+        for (a = 0; a < 3; ++a)
+            for (b = 0; b < 4; ++b)
+                hdr[12 + 4 * a + b] = (uint8_t)(dims[a] >> (24 - 8 * b));
+        hdr[24] = hdr[25] = hdr[26] = hdr[27] = 0;
+        st = vsh_nvol_parse_header(hdr, VSH_NVOL_HEADER_BYTES + 4u, &info);
+        check(st == g->nvol_status, "hard shape: nvol header", k, (uint32_t)st, (uint32_t)g->nvol_status);
+    }
+}
+
+static void check_hard_lights(void)
+{
+    uint32_t k;
+    for (k = 0; k < GOLDEN_HARD_LIGHT_VECTORS; ++k) {
+        vsh_light light = { 0, 0 };
+        int16_t q[3] = { 0, 0, 0 };
+        uint32_t got;
+        int a;
+        check(vsh_light_from_vector(golden_hard_light_in[k][0], golden_hard_light_in[k][1], golden_hard_light_in[k][2],
+                                    &light) == VSH_OK, "hard light status", k, 0, 0);
+        got = (uint32_t)light.phi << 8 | light.theta;
+        check(got == golden_hard_light_out[k], "hard light_from_vector", k, got, golden_hard_light_out[k]);
+        (void)vsh_light_vector_q14(&light, q);
+        for (a = 0; a < 3; ++a)
+            check(q[a] == golden_hard_light_q14[k][a], "hard light_vector_q14", k * 3u + (uint32_t)a, (uint32_t)(uint16_t)q[a],
+                  (uint32_t)(uint16_t)golden_hard_light_q14[k][a]);
+    }
+}
+
+static void check_hard_cases(void)
+{
+    const uint32_t passed0 = passed, failed0 = failed;
+    check_hard_tables();
+    check_hard_trad();
+    check_hard_encode();
+    check_hard_volumes();
+    check_hard_shapes();
+    check_hard_lights();
+    out_str("hard cases: ");
+    out_u32(passed - passed0);
+    out_str(" passed, ");
+    out_u32(failed - failed0);
+    out_str(" failed\n");
+}
+
 /* The normalized volume the host wrote (nvol.h), against our normalization. */
 static void check_nvol_file(const char *path)
 {
@@ -204,6 +444,7 @@ int vsh_selftest_main(long *sp)
     check_encode();
     check_normalize();
     check_lights();
+    check_hard_cases();
     if (argc > 1)
         check_nvol_file(argv[1]);
     out_u32(passed);
