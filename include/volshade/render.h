@@ -38,8 +38,10 @@
  *
  *   dir, up        integers, each component in [-VSH_RENDER_VEC_MAX, VSH_RENDER_VEC_MAX]
  *   spacing        integers 1 .. VSH_RENDER_SPACING_MAX
- *   camera         unit vectors Q30 (int32; each within 1.5 LSB of exact)
- *   shear s_i, s_j Q16 (int32), round(-v_i / v_k) by an exact integer division
+ *   camera         unit vectors Q30 (int32): forward and right within 1 LSB
+ *                  of exact, up = right x forward within 4
+ *   shear s_i, s_j Q16 (int32): round(2^16 (-v_i / v_k)) = round(-2^16 d_i s_k
+ *                  / (d_k s_i)), one exact integer division (within 1/2 LSB)
  *   offsets        off(k) = t + s k in Q16 (t = -s (nk - 1) if s < 0, else 0),
  *                  rounded to Q8 per slice: (off + 128) >> 8 = 256 o + f,
  *                  o whole pixels, f in 0..255 the per-slice fraction
@@ -47,7 +49,7 @@
  *                  (rows likewise); corner weights w = wi * wj, Q16, four of
  *                  them summing to exactly 65536
  *   voxel opacity  a9 = a + (a >> 7) for alpha a of the RGBA8 word: 0..256, Q8,
- *                  so 255 is exactly 1.0 (within 1/510 of a / 255 elsewhere)
+ *                  so 255 is exactly 1.0 (within 127/65280 < 1/510 of a / 255)
  *   sample         q_c = w_c a9_c per corner (Q24, <= 2^24);
  *                  opacity A_s = (sum q_c + 2^7) >> 8, Q16, 0..65536;
  *                  colour C_s = (sum q_c col_c + 2^15) >> 16, Q8 opacity-
@@ -82,18 +84,22 @@
  * slices (1 / |cos| of the angle to axis k): an oblique view of the same
  * volume is a little more transparent than an axis-aligned one.
  *
- * Multiplications: per sample (an intermediate pixel within a slice's
- * footprint) 20 - 4 corner weights by opacity, 12 by colour, 3 + 1 to
- * composite; none for a sample of a terminated pixel or whose four corner
- * voxels are all transparent.  Per slice 6, per output pixel 12 (warp).
- * Shading a voxel with a table kernel adds none.
+ * Multiplications (32 x 32 -> 32-bit): per sample, i.e. per intermediate
+ * pixel within a slice's footprint, 20: 4 corner weights by opacity, 12 by
+ * colour, 3 + 1 to composite; none for a sample of a terminated pixel or
+ * whose four corner voxels are all transparent.  Per slice 6, per output
+ * pixel 12 (warp).  Shading a voxel with a table kernel adds none.  The view
+ * set-up uses 64-bit arithmetic, its divisions and square root bit by bit
+ * (no libgcc helper), once per view.
  *
  * Memory.  The workspace (vsh_render_workspace_size, 4-byte aligned) holds the
  * intermediate image (8 bytes per pixel: R, G, B, A as uint16) and one slice
  * of RGBA8 words with a zero row above and below: 8 inter_w inter_h
  * + 4 ni (nj + 2) bytes.  vsh_render_workspace_bound gives the most any view
  * of a volume needs, for static allocation.  The image is width x height x 3
- * bytes (R, G, B), row-major, row 0 at the top.
+ * bytes (R, G, B), row-major, row 0 at the top.  Within the limits below a
+ * workspace is under 2^30 bytes, so OVERFLOW can only arise where size_t is
+ * narrower than 32 bits.
  *
  * Slices.  The renderer asks for each slice in turn, front to back, through
  * a callback that writes ni x nj RGBA8 words (voxel.h's vsh_rgba layout:
