@@ -46,7 +46,7 @@ HOSTONLY_SRC := $(wildcard src/host/*.c)
 # Kernel sources compiled again with VSH_COUNT_MULS (volshade/mulcount.h) and
 # with VSH_TRACE_MEM (volshade/tracemem.h).
 COUNTED_SRC := src/kernel_paper768.c src/kernel_paper128.c src/kernel_quarter.c \
-               src/kernel_lut.c src/kernel_trad_fixed.c src/host/kernel_trad_float.c
+               src/kernel_lut.c src/kernel_trad_fixed.c src/host/kernel_trad_float.c src/plan_kernels.c
 
 CORE_OBJ     := $(patsubst src/%.c,$(HOST)/obj/%.o,$(CORE_SRC))
 HOSTONLY_OBJ := $(patsubst src/host/%.c,$(HOST)/obj/host/%.o,$(HOSTONLY_SRC))

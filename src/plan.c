@@ -9,8 +9,7 @@
 #include "volshade/plan.h"
 #include "internal.h"
 #include "lanes.h"
-
-vsh_plan_fn vshi_plan_kernel(vsh_layout layout, uint32_t effects, int two_sided, int one_light);
+#include "plan_internal.h"
 
 #define LEVELS VSH_NL_LEVELS
 #define SPEC_LEVELS ((1u << VSH_OPT_SPEC_BITS) + 1u)
@@ -349,6 +348,8 @@ vsh_status vsh_plan_build(vsh_plan *plan, const vsh_scene *scene, void *workspac
     clear_plan(plan);
     plan->effects = n.effects;
     plan->family = n.family;
+    plan->layout = scene->layout;
+    plan->sides = scene->sides;
     plan->tables = scene->tables;
     plan->material_mask = n.rows - 1u;
     plan->n_lights = n.lights;

@@ -16,6 +16,7 @@
 #include "volshade/plan.h"
 #include "internal.h"
 #include "lanes.h"
+#include "plan_internal.h"
 #include "shade_word.h"
 #include "table_index.h"
 
@@ -161,9 +162,11 @@ static void ambient_opacity(const vsh_plan *pl, const uint32_t *in, uint32_t *ou
     ambient_body(pl, in, out, n, 1);
 }
 
-vsh_plan_fn vshi_plan_kernel(vsh_layout layout, uint32_t effects, int two_sided, int one_light);
-
+#if !defined(VSH_COUNT_MULS) && !defined(VSH_TRACE_MEM)
 vsh_plan_fn vshi_plan_kernel(vsh_layout layout, uint32_t effects, int two_sided, int one_light)
+#else
+static vsh_plan_fn variant_kernel(vsh_layout layout, uint32_t effects, int two_sided, int one_light)
+#endif
 {
     int d = (effects & VSH_EFFECT_DIFFUSE) != 0u, s = (effects & VSH_EFFECT_SPECULAR) != 0u;
     int o = (effects & VSH_EFFECT_OPACITY) != 0u;
@@ -175,3 +178,31 @@ vsh_plan_fn vshi_plan_kernel(vsh_layout layout, uint32_t effects, int two_sided,
     set = d ? (s ? 2 : 0) + o : 4 + o;
     return lane_kernels[layout - 1][set][(two_sided ? 2 : 0) + (one_light ? 0 : 1)];
 }
+
+#if defined(VSH_COUNT_MULS) || defined(VSH_TRACE_MEM)
+#include "volshade/mulcount.h"
+#include "volshade/tracemem.h"
+
+/* vsh_plan_shade with this build's variant of every kernel (host only):
+ * vsh_plan_shade_counted / vsh_plan_shade_traced. */
+vsh_status VSH_VARIANT(vsh_plan_shade)(const vsh_plan *plan, const uint32_t *voxels, uint32_t *rgba, size_t n)
+{
+    if (plan == NULL || voxels == NULL || rgba == NULL)
+        return VSH_ERR_NULL;
+    if (plan->family == VSH_PLAN_DIFFUSE1) {
+        switch (plan->layout) {
+        case VSH_LAYOUT_PAPER768: VSH_VARIANT(vsh_kernel_paper768)(&plan->shader, voxels, rgba, n); break;
+        case VSH_LAYOUT_PAPER128: VSH_VARIANT(vsh_kernel_paper128)(&plan->shader, voxels, rgba, n); break;
+        case VSH_LAYOUT_QUARTER: VSH_VARIANT(vsh_kernel_quarter)(&plan->shader, voxels, rgba, n); break;
+        }
+        return VSH_OK;
+    }
+    {
+        vsh_plan_fn k = variant_kernel(plan->layout, plan->effects, plan->sides == VSH_TWO_SIDED, plan->n_lights == 1u);
+        if (k == NULL)
+            return VSH_ERR_NULL;
+        k(plan, voxels, rgba, n);
+    }
+    return VSH_OK;
+}
+#endif

@@ -20,6 +20,7 @@
 #include "support/fixture.h"
 #include "support/oracle.h"
 #include "volshade.h"
+#include "volshade/mulcount.h"
 #include "volshade/plan.h"
 
 #define NV 65536u
@@ -330,6 +331,36 @@ static void test_depth_cue_factor(void **state)
     free(ws);
 }
 
+/* Every plan kernel does its work without a multiplication per voxel: the
+ * counted build of each (the same source, every product through VSH_MUL)
+ * counts 0, and produces the same words. */
+static void test_plans_multiply_nothing_per_voxel(void **state)
+{
+    vsh_scene_material shiny[2] = {{3277, 26000, 16000, 8, 255, 255, 255, 255, 10, 60}, {3277, 29491, 0, 1, 200, 100, 50, 255, 0, 0}};
+    vsh_scene_light l[3] = {light_at(2, 3, 9, ONE, ONE, ONE, ONE), light_at(-5, 1, 2, ONE, 20000, 10000, 20000),
+                            light_at(1, -7, 3, 9000, ONE, 9000, 25000)};
+    uint32_t *counted = tu_alloc(NV * 4);
+    unsigned layout, lights, effects;
+    (void)state;
+    for (layout = VSH_LAYOUT_FIRST; layout <= VSH_LAYOUT_LAST; ++layout)
+        for (lights = 1; lights <= 3; lights += 2)
+            for (effects = 0; effects <= VSH_EFFECTS_ALL; effects += 3) {
+                vsh_scene s = scene_for((vsh_layout)layout, l, lights, shiny, 2, VSH_ONE_SIDED);
+                vsh_plan plan;
+                void *ws;
+                s.effects = effects;
+                ws = build(&plan, &s);
+                assert_int_equal(vsh_plan_shade(&plan, voxels, out, NV), VSH_OK);
+                vsh_mul_count = 0;
+                assert_int_equal(vsh_plan_shade_counted(&plan, voxels, counted, NV), VSH_OK);
+                assert_int_equal(vsh_mul_count, 0);
+                assert_memory_equal(out, counted, NV * 4);
+                free(ws);
+            }
+    printf("  plans: 0 multiplications counted per voxel, counted output identical (24 plans)\n");
+    free(counted);
+}
+
 static void test_plan_errors(void **state)
 {
     vsh_scene_light l = light_at(0, 0, 0, ONE, ONE, ONE, ONE);
@@ -361,7 +392,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_ambient_only_skips_the_normal), cmocka_unit_test(test_one_light_diffuse_is_the_plain_kernel),
         cmocka_unit_test(test_lights_loop), cmocka_unit_test(test_specular), cmocka_unit_test(test_opacity_ramp),
-        cmocka_unit_test(test_depth_cue_factor), cmocka_unit_test(test_plan_errors),
+        cmocka_unit_test(test_depth_cue_factor), cmocka_unit_test(test_plans_multiply_nothing_per_voxel),
+        cmocka_unit_test(test_plan_errors),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -10,6 +10,7 @@
 #define VSH_MULCOUNT_H
 
 #include "volshade/host.h"
+#include "volshade/plan.h"
 #include "volshade/shade.h"
 #include "volshade/trad.h"
 
@@ -23,5 +24,7 @@ vsh_status vsh_shade_trad_fixed_counted(const vsh_trad_shader *shader, const vsh
                                         uint32_t *rgba, size_t n);
 vsh_status vsh_shade_trad_float_counted(const vsh_trad_float_shader *shader, const vsh_float_voxel *voxels,
                                         uint32_t *rgba, size_t n);
+
+vsh_status vsh_plan_shade_counted(const vsh_plan *plan, const uint32_t *voxels, uint32_t *rgba, size_t n);
 
 #endif /* VSH_MULCOUNT_H */

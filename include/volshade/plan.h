@@ -101,6 +101,8 @@ typedef void (*vsh_plan_fn)(const vsh_plan *plan, const uint32_t *voxels, uint32
 struct vsh_plan {
     uint32_t effects;          /* effects in use (VSH_EFFECT_*) */
     vsh_plan_kernel family;
+    vsh_layout layout;
+    vsh_sides sides;
     vsh_plan_fn kernel;
     vsh_shader shader;         /* DIFFUSE1: the plain kernel's shader */
     const vsh_q14 *tables;

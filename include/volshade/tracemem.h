@@ -12,6 +12,7 @@
 #define VSH_TRACEMEM_H
 
 #include "volshade/host.h"
+#include "volshade/plan.h"
 #include "volshade/shade.h"
 #include "volshade/trad.h"
 
@@ -26,5 +27,7 @@ vsh_status vsh_shade_trad_fixed_traced(const vsh_trad_shader *shader, const vsh_
                                        uint32_t *rgba, size_t n);
 vsh_status vsh_shade_trad_float_traced(const vsh_trad_float_shader *shader, const vsh_float_voxel *voxels,
                                        uint32_t *rgba, size_t n);
+
+vsh_status vsh_plan_shade_traced(const vsh_plan *plan, const uint32_t *voxels, uint32_t *rgba, size_t n);
 
 #endif /* VSH_TRACEMEM_H */
