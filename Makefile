@@ -2,7 +2,11 @@
 #
 #   make            host library and tools into build/host/
 #   make check      every test (installs missing Debian packages first)
-#   make demo       the main job: normalize, shade with every kernel, compare
+#   make demo       the main job: normalize, shade with every kernel, compare,
+#                   and the cross-check harness's table
+#   make crosscheck every kernel: mults counted/static/dynamic, error vs float,
+#                   modelled R3000 cycles, the paper's table 1
+#   make cacheprof  every kernel's access stream through simulated caches
 #   make install    PREFIX=/usr/local DESTDIR= : library, headers, pkg-config
 #   make clean
 #
@@ -163,10 +167,12 @@ check: deps
 	@$(MAKE) --no-print-directory SAN=1 test
 	@$(MAKE) --no-print-directory intcheck
 	@$(MAKE) --no-print-directory target-test
+	@$(MAKE) --no-print-directory crosscheck-selftest
 
 demo: deps
 	@$(MAKE) --no-print-directory all
 	$(VSH) demo --out $(BUILD)/demo
+	@$(MAKE) --no-print-directory crosscheck
 
 # ---- firmware targets (port/targets.mk) ---------------------------------
 ifneq ($(TARGET),host)
@@ -236,6 +242,13 @@ intcheck:
 size:
 	@for t in $(FW_TARGETS); do $(MAKE) --no-print-directory TARGET=$$t size || exit 1; done
 endif
+
+# ---- the cache profiler ---------------------------------------------------
+.PHONY: cacheprof
+cacheprof: deps
+	@$(MAKE) --no-print-directory all
+	@mkdir -p $(BUILD)/cacheprof
+	$(VSH) cacheprof --plot $(BUILD)/cacheprof/cacheprof.png | tee $(BUILD)/cacheprof/cacheprof.txt
 
 # ---- the cross-check harness (tools/crosscheck/crosscheck.mk) ------------
 -include tools/crosscheck/crosscheck.mk

@@ -18,17 +18,6 @@
 namespace vsh {
 namespace {
 
-const char *const cthead_file = "data/cthead/cthead_256x256x113_int16be.raw";
-
-std::filesystem::path shared_dir(const DemoOptions &o)
-{
-    if (!o.shared_dir.empty())
-        return o.shared_dir;
-    if (const char *env = std::getenv("VSH_SHARED_DIR"); env && *env)
-        return env;
-    return "../shared";
-}
-
 struct Selection {
     bool sphere = false, phantom = false, cthead = false;
 };
@@ -81,6 +70,46 @@ void print_setup(const LightSetup &l, const LayoutTables &tables, vsh_sides side
 
 } // namespace
 
+std::filesystem::path shared_dir(const std::string &explicit_dir)
+{
+    if (!explicit_dir.empty())
+        return explicit_dir;
+    if (const char *env = std::getenv("VSH_SHARED_DIR"); env && *env)
+        return env;
+    return "../shared";
+}
+
+std::filesystem::path cthead_path(const std::filesystem::path &shared)
+{
+    return shared / "data/cthead/cthead_256x256x113_int16be.raw";
+}
+
+Volume read_cthead(const std::filesystem::path &file)
+{
+    return read_raw(file.string(), "cthead", {256, 256, 113}, VSH_SCALAR_S16, ByteOrder::big, {1.0, 1.0, 2.0});
+}
+
+std::optional<Volume> read_raw_option(const RawVolumeArgs &a)
+{
+    if (!a.raw.empty()) {
+        if (a.dims.empty())
+            throw Error("--dims", "required with --raw (e.g. --dims 256x256x113)");
+        if (a.type.empty())
+            throw Error("--type", "required with --raw (u8, s8, u16 or s16)");
+        const auto dims = parse_dims(a.dims, "--dims");
+        const vsh_scalar type = parse_scalar(a.type, "--type");
+        const ByteOrder order = parse_byte_order(a.endian, "--endian");
+        const auto aspect = parse_aspect(a.aspect, "--aspect");
+        gradient_weights(aspect, "--aspect");
+        progress("reading " + a.raw);
+        const std::string stem = std::filesystem::path(a.raw).stem().string();
+        return read_raw(a.raw, "raw_" + stem, dims, type, order, aspect);
+    }
+    if (!a.dims.empty() || !a.type.empty())
+        throw Error(a.dims.empty() ? "--type" : "--dims", "only means something with --raw FILE");
+    return std::nullopt;
+}
+
 CLI::App *add_demo_command(CLI::App &app, DemoOptions &o)
 {
     CLI::App *demo = app.add_subcommand(
@@ -112,23 +141,7 @@ void run_demo(const DemoOptions &o)
     const Selection wanted = parse_selection(o.volumes);
 
     // The --raw volume is read (and its size checked) before any long step starts.
-    std::optional<Volume> raw;
-    if (!o.raw.empty()) {
-        if (o.dims.empty())
-            throw Error("--dims", "required with --raw (e.g. --dims 256x256x113)");
-        if (o.type.empty())
-            throw Error("--type", "required with --raw (u8, s8, u16 or s16)");
-        const auto dims = parse_dims(o.dims, "--dims");
-        const vsh_scalar type = parse_scalar(o.type, "--type");
-        const ByteOrder order = parse_byte_order(o.endian, "--endian");
-        const auto aspect = parse_aspect(o.aspect, "--aspect");
-        gradient_weights(aspect, "--aspect");
-        progress("reading " + o.raw);
-        const std::string stem = std::filesystem::path(o.raw).stem().string();
-        raw = read_raw(o.raw, "raw_" + stem, dims, type, order, aspect);
-    } else if (!o.dims.empty() || !o.type.empty()) {
-        throw Error(o.dims.empty() ? "--type" : "--dims", "only means something with --raw FILE");
-    }
+    std::optional<Volume> raw = read_raw_option({o.raw, o.dims, o.type, o.endian, o.aspect});
 
     const std::filesystem::path out_dir = o.out_dir;
     std::error_code ec;
@@ -163,10 +176,10 @@ void run_demo(const DemoOptions &o)
         run(make_phantom());
     }
     if (wanted.cthead) {
-        const std::filesystem::path ct = shared_dir(o) / cthead_file;
+        const std::filesystem::path ct = cthead_path(shared_dir(o.shared_dir));
         if (std::filesystem::exists(ct, ec)) {
             progress("reading " + ct.string());
-            run(read_raw(ct.string(), "cthead", {256, 256, 113}, VSH_SCALAR_S16, ByteOrder::big, {1.0, 1.0, 2.0}));
+            run(read_cthead(ct));
         } else {
             std::cout << "== cthead: " << ct.string() << " not found; skipped (set --shared or VSH_SHARED_DIR)\n\n";
         }

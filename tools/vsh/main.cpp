@@ -3,6 +3,7 @@
 #include <iostream>
 #include <new>
 
+#include "cmd_cacheprof.hpp"
 #include "commands.hpp"
 #include "error.hpp"
 
@@ -13,8 +14,12 @@ int main(int argc, char **argv)
         app.require_subcommand(1);
         vsh::GenOptions gen_options;
         vsh::DemoOptions demo_options;
+        vsh::CrosscheckOptions crosscheck_options;
+        vsh::CacheprofOptions cacheprof_options;
         CLI::App *gen = vsh::add_gen_command(app, gen_options);
         CLI::App *demo = vsh::add_demo_command(app, demo_options);
+        CLI::App *crosscheck = vsh::add_crosscheck_command(app, crosscheck_options);
+        CLI::App *cacheprof = vsh::add_cacheprof_command(app, cacheprof_options);
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError &e) {
@@ -27,6 +32,10 @@ int main(int argc, char **argv)
             vsh::run_gen(gen_options);
         else if (demo->parsed())
             vsh::run_demo(demo_options);
+        else if (crosscheck->parsed())
+            vsh::run_crosscheck(crosscheck_options);
+        else if (cacheprof->parsed())
+            vsh::run_cacheprof(cacheprof_options);
         return 0;
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";
