@@ -166,6 +166,7 @@ check: deps
 	@echo "== the same tests under AddressSanitizer + UndefinedBehaviorSanitizer (build/host-san)"
 	@$(MAKE) --no-print-directory SAN=1 test
 	@$(MAKE) --no-print-directory intcheck
+	@sh tools/check-budget.sh
 	@$(MAKE) --no-print-directory target-test
 	@$(MAKE) --no-print-directory crosscheck-selftest
 

@@ -16,6 +16,7 @@
 #include "volshade/rom.h"
 #include "volshade/nvol.h"
 #include "volshade/plan.h"
+#include "volshade/budget.h"
 #include "volshade/render.h"
 
 #define VSH_VERSION_MAJOR 0

@@ -11,7 +11,10 @@
  *   VSH_PORT_ASSERT_FAIL(file, line)  called when an internal invariant fails
  *                            (only with VSH_OPT_ASSERT=1); may expand to nothing
  *
- * and may define VSH_PORT_HAVE_CYCLES 1 with uint32_t vsh_port_cycles(void).
+ * and may define VSH_PORT_HAVE_CYCLES 1 with uint32_t vsh_port_cycles(void),
+ * and VSH_PORT_TABLE_BUDGET, the bytes the N.L tables may occupy (budget.h;
+ * with VSH_PORT_TABLE_BUDGET_BEYOND_CACHE 1 when that is a level beyond the
+ * data cache, e.g. an L2).
  */
 #ifndef VSH_PORT_H
 #define VSH_PORT_H
@@ -35,6 +38,9 @@
 #endif
 #ifndef VSH_PORT_HAVE_CYCLES
 #define VSH_PORT_HAVE_CYCLES 0
+#endif
+#ifndef VSH_PORT_TABLE_BUDGET_BEYOND_CACHE
+#define VSH_PORT_TABLE_BUDGET_BEYOND_CACHE 0
 #endif
 
 #endif /* VSH_PORT_H */

@@ -24,6 +24,13 @@
 #define VSH_PORT_DCACHE_WAYS 4u
 #define VSH_PORT_DCACHE_WRITE_THROUGH 0
 
+/* No table layout fits a 16 KiB L1 (budget.h): budget the tables against
+ * the 64 KiB of L2 or on-chip SRAM a typical 4Kc board has. */
+#ifndef VSH_PORT_TABLE_BUDGET
+#define VSH_PORT_TABLE_BUDGET 65536u
+#define VSH_PORT_TABLE_BUDGET_BEYOND_CACHE 1
+#endif
+
 /* CP0 Count (register 9) counts every other pipeline cycle on most cores.
  * Reading it needs kernel mode: firmware has it, a Linux user process
  * (qemu-user) does not, so the self-test never calls it. */

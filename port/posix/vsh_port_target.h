@@ -18,6 +18,13 @@
 #define VSH_PORT_DCACHE_LINE 64u
 #endif
 
+/* Tables are budgeted against a modern core's 256 KiB L2 (none fits the
+ * 32 KiB L1 with room for the voxel stream). */
+#ifndef VSH_PORT_TABLE_BUDGET
+#define VSH_PORT_TABLE_BUDGET 262144u
+#define VSH_PORT_TABLE_BUDGET_BEYOND_CACHE 1
+#endif
+
 /* Invariant failures trap; the core pulls in no stdio even here. */
 #define VSH_PORT_ASSERT_FAIL(file, line) __builtin_trap()
 
