@@ -7,6 +7,7 @@
 #   make crosscheck every kernel: mults counted/static/dynamic, error vs float,
 #                   modelled R3000 cycles, the paper's table 1
 #   make cacheprof  every kernel's access stream through simulated caches
+#   make bench      every kernel against the floor and VolPack (Google Benchmark)
 #   make install    PREFIX=/usr/local DESTDIR= : library, headers, pkg-config
 #   make clean
 #
@@ -253,6 +254,8 @@ cacheprof: deps
 
 # ---- the cross-check harness (tools/crosscheck/crosscheck.mk) ------------
 -include tools/crosscheck/crosscheck.mk
+# ---- the benchmark (tools/bench/bench.mk): make bench ----------------------
+-include tools/bench/bench.mk
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)

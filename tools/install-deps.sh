@@ -17,6 +17,8 @@ libglm-dev           the float reference of the host tool
 libcli11-dev         the vsh command-line parser
 nlohmann-json3-dev   JSON out of vsh (--json) and scene files in
 fonts-dejavu-core    the text in vsh's plots
+libbenchmark-dev     make bench (Google Benchmark)
+libvolpack1-dev      make bench: VolPack, the peer it is measured against
 libcmocka-dev        C unit tests
 gcc-mips-linux-gnu   MIPS I big-endian cross compiler (R3000)
 gcc-mipsel-linux-gnu MIPS I little-endian cross compiler (R3000, MIPS32)

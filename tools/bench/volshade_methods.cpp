@@ -1,0 +1,202 @@
+// volshade_methods.cpp - the floor and volshade's kernels (trad_float, trad_fixed, paper768, paper128, quarter, lut) as Methods.
+#include <algorithm>
+
+#include "floor_pass.hpp"
+#include "method.hpp"
+
+namespace vsh::bench {
+namespace {
+
+constexpr size_t nl_batch = 65536;
+
+class FloorMethod final : public Method {
+public:
+    explicit FloorMethod(const BenchVolume &v)
+        : Method("floor", Family::floor,
+                 "reads the packed voxel word, ORs in an alpha byte, writes the RGBA word (SSE2 16-byte loads/stores)"),
+          in_(v.packed.data()), n_(v.voxels()) {}
+
+    void set_light(const LightSetup &) override {}
+    void shade(uint32_t *rgba) override { floor_pass(in_, rgba, n_, 0xFF000000u); }
+    bool nl(std::vector<double> &) override { return false; }
+
+private:
+    const uint32_t *in_;
+    size_t n_;
+};
+
+class TradFloatMethod final : public Method {
+public:
+    explicit TradFloatMethod(const BenchVolume &v)
+        : Method("trad_float", Family::traditional,
+                 "16-byte voxel (float normal): n.l in float (3 mul), per channel KaC + KdC*N.L (3 mul), round to RGBA8; the library's object, instructions below"),
+          v_(v)
+    {
+        const uint32_t nm = v.n_materials();
+        bytes_ = vsh_trad_float_materials_size(nm);
+        materials_.resize((bytes_ + sizeof(vsh_trad_float_material) - 1) / sizeof(vsh_trad_float_material));
+        check(vsh_trad_float_materials_build(v.scene.materials.data(), nm, materials_.data(), bytes_),
+              "vsh_trad_float_materials_build", v.label);
+    }
+
+    void set_light(const LightSetup &light) override
+    {
+        check(vsh_trad_float_shader_init(&shader_, &light.light, VSH_ONE_SIDED, materials_.data(), bytes_,
+                                         v_.n_materials()),
+              "vsh_trad_float_shader_init", v_.label);
+    }
+    void shade(uint32_t *rgba) override
+    {
+        check(vsh_shade_trad_float(&shader_, v_.float_voxels.data(), rgba, v_.voxels()), "vsh_shade_trad_float");
+    }
+    bool nl(std::vector<double> &out) override
+    {
+        const size_t n = v_.voxels();
+        out.resize(n);
+        std::vector<float> batch(nl_batch);
+        for (size_t i = 0; i < n; i += nl_batch) {
+            const size_t m = std::min(nl_batch, n - i);
+            check(vsh_shade_nl_trad_float(&shader_, v_.float_voxels.data() + i, batch.data(), m),
+                  "vsh_shade_nl_trad_float");
+            for (size_t j = 0; j < m; ++j)
+                out[i + j] = batch[j];
+        }
+        return true;
+    }
+
+private:
+    const BenchVolume &v_;
+    size_t bytes_ = 0;
+    std::vector<vsh_trad_float_material> materials_;
+    vsh_trad_float_shader shader_{};
+};
+
+class TradFixedMethod final : public Method {
+public:
+    explicit TradFixedMethod(const BenchVolume &v)
+        : Method("trad_fixed", Family::traditional,
+                 "8-byte voxel (Q15 normal): n.l in int32 (3 mul), per channel KaC + KdC*N.L (3 mul), round to RGBA8"),
+          v_(v)
+    {
+        const uint32_t nm = v.n_materials();
+        bytes_ = vsh_trad_materials_size(nm);
+        materials_.resize((bytes_ + sizeof(vsh_trad_material) - 1) / sizeof(vsh_trad_material));
+        check(vsh_trad_materials_build(v.scene.materials.data(), nm, materials_.data(), bytes_),
+              "vsh_trad_materials_build", v.label);
+    }
+
+    void set_light(const LightSetup &light) override
+    {
+        check(vsh_trad_shader_init(&shader_, &light.light, VSH_ONE_SIDED, materials_.data(), bytes_, v_.n_materials()),
+              "vsh_trad_shader_init", v_.label);
+    }
+    void shade(uint32_t *rgba) override
+    {
+        check(vsh_shade_trad_fixed(&shader_, v_.q15_voxels.data(), rgba, v_.voxels()), "vsh_shade_trad_fixed");
+    }
+    bool nl(std::vector<double> &out) override
+    {
+        const size_t n = v_.voxels();
+        out.resize(n);
+        std::vector<vsh_q14> batch(nl_batch);
+        for (size_t i = 0; i < n; i += nl_batch) {
+            const size_t m = std::min(nl_batch, n - i);
+            check(vsh_shade_nl_trad_fixed(&shader_, v_.q15_voxels.data() + i, batch.data(), m),
+                  "vsh_shade_nl_trad_fixed");
+            for (size_t j = 0; j < m; ++j)
+                out[i + j] = batch[j] / double(VSH_Q14_ONE);
+        }
+        return true;
+    }
+
+private:
+    const BenchVolume &v_;
+    size_t bytes_ = 0;
+    std::vector<vsh_trad_material> materials_;
+    vsh_trad_shader shader_{};
+};
+
+using KernelFn = void (*)(const vsh_shader *, const uint32_t *, uint32_t *, size_t);
+
+struct TableSpec {
+    const char *name;
+    vsh_kernel kernel;
+    vsh_layout layout;
+    KernelFn fn;
+    const char *timed;
+};
+
+const TableSpec table_specs[] = {
+    {"paper768", VSH_KERNEL_PAPER768, VSH_LAYOUT_PAPER768, vsh_kernel_paper768,
+     "packed voxel: F and G lookups in the paper's two 768x256 tables (786,432 B), add, clamp, material-table read"},
+    {"paper128", VSH_KERNEL_PAPER128, VSH_LAYOUT_PAPER128, vsh_kernel_paper128,
+     "packed voxel: two lookups in one folded 257x256 table (131,584 B), add, clamp, material-table read"},
+    {"quarter", VSH_KERNEL_QUARTER, VSH_LAYOUT_QUARTER, vsh_kernel_quarter,
+     "packed voxel: two lookups in one 129x129 quarter table (33,282 B) with sign folding, add, clamp, material-table read"},
+    {"lut", VSH_KERNEL_LUT, lut_source_layout, vsh_kernel_lut,
+     "packed voxel: one lookup in the per-light 65,536-entry N.L LUT (131,072 B), material-table read"},
+};
+
+class TableMethod final : public Method {
+public:
+    TableMethod(const BenchVolume &v, const LayoutTables &tables, const TableSpec &spec)
+        : Method(spec.name, spec.kernel == VSH_KERNEL_LUT ? Family::per_light : Family::table, spec.timed),
+          v_(v), fn_(spec.fn)
+    {
+        vsh_shader_config config{};
+        config.kernel = spec.kernel;
+        config.layout = spec.layout;
+        config.tables = tables.data(spec.layout);
+        config.table_bytes = tables.bytes(spec.layout);
+        if (spec.kernel == VSH_KERNEL_LUT) {
+            lut_.assign(VSH_LUT_ENTRIES, 0);
+            config.lut = lut_.data();
+            config.lut_bytes = VSH_LUT_BYTES;
+        }
+        config.materials = v.material_table.data();
+        config.material_bytes = v.material_table.size() * sizeof(uint32_t);
+        config.n_materials = v.n_materials();
+        config.sides = VSH_ONE_SIDED;
+        check(vsh_shader_init(&shader_, &config), "vsh_shader_init", v.label + " " + spec.name);
+    }
+
+    void set_light(const LightSetup &light) override
+    {
+        check(vsh_shader_set_light(&shader_, light.light), "vsh_shader_set_light", name());
+    }
+    void shade(uint32_t *rgba) override { fn_(&shader_, v_.packed.data(), rgba, v_.voxels()); }
+    bool nl(std::vector<double> &out) override
+    {
+        const size_t n = v_.voxels();
+        out.resize(n);
+        std::vector<vsh_q14> batch(nl_batch);
+        for (size_t i = 0; i < n; i += nl_batch) {
+            const size_t m = std::min(nl_batch, n - i);
+            check(vsh_shade_nl(&shader_, v_.packed.data() + i, batch.data(), m), "vsh_shade_nl", name());
+            for (size_t j = 0; j < m; ++j)
+                out[i + j] = batch[j] / double(VSH_Q14_ONE);
+        }
+        return true;
+    }
+
+private:
+    const BenchVolume &v_;
+    KernelFn fn_;
+    std::vector<vsh_q14> lut_;
+    vsh_shader shader_{};
+};
+
+} // namespace
+
+std::vector<std::unique_ptr<Method>> make_volshade_methods(const BenchVolume &volume, const LayoutTables &tables)
+{
+    std::vector<std::unique_ptr<Method>> out;
+    out.push_back(std::make_unique<FloorMethod>(volume));
+    out.push_back(std::make_unique<TradFloatMethod>(volume));
+    out.push_back(std::make_unique<TradFixedMethod>(volume));
+    for (const TableSpec &spec : table_specs)
+        out.push_back(std::make_unique<TableMethod>(volume, tables, spec));
+    return out;
+}
+
+} // namespace vsh::bench
