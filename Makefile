@@ -8,6 +8,7 @@
 #                   modelled R3000 cycles, the paper's table 1
 #   make cacheprof  every kernel's access stream through simulated caches
 #   make bench      every kernel against the floor and VolPack (Google Benchmark)
+#   make plan-cost  the shading plans' cost table (tools/scenes/cost_*.json)
 #   make install    PREFIX=/usr/local DESTDIR= : library, headers, pkg-config
 #   make clean
 #
@@ -170,6 +171,7 @@ check: deps
 	@sh tools/check-budget.sh
 	@$(MAKE) --no-print-directory target-test
 	@$(MAKE) --no-print-directory crosscheck-selftest
+	@$(MAKE) --no-print-directory plan-proof
 
 demo: deps
 	@$(MAKE) --no-print-directory all

@@ -3,6 +3,11 @@
 #   make crosscheck            host tool + MIPS runners, then `vsh crosscheck` on the
 #                              sphere and (when present) the CT head; JSON beside it
 #   make crosscheck-selftest   the harness's own tests (`vsh crosscheck --self-test`)
+#   make plan-cost             the shading plans' cost table (`vsh plan-cost`) of the
+#                              scenes tools/scenes/cost_*.json; JSON beside it
+#   make plan-proof            the proof that a scene pays only for its effects, on
+#                              MIPS I instruction counts, and host = qemu bit for bit
+#                              (`vsh plan-cost --prove`; part of make check)
 #   XC_ARGS=...                more options for vsh crosscheck (see vsh crosscheck --help)
 #
 # The runners are built by a recursive `make TARGET=r3000-be crosscheck-runners`,
@@ -74,4 +79,16 @@ crosscheck: deps
 crosscheck-selftest: deps
 	@$(MAKE) --no-print-directory crosscheck-build
 	$(VSH) crosscheck --build $(BUILD) --self-test
+
+# The cost table's scenes: ambient; diffuse, 1 and 3 lights; diffuse + specular; everything on.
+PLAN_SCENES := $(sort $(wildcard tools/scenes/cost_*.json))
+.PHONY: plan-cost plan-proof
+
+plan-cost: deps
+	@$(MAKE) --no-print-directory crosscheck-build
+	$(VSH) plan-cost --build $(BUILD) --json-file $(XC_DIR)/plan-cost.json $(PLAN_SCENES)
+
+plan-proof: deps
+	@$(MAKE) --no-print-directory crosscheck-build
+	$(VSH) plan-cost --build $(BUILD) --prove $(PLAN_SCENES)
 endif

@@ -34,6 +34,34 @@
 #define XC_JOB_TRAD_VOXEL_BYTES 8u
 #define XC_JOB_FLOAT_VOXEL_BYTES 16u
 
+/* The plan job file (`trace_runner plan|plain SAMPLE.vshn JOB`): a scene
+ * for vsh_plan_build (plan.h), written by tools/vsh/plan_target.cpp.  The
+ * same conventions; signed integers are two's complement.  In bytes:
+ *
+ *   0   4   magic "VXP1"
+ *   4   4   layout (vsh_layout: 1 paper768, 2 paper128, 3 quarter)
+ *   8   4   sides (vsh_sides)
+ *  12   4   effects (VSH_EFFECT_* switches)
+ *  16   4   ambient, UQ1.15
+ *  20   4   depth_front, UQ1.15
+ *  24   4   depth_back, UQ1.15
+ *  28  12   view[3], int32
+ *  40   4   n_lights, 0 .. VSH_PLAN_MAX_LIGHTS
+ *  44   4   n_materials, 1 .. 256
+ *  48   4   n_voxels, the same count as the .vshn sample beside it
+ *  52  20 * n_lights      vsh_scene_light: dir[3] int32, colour[3] u16,
+ *                         intensity u16
+ *  ..  16 * n_materials   vsh_scene_material: ka, kd, ks u16; shininess, r,
+ *                         g, b, a, mag_lo, mag_hi u8; 3 bytes of zero
+ */
+#define XC_PLAN_MAGIC "VXP1"
+#define XC_PLAN_HEADER_BYTES 52u
+#define XC_PLAN_LIGHT_BYTES 20u
+#define XC_PLAN_MATERIAL_BYTES 16u
+
+/* The runner's plan workspace (vsh_plan_workspace_size must not exceed it). */
+#define XC_PLAN_WORKSPACE_BYTES (2u * 1024u * 1024u)
+
 /* The runners keep everything in static buffers of this many voxels. */
 #define XC_MAX_VOXELS 262144u
 

@@ -170,6 +170,92 @@ void xc_job_float_voxels(const xc_job *job, vsh_float_voxel *out)
     }
 }
 
+static int32_t be32_signed(const uint8_t *p)
+{
+    uint32_t v = xc_be32(p);
+    return v >= 0x80000000u ? -(int32_t)(0xFFFFFFFFu - v) - 1 : (int32_t)v;
+}
+
+void xc_plan_job_parse(const uint8_t *buf, size_t bytes, xc_plan_job *job)
+{
+    const char *magic = XC_PLAN_MAGIC;
+    size_t need;
+    int i;
+    if (bytes < XC_PLAN_HEADER_BYTES)
+        xc_fail("plan job file too short", "");
+    for (i = 0; i < 4; ++i)
+        if (buf[i] != (uint8_t)magic[i])
+            xc_fail("plan job file: bad magic (want " XC_PLAN_MAGIC ")", "");
+    job->layout = xc_be32(buf + 4);
+    job->sides = xc_be32(buf + 8);
+    job->effects = xc_be32(buf + 12);
+    job->ambient = xc_be32(buf + 16);
+    job->depth_front = xc_be32(buf + 20);
+    job->depth_back = xc_be32(buf + 24);
+    for (i = 0; i < 3; ++i)
+        job->view[i] = be32_signed(buf + 28 + 4 * i);
+    job->n_lights = xc_be32(buf + 40);
+    job->n_materials = xc_be32(buf + 44);
+    job->n_voxels = xc_be32(buf + 48);
+    if (job->sides > 1u || job->ambient > VSH_UQ15_ONE || job->depth_front > VSH_UQ15_ONE
+        || job->depth_back > VSH_UQ15_ONE)
+        xc_fail("plan job file: sides, ambient or depth cue out of range", "");
+    if (job->n_lights > VSH_PLAN_MAX_LIGHTS)
+        xc_fail("plan job file: n_lights must be 0 .. VSH_PLAN_MAX_LIGHTS", "");
+    if (job->n_materials == 0u || job->n_materials > 256u)
+        xc_fail("plan job file: n_materials must be 1 .. 256", "");
+    if (job->n_voxels == 0u || job->n_voxels > XC_MAX_VOXELS)
+        xc_fail("plan job file: n_voxels must be 1 .. XC_MAX_VOXELS", "");
+    job->lights = buf + XC_PLAN_HEADER_BYTES;
+    job->materials = job->lights + XC_PLAN_LIGHT_BYTES * job->n_lights;
+    need = XC_PLAN_HEADER_BYTES + XC_PLAN_LIGHT_BYTES * job->n_lights + XC_PLAN_MATERIAL_BYTES * job->n_materials;
+    if (bytes != need)
+        xc_fail("plan job file: size does not match its counts", "");
+}
+
+/* Field by field: a struct assignment from {0} would make GCC call memset (no libc here). */
+void xc_plan_job_scene(const xc_plan_job *job, vsh_scene_light *lights, vsh_scene_material *materials,
+                       vsh_scene *scene)
+{
+    uint32_t i;
+    int c;
+    for (i = 0; i < job->n_lights; ++i) {
+        const uint8_t *p = job->lights + XC_PLAN_LIGHT_BYTES * i;
+        for (c = 0; c < 3; ++c) {
+            lights[i].dir[c] = be32_signed(p + 4 * c);
+            lights[i].colour[c] = (vsh_uq15)xc_be16(p + 12 + 2 * c);
+        }
+        lights[i].intensity = (vsh_uq15)xc_be16(p + 18);
+    }
+    for (i = 0; i < job->n_materials; ++i) {
+        const uint8_t *p = job->materials + XC_PLAN_MATERIAL_BYTES * i;
+        materials[i].ka = (vsh_uq15)xc_be16(p);
+        materials[i].kd = (vsh_uq15)xc_be16(p + 2);
+        materials[i].ks = (vsh_uq15)xc_be16(p + 4);
+        materials[i].shininess = p[6];
+        materials[i].r = p[7];
+        materials[i].g = p[8];
+        materials[i].b = p[9];
+        materials[i].a = p[10];
+        materials[i].mag_lo = p[11];
+        materials[i].mag_hi = p[12];
+    }
+    scene->layout = (vsh_layout)job->layout;
+    scene->tables = 0;
+    scene->table_bytes = 0;
+    scene->lights = lights;
+    scene->n_lights = job->n_lights;
+    scene->materials = materials;
+    scene->n_materials = job->n_materials;
+    for (c = 0; c < 3; ++c)
+        scene->view[c] = job->view[c];
+    scene->ambient = (vsh_uq15)job->ambient;
+    scene->sides = job->sides ? VSH_TWO_SIDED : VSH_ONE_SIDED;
+    scene->effects = job->effects;
+    scene->depth_front = (vsh_uq15)job->depth_front;
+    scene->depth_back = (vsh_uq15)job->depth_back;
+}
+
 void xc_report_u32(const char *key, uint32_t value)
 {
     out_str("xc ");

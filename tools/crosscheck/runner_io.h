@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include "volshade/host.h"
+#include "volshade/plan.h"
 #include "job_format.h"
 
 /* Reads the whole file into buf (at most cap bytes); returns its size, or
@@ -36,6 +37,23 @@ void xc_job_materials(const xc_job *job, vsh_material *out);
 void xc_job_trad_voxels(const xc_job *job, vsh_trad_voxel *out);
 void xc_job_float_shader(const xc_job *job, vsh_trad_float_material *materials, vsh_trad_float_shader *shader);
 void xc_job_float_voxels(const xc_job *job, vsh_float_voxel *out);
+
+/* A parsed plan job file (job_format.h); the pointers point into the caller's buffer. */
+typedef struct xc_plan_job {
+    uint32_t layout, sides, effects, ambient, depth_front, depth_back;
+    int32_t view[3];
+    uint32_t n_lights, n_materials, n_voxels;
+    const uint8_t *lights;    /* n_lights records */
+    const uint8_t *materials; /* n_materials records */
+} xc_plan_job;
+
+/* Checks the magic, the counts and the size; stops the runner on a bad file. */
+void xc_plan_job_parse(const uint8_t *buf, size_t bytes, xc_plan_job *job);
+/* The scene of the job, its lights and materials decoded into the caller's
+ * arrays (VSH_PLAN_MAX_LIGHTS and 256 entries); the tables are left to the
+ * caller. */
+void xc_plan_job_scene(const xc_plan_job *job, vsh_scene_light *lights, vsh_scene_material *materials,
+                       vsh_scene *scene);
 
 /* Report lines "xc KEY VALUE" on stdout, which the host parses. */
 void xc_report_u32(const char *key, uint32_t value);

@@ -5,6 +5,9 @@
  *   trace_runner materials NAME SAMPLE.vshn JOB  the material table kernel NAME shades from
  *   trace_runner tables LAYOUT                 vsh_tables_build of paper768, paper128 or quarter
  *   trace_runner probe N                       the known-count probe over N elements
+ *   trace_runner plan SAMPLE.vshn PLANJOB      vsh_plan_shade of the job's scene (plan.h)
+ *   trace_runner plain SAMPLE.vshn PLANJOB     the plain table kernel of the scene's layout,
+ *                                              its first light and its materials' Ka, Kd
  *
  * Everything the measured call needs is set up first - ROM tables, the
  * material table, the light (and for lut its rebuild) - then the call runs
@@ -36,6 +39,9 @@ static vsh_trad_material trad_materials[256];
 static vsh_q14 lut[VSH_LUT_ENTRIES];
 static vsh_q14 ram_tables[VSH_PAPER768_ENTRIES];
 static uint32_t probe_a[XC_PROBE_MAX], probe_b[XC_PROBE_MAX], probe_out[XC_PROBE_MAX];
+static uint32_t plan_workspace[XC_PLAN_WORKSPACE_BYTES / 4u];
+static vsh_scene_light plan_lights[VSH_PLAN_MAX_LIGHTS];
+static vsh_scene_material plan_materials[256];
 
 static int same(const char *a, const char *b)
 {
@@ -91,8 +97,8 @@ static uint32_t fnv_q14(const vsh_q14 *v, size_t n)
     return h;
 }
 
-/* The sample (.vshn) and the job beside it. */
-static void load(const char *sample, const char *job_path, xc_job *job)
+/* The sample's packed words into `words`; returns their count. */
+static uint32_t load_sample(const char *sample)
 {
     vsh_nvol_info info;
     size_t bytes = xc_read_file(sample, file_buf, sizeof file_buf);
@@ -100,9 +106,16 @@ static void load(const char *sample, const char *job_path, xc_job *job)
     if (info.voxels > XC_MAX_VOXELS)
         xc_fail("sample has more voxels than XC_MAX_VOXELS:", sample);
     require(vsh_nvol_decode(&info, file_buf + VSH_NVOL_HEADER_BYTES, 0, info.voxels, words), "vsh_nvol_decode");
-    bytes = xc_read_file(job_path, file_buf, sizeof file_buf);
+    return (uint32_t)info.voxels;
+}
+
+/* The sample (.vshn) and the job beside it. */
+static void load(const char *sample, const char *job_path, xc_job *job)
+{
+    uint32_t voxels = load_sample(sample);
+    size_t bytes = xc_read_file(job_path, file_buf, sizeof file_buf);
     xc_job_parse(file_buf, bytes, job);
-    if (job->n_voxels != info.voxels)
+    if (job->n_voxels != voxels)
         xc_fail("job and sample disagree on the voxel count", job_path);
     xc_job_materials(job, materials);
     xc_job_trad_voxels(job, trad_voxels);
@@ -269,6 +282,94 @@ static void run_probe(uint32_t n)
     xc_report_hex("probe_fnv", xc_fnv_words(VSH_FNV_OFFSET, probe_out, n));
 }
 
+/* The sample and the plan job beside it: the scene, with the layout's ROM tables. */
+static uint32_t load_plan(const char *sample, const char *job_path, vsh_scene *scene)
+{
+    xc_plan_job job;
+    uint32_t voxels = load_sample(sample);
+    size_t bytes = xc_read_file(job_path, file_buf, sizeof file_buf);
+    xc_plan_job_parse(file_buf, bytes, &job);
+    if (job.n_voxels != voxels)
+        xc_fail("plan job and sample disagree on the voxel count", job_path);
+    xc_plan_job_scene(&job, plan_lights, plan_materials, scene);
+    scene->tables = vsh_rom_tables(scene->layout);
+    if (scene->tables == NULL)
+        xc_fail("no ROM tables for the job's layout", "(VSH_OPT_ROM_TABLES=1, layout 1 .. 3)");
+    scene->table_bytes = vsh_tables_size(scene->layout);
+    return voxels;
+}
+
+/* vsh_plan_shade between the markers; the plan is built before them. */
+static void run_plan(const char *sample, const char *job_path)
+{
+    vsh_scene scene;
+    vsh_plan plan;
+    vsh_status st;
+    const uint32_t n = load_plan(sample, job_path, &scene);
+    const size_t need = vsh_plan_workspace_size(&scene);
+    if (need == 0u)
+        xc_fail("vsh_plan_workspace_size: the job's scene is invalid", job_path);
+    if (need > sizeof plan_workspace)
+        xc_fail("the plan needs more workspace than XC_PLAN_WORKSPACE_BYTES", job_path);
+    require(vsh_plan_build(&plan, &scene, plan_workspace, sizeof plan_workspace), "vsh_plan_build");
+    xc_mark_begin();
+    st = vsh_plan_shade(&plan, words, rgba, n);
+    xc_mark_end();
+    require(st, "vsh_plan_shade");
+    xc_report_u32("voxels", n);
+    xc_report_u32("family", (uint32_t)plan.family);
+    xc_report_u32("effects", plan.effects);
+    xc_report_u32("lights", plan.n_lights);
+    xc_report_u32("plan_table_bytes", (uint32_t)plan.table_bytes);
+    xc_report_hex("rgba_fnv", xc_fnv_words(VSH_FNV_OFFSET, rgba, n));
+}
+
+/* The plain table kernel of the scene's layout over the same voxels: its
+ * material table from the materials' Ka, Kd, colour and alpha, the first
+ * light snapped by vsh_light_from_vector, the kernel called directly. */
+static void run_plain(const char *sample, const char *job_path)
+{
+    vsh_scene scene;
+    vsh_shader s;
+    vsh_shader_config c = { 0 };
+    vsh_light light;
+    uint32_t m;
+    const uint32_t n = load_plan(sample, job_path, &scene);
+    if (scene.n_lights == 0u)
+        xc_fail("plain: the scene has no light", job_path);
+    for (m = 0; m < scene.n_materials; ++m) {
+        materials[m].ka = plan_materials[m].ka;
+        materials[m].kd = plan_materials[m].kd;
+        materials[m].r = plan_materials[m].r;
+        materials[m].g = plan_materials[m].g;
+        materials[m].b = plan_materials[m].b;
+        materials[m].a = plan_materials[m].a;
+    }
+    require(vsh_material_table_build(materials, scene.n_materials, material_table, sizeof material_table),
+            "vsh_material_table_build");
+    require(vsh_light_from_vector(plan_lights[0].dir[0], plan_lights[0].dir[1], plan_lights[0].dir[2], &light),
+            "vsh_light_from_vector");
+    c.kernel = (vsh_kernel)scene.layout; /* the table kernels share the layouts' numbers */
+    c.layout = scene.layout;
+    c.tables = scene.tables;
+    c.table_bytes = scene.table_bytes;
+    c.materials = material_table;
+    c.material_bytes = sizeof material_table;
+    c.n_materials = scene.n_materials;
+    c.sides = scene.sides;
+    require(vsh_shader_init(&s, &c), "vsh_shader_init");
+    require(vsh_shader_set_light(&s, light), "vsh_shader_set_light");
+    xc_mark_begin();
+    switch (scene.layout) {
+    case VSH_LAYOUT_PAPER768: vsh_kernel_paper768(&s, words, rgba, n); break;
+    case VSH_LAYOUT_PAPER128: vsh_kernel_paper128(&s, words, rgba, n); break;
+    case VSH_LAYOUT_QUARTER: vsh_kernel_quarter(&s, words, rgba, n); break;
+    }
+    xc_mark_end();
+    xc_report_u32("voxels", n);
+    xc_report_hex("rgba_fnv", xc_fnv_words(VSH_FNV_OFFSET, rgba, n));
+}
+
 int vsh_selftest_main(long *sp);
 
 int vsh_selftest_main(long *sp)
@@ -284,8 +385,17 @@ int vsh_selftest_main(long *sp)
         run_probe(xc_parse_u32(argv[2]));
         return 0;
     }
+    if (argc == 4 && same(argv[1], "plan")) {
+        run_plan(argv[2], argv[3]);
+        return 0;
+    }
+    if (argc == 4 && same(argv[1], "plain")) {
+        run_plain(argv[2], argv[3]);
+        return 0;
+    }
     if (argc != 5)
-        xc_fail("usage: trace_runner kernel|light|materials NAME SAMPLE.vshn JOB | tables LAYOUT | probe N", "");
+        xc_fail("usage: trace_runner kernel|light|materials NAME SAMPLE.vshn JOB | tables LAYOUT | probe N"
+                " | plan|plain SAMPLE.vshn PLANJOB", "");
     load(argv[3], argv[4], &job);
     if (same(argv[1], "kernel"))
         run_kernel(argv[2], &job);

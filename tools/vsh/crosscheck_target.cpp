@@ -330,6 +330,13 @@ void Target::plan_probe(TargetRun &run, uint32_t elements, uint32_t expected_fnv
     add_job(run, {"probe", std::to_string(elements)}, false, {"probe_kernel.o", marker_object}, double(elements));
 }
 
+void Target::plan_runner(TargetRun &run, const std::vector<std::string> &runner_args, std::vector<std::string> objects,
+                         double weight)
+{
+    objects.push_back(marker_object);
+    add_job(run, runner_args, false, objects, weight);
+}
+
 StaticObject Target::static_probe() const { return analyze_object(xc_dir_ / "probe_kernel.o", cfg_.cross); }
 
 void Target::execute(Job &job)

@@ -32,6 +32,12 @@ public:
     // The known-count probe over `elements` (self-test): its run and its object's static count.
     void plan_probe(TargetRun &run, uint32_t elements, uint32_t expected_fnv);
     StaticObject static_probe() const;
+    // A run of the integer runner with these arguments, its trace filtered to these objects of
+    // the runner's link map plus the markers (vsh plan-cost).
+    void plan_runner(TargetRun &run, const std::vector<std::string> &runner_args, std::vector<std::string> objects,
+                     double weight);
+    // The static analysis of one of the library's MIPS objects (its functions by name, for example).
+    StaticObject static_object(const std::string &object) const { return static_of(object); }
     // Runs everything planned, `jobs` at a time; each run's failure is recorded in its error.
     void run();
 

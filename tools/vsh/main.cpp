@@ -4,6 +4,7 @@
 #include <new>
 
 #include "cmd_cacheprof.hpp"
+#include "cmd_plan_cost.hpp"
 #include "commands.hpp"
 #include "error.hpp"
 
@@ -16,10 +17,12 @@ int main(int argc, char **argv)
         vsh::DemoOptions demo_options;
         vsh::CrosscheckOptions crosscheck_options;
         vsh::CacheprofOptions cacheprof_options;
+        vsh::PlanCostOptions plan_cost_options;
         CLI::App *gen = vsh::add_gen_command(app, gen_options);
         CLI::App *demo = vsh::add_demo_command(app, demo_options);
         CLI::App *crosscheck = vsh::add_crosscheck_command(app, crosscheck_options);
         CLI::App *cacheprof = vsh::add_cacheprof_command(app, cacheprof_options);
+        CLI::App *plan_cost = vsh::add_plan_cost_command(app, plan_cost_options);
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError &e) {
@@ -36,6 +39,8 @@ int main(int argc, char **argv)
             vsh::run_crosscheck(crosscheck_options);
         else if (cacheprof->parsed())
             vsh::run_cacheprof(cacheprof_options);
+        else if (plan_cost->parsed())
+            vsh::run_plan_cost(plan_cost_options);
         return 0;
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";
