@@ -71,6 +71,8 @@ TOOL_OBJ := $(patsubst tools/vsh/%.cpp,$(HOST)/obj/vsh/%.o,$(TOOL_SRC))
 VSH      := $(HOST)/vsh
 OIIO_CFLAGS = $(shell pkg-config --cflags OpenImageIO 2>/dev/null)
 OIIO_LIBS   = $(shell pkg-config --libs OpenImageIO 2>/dev/null)
+# NRRD through Teem, DICOM series through DCMTK (JPEG-LS, JPEG codecs too).
+TOOL_LIBS   = $(OIIO_LIBS) -lteem -ldcmjpls -ldcmjpeg -ldcmimgle -ldcmdata -loflog -lofstd
 
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(patsubst tests/%.c,$(HOST)/tests/%,$(TEST_SRC))
@@ -137,7 +139,7 @@ $(HOST)/obj/vsh/%.o: tools/vsh/%.cpp $(wildcard tools/vsh/*.hpp) $(wildcard incl
 	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) -c $< -o $@
 
 $(VSH): $(TOOL_OBJ) $(HOST_LIB)
-	$(CXX) $(SAN_FLAGS) $(TOOL_OBJ) $(HOST_LIB) $(OIIO_LIBS) -o $@
+	$(CXX) $(SAN_FLAGS) $(TOOL_OBJ) $(HOST_LIB) $(TOOL_LIBS) -o $@
 
 # ---- tests --------------------------------------------------------------
 $(HOST)/tests/%: tests/%.c $(TEST_SUPPORT) $(HOST_LIB) $(wildcard tests/support/*.h)
@@ -151,7 +153,7 @@ $(EXAMPLE): tools/examples/shade_span.c $(HOST_LIB)
 
 $(HOST)/tests/%: tests/%.cpp $(TOOL_PART_OBJ) $(HOST_LIB) $(wildcard tests/support/*.h)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) -Itests $< $(TOOL_PART_OBJ) $(HOST_LIB) $(OIIO_LIBS) -lcmocka -o $@
+	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) -Itests $< $(TOOL_PART_OBJ) $(HOST_LIB) $(TOOL_LIBS) -lcmocka -o $@
 
 test: $(TEST_BIN) $(TEST_CXX_BIN) $(EXAMPLE)
 	@sh tools/check-readme-example.sh
@@ -172,6 +174,7 @@ check: deps
 	@$(MAKE) --no-print-directory target-test
 	@$(MAKE) --no-print-directory crosscheck-selftest
 	@$(MAKE) --no-print-directory plan-proof
+	@for step in $(CHECK_STEPS); do $(MAKE) --no-print-directory $$step || exit 1; done
 
 demo: deps
 	@$(MAKE) --no-print-directory all
@@ -258,6 +261,15 @@ cacheprof: deps
 -include tools/crosscheck/crosscheck.mk
 # ---- the benchmark (tools/bench/bench.mk): make bench ----------------------
 -include tools/bench/bench.mk
+
+# ---- further check steps, one fragment each: a fragment defines its targets
+# and appends them to CHECK_STEPS, which `make check` runs last, in order.
+CHECK_STEPS :=
+-include tests/variant/variant.mk
+-include tools/tradeoff/tradeoff.mk
+-include tests/badinput/badinput.mk
+-include tests/fuzz/fuzz.mk
+-include tests/slab/slab.mk
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)

@@ -7,7 +7,9 @@
  * Inputs are pseudo-random from a fixed seed, with the hard cases (poles, the
  * theta seam, zero gradients, masked materials, extreme gradients) forced in;
  * and the hard-case set of golden.h (tests/test_hardcases*.c's cases), which
- * the generator refuses to write if it breaks one of the suite's invariants.
+ * the generator refuses to write if it breaks one of the suite's invariants;
+ * and four small renders (render.h) of a 24^3 volume, whose images must not
+ * be nearly black.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -654,6 +656,167 @@ static void hard_light_cases(void)
     }
 }
 
+/* ---- renders (golden.h): the 24^3 volume under four views ---- */
+
+static const golden_render_view render_views[GOLDEN_RENDER_VIEWS] = {
+    { { 0, 0, 1 }, { 0, -1, 0 }, { 1, 1, 1 }, 0, 48, 48, VSH_RENDER_ERT_DEFAULT },        /* along +z: slices resampled exactly */
+    { { -5, 0, 0 }, { 0, 0, 1 }, { 1, 1, 1 }, 0, 48, 40, VSH_RENDER_ERT_DEFAULT },        /* along -x: back to front in x */
+    { { 2, -5, 3 }, { 0, 0, 1 }, { 1, 1, 1 }, 0, 48, 48, VSH_RENDER_ERT_DEFAULT },        /* oblique, principal axis y */
+    { { -4, 3, -6 }, { 1, 1, 0 }, { 1, 1, 2 }, 1, 40, 48, VSH_RENDER_ERT_MAX },           /* oblique, spacing 1:1:2, plan */
+};
+static const vsh_scene_material render_materials[GOLDEN_RENDER_MATERIALS] = {
+    { 0, 0, 0, 1, 0, 0, 0, 0, 0, 0 },                 /* air */
+    { 6554, 26214, 0, 1, 250, 150, 60, 90, 2, 20 },  /* orange, alpha 90, ramp on magnitude 2 .. 20 */
+    { 3277, 29491, 0, 1, 255, 255, 255, 255, 0, 0 }, /* white, opaque */
+};
+static uint8_t render_volume_u8[GOLDEN_RENDER_VOXELS];
+static uint32_t render_words[GOLDEN_RENDER_VOXELS];
+static uint32_t render_words_fnv;
+static uint32_t render_view_words[GOLDEN_RENDER_VIEWS][GOLDEN_VIEW_WORDS];
+static uint32_t render_stats[GOLDEN_RENDER_VIEWS][4];
+static uint8_t render_rgb[GOLDEN_RENDER_VIEWS][GOLDEN_RENDER_IMAGE_BYTES];
+
+static void render_cases(void)
+{
+    static uint8_t cls[256];
+    static uint32_t rtab[4 * VSH_NL_LEVELS];
+    static uint32_t ws[GOLDEN_RENDER_WORKSPACE / 4], plan_ws[GOLDEN_PLAN_WORKSPACE / 4];
+    vsh_material m[GOLDEN_RENDER_MATERIALS];
+    vsh_volume vol;
+    vsh_normalize_params p;
+    vsh_shader_config c;
+    vsh_shader shader;
+    vsh_light light;
+    vsh_status st;
+    size_t bound;
+    uint32_t x, y, z, i;
+    int k;
+    for (z = 0, i = 0; z < GOLDEN_RENDER_N; ++z)
+        for (y = 0; y < GOLDEN_RENDER_N; ++y)
+            for (x = 0; x < GOLDEN_RENDER_N; ++x, ++i)
+                render_volume_u8[i] = golden_render_sample(x, y, z);
+    for (i = 0; i < 256u; ++i)
+        cls[i] = golden_render_class(i);
+    vol.data = render_volume_u8;
+    vol.type = VSH_SCALAR_U8;
+    vol.nx = vol.ny = vol.nz = GOLDEN_RENDER_N;
+    p.classify = cls;
+    p.classify_shift = 0;
+    p.weight[0] = p.weight[1] = p.weight[2] = 1;
+    p.mag_shift = 0;
+    if ((st = vsh_normalize(&vol, &p, render_words, GOLDEN_RENDER_VOXELS)) != VSH_OK)
+        die("render: vsh_normalize", st);
+    render_words_fnv = vsh_fnv1a_words(VSH_FNV_OFFSET, render_words, GOLDEN_RENDER_VOXELS);
+    if ((st = vsh_render_workspace_bound(GOLDEN_RENDER_N, GOLDEN_RENDER_N, GOLDEN_RENDER_N, &bound)) != VSH_OK)
+        die("render: vsh_render_workspace_bound", st);
+    if (bound > sizeof ws)
+        die("render: GOLDEN_RENDER_WORKSPACE is too small", VSH_ERR_SIZE);
+
+    for (k = 0; k < GOLDEN_RENDER_MATERIALS; ++k) {
+        m[k].ka = render_materials[k].ka;
+        m[k].kd = render_materials[k].kd;
+        m[k].r = render_materials[k].r;
+        m[k].g = render_materials[k].g;
+        m[k].b = render_materials[k].b;
+        m[k].a = render_materials[k].a;
+    }
+    if ((st = vsh_material_table_build(m, GOLDEN_RENDER_MATERIALS, rtab, sizeof rtab)) != VSH_OK)
+        die("render: material table", st);
+    memset(&c, 0, sizeof c);
+    c.kernel = VSH_KERNEL_QUARTER;
+    c.layout = VSH_LAYOUT_QUARTER;
+    c.tables = tables[VSH_LAYOUT_QUARTER];
+    c.table_bytes = vsh_tables_size(VSH_LAYOUT_QUARTER);
+    c.materials = rtab;
+    c.material_bytes = sizeof rtab;
+    c.n_materials = GOLDEN_RENDER_MATERIALS;
+    c.sides = VSH_ONE_SIDED;
+    if ((st = vsh_shader_init(&shader, &c)) != VSH_OK || (st = vsh_light_from_codes(GOLDEN_RENDER_LIGHT_PHI, GOLDEN_RENDER_LIGHT_THETA, &light)) != VSH_OK
+        || (st = vsh_shader_set_light(&shader, light)) != VSH_OK)
+        die("render: shader", st);
+
+    for (k = 0; k < GOLDEN_RENDER_VIEWS; ++k) {
+        const golden_render_view *g = &render_views[k];
+        vsh_render_params rp;
+        vsh_render_view view;
+        vsh_render_stats stats;
+        vsh_render_source src;
+        vsh_plan plan;
+        size_t wsb, ib, lit = 0, px;
+        int a;
+        memset(&rp, 0, sizeof rp);
+        rp.nx = rp.ny = rp.nz = GOLDEN_RENDER_N;
+        for (a = 0; a < 3; ++a) {
+            rp.spacing[a] = g->spacing[a];
+            rp.dir[a] = g->dir[a];
+            rp.up[a] = g->up[a];
+        }
+        rp.width = g->width;
+        rp.height = g->height;
+        rp.ert_threshold = g->ert_threshold;
+        if ((st = vsh_render_view_init(&rp, &view)) != VSH_OK || (st = vsh_render_workspace_size(&view, &wsb)) != VSH_OK
+            || (st = vsh_render_image_size(&view, &ib)) != VSH_OK)
+            die("render: view", st);
+        if (wsb > sizeof ws || ib > GOLDEN_RENDER_IMAGE_BYTES)
+            die("render: buffers too small", VSH_ERR_SIZE);
+        golden_view_words(&view, render_view_words[k]);
+        memset(&src, 0, sizeof src);
+        src.voxels = render_words;
+        src.nx = src.ny = src.nz = GOLDEN_RENDER_N;
+        if (g->use_plan) {
+            vsh_scene sc;
+            vsh_scene_light sl;
+            size_t need;
+            memset(&sc, 0, sizeof sc);
+            memset(&sl, 0, sizeof sl);
+            { /* the plan snaps its light vector to codes itself: give it the Q1.14 vector of ours */
+                int16_t q[3];
+                (void)vsh_light_vector_q14(&light, q);
+                sl.dir[0] = q[0];
+                sl.dir[1] = q[1];
+                sl.dir[2] = q[2];
+            }
+            sl.colour[0] = sl.colour[1] = sl.colour[2] = VSH_UQ15_ONE;
+            sl.intensity = VSH_UQ15_ONE;
+            sc.layout = VSH_LAYOUT_QUARTER;
+            sc.tables = tables[VSH_LAYOUT_QUARTER];
+            sc.table_bytes = vsh_tables_size(VSH_LAYOUT_QUARTER);
+            sc.lights = &sl;
+            sc.n_lights = 1;
+            sc.materials = render_materials;
+            sc.n_materials = GOLDEN_RENDER_MATERIALS;
+            sc.view[0] = g->dir[0];
+            sc.view[1] = g->dir[1];
+            sc.view[2] = g->dir[2];
+            sc.ambient = VSH_UQ15_ONE;
+            sc.sides = VSH_ONE_SIDED;
+            sc.effects = VSH_EFFECT_DIFFUSE | VSH_EFFECT_OPACITY;
+            sc.depth_front = sc.depth_back = VSH_UQ15_ONE;
+            need = vsh_plan_workspace_size(&sc);
+            if (need == 0 || need > sizeof plan_ws)
+                die("render: plan workspace", VSH_ERR_SIZE);
+            if ((st = vsh_plan_build(&plan, &sc, plan_ws, sizeof plan_ws)) != VSH_OK)
+                die("render: vsh_plan_build", st);
+            src.span = golden_plan_span;
+            src.span_ctx = &plan;
+        } else {
+            src.shader = &shader;
+        }
+        memset(render_rgb[k], 0, sizeof render_rgb[k]);
+        if ((st = vsh_render(&view, vsh_render_shade_voxels, &src, ws, wsb, render_rgb[k], ib, &stats)) != VSH_OK)
+            die("render: vsh_render", st);
+        render_stats[k][0] = stats.slices;
+        render_stats[k][1] = (uint32_t)stats.samples;
+        render_stats[k][2] = (uint32_t)stats.transparent;
+        render_stats[k][3] = (uint32_t)stats.terminated;
+        for (px = 0; px < ib; px += 3)
+            lit += render_rgb[k][px] != 0 || render_rgb[k][px + 1] != 0 || render_rgb[k][px + 2] != 0;
+        /* a view that misses the volume, or an image nearly all black, checks nothing */
+        if (lit * 10u < ib / 3u || stats.samples == 0u)
+            die("render: a golden image is nearly black", VSH_ERR_RANGE);
+    }
+}
+
 #define EMIT_ARRAY(f, decl, n, fmt, ...)                                   \
     do {                                                                    \
         size_t i_;                                                          \
@@ -749,6 +912,38 @@ static void emit(FILE *f)
                hard_light_out[i_]);
     EMIT_ARRAY(f, "const int16_t golden_hard_light_q14[GOLDEN_HARD_LIGHT_VECTORS][3]", GOLDEN_HARD_LIGHT_VECTORS,
                "{ %d, %d, %d }", hard_light_q14[i_][0], hard_light_q14[i_][1], hard_light_q14[i_][2]);
+
+    fprintf(f, "\n/* ---- renders ---- */\n");
+    EMIT_ARRAY(f, "const golden_render_view golden_render_views[GOLDEN_RENDER_VIEWS]", GOLDEN_RENDER_VIEWS,
+               "{ { %d, %d, %d }, { %d, %d, %d }, { %u, %u, %u }, %u, %uu, %uu, %uu }", render_views[i_].dir[0],
+               render_views[i_].dir[1], render_views[i_].dir[2], render_views[i_].up[0], render_views[i_].up[1],
+               render_views[i_].up[2], render_views[i_].spacing[0], render_views[i_].spacing[1], render_views[i_].spacing[2],
+               render_views[i_].use_plan, render_views[i_].width, render_views[i_].height, render_views[i_].ert_threshold);
+    EMIT_ARRAY(f, "const vsh_scene_material golden_render_materials[GOLDEN_RENDER_MATERIALS]", GOLDEN_RENDER_MATERIALS,
+               "{ %u, %u, %u, %u, %u, %u, %u, %u, %u, %u }", render_materials[i_].ka, render_materials[i_].kd,
+               render_materials[i_].ks, render_materials[i_].shininess, render_materials[i_].r, render_materials[i_].g,
+               render_materials[i_].b, render_materials[i_].a, render_materials[i_].mag_lo, render_materials[i_].mag_hi);
+    fprintf(f, "const uint32_t golden_render_words_fnv = %uu;\n", render_words_fnv);
+    fprintf(f, "const uint32_t golden_render_view_words[GOLDEN_RENDER_VIEWS][GOLDEN_VIEW_WORDS] = {");
+    for (k = 0; k < GOLDEN_RENDER_VIEWS; ++k) {
+        size_t i;
+        fprintf(f, "\n  {");
+        for (i = 0; i < GOLDEN_VIEW_WORDS; ++i)
+            fprintf(f, "%s0x%08xu,", i % 8 == 0 ? "\n    " : " ", render_view_words[k][i]);
+        fprintf(f, "\n  },");
+    }
+    fprintf(f, "\n};\n");
+    EMIT_ARRAY(f, "const uint32_t golden_render_stats[GOLDEN_RENDER_VIEWS][4]", GOLDEN_RENDER_VIEWS, "{ %uu, %uu, %uu, %uu }",
+               render_stats[i_][0], render_stats[i_][1], render_stats[i_][2], render_stats[i_][3]);
+    fprintf(f, "const uint8_t golden_render_rgb[GOLDEN_RENDER_VIEWS][GOLDEN_RENDER_IMAGE_BYTES] = {");
+    for (k = 0; k < GOLDEN_RENDER_VIEWS; ++k) {
+        size_t i;
+        fprintf(f, "\n  {");
+        for (i = 0; i < GOLDEN_RENDER_IMAGE_BYTES; ++i)
+            fprintf(f, "%s%u,", i % 24 == 0 ? "\n    " : "", render_rgb[k][i]);
+        fprintf(f, "\n  },");
+    }
+    fprintf(f, "\n};\n");
 }
 
 static int write_nvol(const char *path)
@@ -792,6 +987,7 @@ int main(int argc, char **argv)
     hard_volume_cases();
     hard_shape_cases();
     hard_light_cases();
+    render_cases();
     snprintf(tmp, sizeof tmp, "%s.tmp", argv[2]);
     f = fopen(tmp, "w");
     if (f == NULL) {

@@ -165,4 +165,83 @@ static inline uint32_t golden_fnv_q14(const vsh_q14 *t, size_t n)
     return h;
 }
 
+/* ---- renders (render.h): a 24^3 volume, four views, RGB8 images -----------
+ *
+ * The volume is computed here, in integers, so host and target build the same
+ * samples: a soft ball (255 inside radius ~7.2, 0 beyond ~10.8 voxels) and a
+ * box of value 200 off its side, so that no view is symmetric.  Both sides
+ * normalize it (u8, map by value), shade with the quarter kernel or a shading
+ * plan with an opacity ramp, and render; the target compares the view set-up,
+ * the render statistics and every pixel with the host's. */
+#define GOLDEN_RENDER_N 24
+#define GOLDEN_RENDER_VOXELS (GOLDEN_RENDER_N * GOLDEN_RENDER_N * GOLDEN_RENDER_N)
+#define GOLDEN_RENDER_VIEWS 4
+#define GOLDEN_RENDER_MAX_W 48
+#define GOLDEN_RENDER_MAX_H 48
+#define GOLDEN_RENDER_IMAGE_BYTES (GOLDEN_RENDER_MAX_W * GOLDEN_RENDER_MAX_H * 3)
+#define GOLDEN_RENDER_MATERIALS 3
+#define GOLDEN_RENDER_LIGHT_PHI 60
+#define GOLDEN_RENDER_LIGHT_THETA 40
+#define GOLDEN_VIEW_WORDS 24
+#define GOLDEN_RENDER_WORKSPACE 32768 /* bytes, at least vsh_render_workspace_bound(24, 24, 24) */
+#define GOLDEN_PLAN_WORKSPACE 65536   /* bytes, at least the plan's vsh_plan_workspace_size */
+
+typedef struct golden_render_view {
+    int32_t dir[3], up[3];
+    uint8_t spacing[3];
+    uint8_t use_plan; /* 0: the quarter kernel (shade.h); 1: a shading plan with an opacity ramp */
+    uint32_t width, height, ert_threshold;
+} golden_render_view;
+
+static inline uint8_t golden_render_sample(uint32_t x, uint32_t y, uint32_t z)
+{
+    int32_t dx = 2 * (int32_t)x - 23, dy = 2 * (int32_t)y - 23, dz = 2 * (int32_t)z - 23;
+    int32_t v = 464 - (dx * dx + dy * dy + dz * dz); /* 464 - |2p - 23|^2 */
+    if (x >= 1u && x <= 5u && y >= 14u && y <= 20u && z >= 3u && z <= 9u)
+        v = 200;
+    return (uint8_t)(v < 0 ? 0 : v > 255 ? 255 : v);
+}
+
+/* Material by value: air below 32, orange (alpha 90) below 160, white (opaque) above. */
+static inline uint8_t golden_render_class(uint32_t value)
+{
+    return (uint8_t)(value < 32u ? 0u : value < 160u ? 1u : 2u);
+}
+
+/* The fields of a view, as words (int64 as two words, high first), for comparison. */
+static inline void golden_view_words(const vsh_render_view *v, uint32_t w[GOLDEN_VIEW_WORDS])
+{
+    const int64_t q[6] = { v->warp_u0, v->warp_v0, v->warp_du_dx, v->warp_dv_dx, v->warp_du_dy, v->warp_dv_dy };
+    int i;
+    w[0] = (uint32_t)v->axis;
+    w[1] = (uint32_t)v->axis_i;
+    w[2] = (uint32_t)v->axis_j;
+    w[3] = v->ni;
+    w[4] = v->nj;
+    w[5] = v->nk;
+    w[6] = v->k_first;
+    w[7] = (uint32_t)v->k_step;
+    w[8] = (uint32_t)v->shear_i;
+    w[9] = (uint32_t)v->shear_j;
+    w[10] = (uint32_t)v->trans_i;
+    w[11] = (uint32_t)v->trans_j;
+    for (i = 0; i < 6; ++i) {
+        w[12 + 2 * i] = (uint32_t)((uint64_t)q[i] >> 32);
+        w[13 + 2 * i] = (uint32_t)(uint64_t)q[i];
+    }
+}
+
+/* The span function of a shading plan, for vsh_render_source. */
+static inline vsh_status golden_plan_span(const void *plan, const uint32_t *voxels, uint32_t *rgba, size_t n)
+{
+    return vsh_plan_shade((const vsh_plan *)plan, voxels, rgba, n);
+}
+
+extern const golden_render_view golden_render_views[GOLDEN_RENDER_VIEWS];
+extern const vsh_scene_material golden_render_materials[GOLDEN_RENDER_MATERIALS];
+extern const uint32_t golden_render_words_fnv;   /* FNV-1a of the normalized volume */
+extern const uint32_t golden_render_view_words[GOLDEN_RENDER_VIEWS][GOLDEN_VIEW_WORDS];
+extern const uint32_t golden_render_stats[GOLDEN_RENDER_VIEWS][4]; /* slices, samples, transparent, terminated (low words) */
+extern const uint8_t golden_render_rgb[GOLDEN_RENDER_VIEWS][GOLDEN_RENDER_IMAGE_BYTES];
+
 #endif /* VSH_GOLDEN_H */

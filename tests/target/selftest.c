@@ -4,7 +4,8 @@
  * target build and compares bits; with a file, also reads a normalized volume
  * that the host wrote and compares it with the target's own normalization.
  * The hard-case set (golden.h) also reports its own "hard cases: N passed,
- * N failed" line.  Ends with "N passed, N failed"; exit status 1 on any
+ * N failed" line, and the renders (four views of a 24^3 volume, every pixel)
+ * a "renders: N passed, N failed" line.  Ends with "N passed, N failed"; exit status 1 on any
  * failure.
  */
 #include "golden.h"
@@ -407,6 +408,155 @@ static void check_hard_cases(void)
     out_str(" failed\n");
 }
 
+/* ---- renders (golden.h): the view set-up, the statistics and every pixel ---- */
+
+static uint8_t render_vol[GOLDEN_RENDER_VOXELS];
+static uint32_t render_words[GOLDEN_RENDER_VOXELS];
+static uint32_t render_mtab[4 * VSH_NL_LEVELS];
+static uint32_t render_ws[GOLDEN_RENDER_WORKSPACE / 4], render_plan_ws[GOLDEN_PLAN_WORKSPACE / 4];
+static uint8_t render_img[GOLDEN_RENDER_IMAGE_BYTES];
+static uint8_t render_cls[256];
+
+static void check_renders(void)
+{
+    const uint32_t passed0 = passed, failed0 = failed;
+    vsh_material m[GOLDEN_RENDER_MATERIALS];
+    vsh_volume vol;
+    vsh_normalize_params p;
+    vsh_shader_config c = { 0 };
+    vsh_shader shader;
+    vsh_light light;
+    size_t bound = 0;
+    uint32_t x, y, z, i, h;
+    int k;
+    for (z = 0, i = 0; z < GOLDEN_RENDER_N; ++z)
+        for (y = 0; y < GOLDEN_RENDER_N; ++y)
+            for (x = 0; x < GOLDEN_RENDER_N; ++x, ++i)
+                render_vol[i] = golden_render_sample(x, y, z);
+    for (i = 0; i < 256u; ++i)
+        render_cls[i] = golden_render_class(i);
+    vol.data = render_vol;
+    vol.type = VSH_SCALAR_U8;
+    vol.nx = vol.ny = vol.nz = GOLDEN_RENDER_N;
+    p.classify = render_cls;
+    p.classify_shift = 0;
+    p.weight[0] = p.weight[1] = p.weight[2] = 1;
+    p.mag_shift = 0;
+    check(vsh_normalize(&vol, &p, render_words, GOLDEN_RENDER_VOXELS) == VSH_OK, "render normalize", 0, 0, 0);
+    h = vsh_fnv1a_words(VSH_FNV_OFFSET, render_words, GOLDEN_RENDER_VOXELS);
+    check(h == golden_render_words_fnv, "render volume checksum", 0, h, golden_render_words_fnv);
+    check(vsh_render_workspace_bound(GOLDEN_RENDER_N, GOLDEN_RENDER_N, GOLDEN_RENDER_N, &bound) == VSH_OK
+          && bound <= sizeof render_ws, "render workspace bound", 0, (uint32_t)bound, (uint32_t)sizeof render_ws);
+    for (k = 0; k < GOLDEN_RENDER_MATERIALS; ++k) {
+        m[k].ka = golden_render_materials[k].ka;
+        m[k].kd = golden_render_materials[k].kd;
+        m[k].r = golden_render_materials[k].r;
+        m[k].g = golden_render_materials[k].g;
+        m[k].b = golden_render_materials[k].b;
+        m[k].a = golden_render_materials[k].a;
+    }
+    c.kernel = VSH_KERNEL_QUARTER;
+    c.layout = VSH_LAYOUT_QUARTER;
+    c.tables = tq;
+    c.table_bytes = sizeof tq;
+    c.materials = render_mtab;
+    c.material_bytes = sizeof render_mtab;
+    c.n_materials = GOLDEN_RENDER_MATERIALS;
+    c.sides = VSH_ONE_SIDED;
+    check(vsh_material_table_build(m, GOLDEN_RENDER_MATERIALS, render_mtab, sizeof render_mtab) == VSH_OK
+          && vsh_shader_init(&shader, &c) == VSH_OK
+          && vsh_light_from_codes(GOLDEN_RENDER_LIGHT_PHI, GOLDEN_RENDER_LIGHT_THETA, &light) == VSH_OK
+          && vsh_shader_set_light(&shader, light) == VSH_OK, "render shader", 0, 0, 0);
+
+    for (k = 0; k < GOLDEN_RENDER_VIEWS; ++k) {
+        const golden_render_view *g = &golden_render_views[k];
+        vsh_render_params rp = { 0 };
+        vsh_render_view view;
+        vsh_render_stats st = { 0 };
+        vsh_render_source src = { 0 };
+        vsh_plan plan;
+        uint32_t words[GOLDEN_VIEW_WORDS];
+        size_t wsb = 0, ib = 0, b;
+        int a, ok;
+        rp.nx = rp.ny = rp.nz = GOLDEN_RENDER_N;
+        for (a = 0; a < 3; ++a) {
+            rp.spacing[a] = g->spacing[a];
+            rp.dir[a] = g->dir[a];
+            rp.up[a] = g->up[a];
+        }
+        rp.width = g->width;
+        rp.height = g->height;
+        rp.ert_threshold = g->ert_threshold;
+        ok = vsh_render_view_init(&rp, &view) == VSH_OK && vsh_render_workspace_size(&view, &wsb) == VSH_OK
+          && vsh_render_image_size(&view, &ib) == VSH_OK && wsb <= sizeof render_ws && ib <= sizeof render_img;
+        check(ok, "render view set-up", (uint32_t)k, (uint32_t)wsb, (uint32_t)ib);
+        if (!ok)
+            continue;
+        golden_view_words(&view, words);
+        for (i = 0; i < GOLDEN_VIEW_WORDS; ++i)
+            check(words[i] == golden_render_view_words[k][i], "render view field", (uint32_t)k * 100u + i, words[i],
+                  golden_render_view_words[k][i]);
+        src.voxels = render_words;
+        src.nx = src.ny = src.nz = GOLDEN_RENDER_N;
+        if (g->use_plan) {
+            vsh_scene sc = { 0 };
+            vsh_scene_light sl = { { 0, 0, 0 }, { VSH_UQ15_ONE, VSH_UQ15_ONE, VSH_UQ15_ONE }, VSH_UQ15_ONE };
+            int16_t q[3];
+            (void)vsh_light_vector_q14(&light, q);
+            sl.dir[0] = q[0];
+            sl.dir[1] = q[1];
+            sl.dir[2] = q[2];
+            sc.layout = VSH_LAYOUT_QUARTER;
+            sc.tables = tq;
+            sc.table_bytes = sizeof tq;
+            sc.lights = &sl;
+            sc.n_lights = 1;
+            sc.materials = golden_render_materials;
+            sc.n_materials = GOLDEN_RENDER_MATERIALS;
+            sc.view[0] = g->dir[0];
+            sc.view[1] = g->dir[1];
+            sc.view[2] = g->dir[2];
+            sc.ambient = VSH_UQ15_ONE;
+            sc.sides = VSH_ONE_SIDED;
+            sc.effects = VSH_EFFECT_DIFFUSE | VSH_EFFECT_OPACITY;
+            sc.depth_front = sc.depth_back = VSH_UQ15_ONE;
+            ok = vsh_plan_workspace_size(&sc) <= sizeof render_plan_ws
+              && vsh_plan_build(&plan, &sc, render_plan_ws, sizeof render_plan_ws) == VSH_OK;
+            check(ok, "render plan", (uint32_t)k, 0, 0);
+            if (!ok)
+                continue;
+            src.span = golden_plan_span;
+            src.span_ctx = &plan;
+        } else {
+            src.shader = &shader;
+        }
+        for (b = 0; b < sizeof render_img; ++b)
+            render_img[b] = 0;
+        ok = vsh_render(&view, vsh_render_shade_voxels, &src, render_ws, wsb, render_img, ib, &st) == VSH_OK;
+        check(ok, "render status", (uint32_t)k, 0, 0);
+        if (!ok)
+            continue;
+        check(st.slices == golden_render_stats[k][0], "render slices", (uint32_t)k, st.slices, golden_render_stats[k][0]);
+        check((uint32_t)st.samples == golden_render_stats[k][1], "render samples", (uint32_t)k, (uint32_t)st.samples,
+              golden_render_stats[k][1]);
+        check((uint32_t)st.transparent == golden_render_stats[k][2], "render transparent", (uint32_t)k,
+              (uint32_t)st.transparent, golden_render_stats[k][2]);
+        check((uint32_t)st.terminated == golden_render_stats[k][3], "render terminated", (uint32_t)k,
+              (uint32_t)st.terminated, golden_render_stats[k][3]);
+        for (b = 0; b < ib; b += 3) { /* one check per pixel, R G B together */
+            const uint8_t *got = render_img + b, *want = golden_render_rgb[k] + b;
+            const uint32_t gw = (uint32_t)got[0] << 16 | (uint32_t)got[1] << 8 | got[2];
+            const uint32_t ww = (uint32_t)want[0] << 16 | (uint32_t)want[1] << 8 | want[2];
+            check(gw == ww, "render pixel", (uint32_t)k * 100000u + (uint32_t)(b / 3u), gw, ww);
+        }
+    }
+    out_str("renders: ");
+    out_u32(passed - passed0);
+    out_str(" passed, ");
+    out_u32(failed - failed0);
+    out_str(" failed\n");
+}
+
 /* The normalized volume the host wrote (nvol.h), against our normalization. */
 static void check_nvol_file(const char *path)
 {
@@ -445,6 +595,7 @@ int vsh_selftest_main(long *sp)
     check_normalize();
     check_lights();
     check_hard_cases();
+    check_renders();
     if (argc > 1)
         check_nvol_file(argv[1]);
     out_u32(passed);

@@ -1,4 +1,4 @@
-// cmd_demo.cpp - `vsh demo`: options, the list of volumes (built-in, CT head, --raw), the shared tables and light.
+// cmd_demo.cpp - `vsh demo`: options, the list of volumes (built-in, CT head, --raw), the shared tables and light, the figures.
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "demo.hpp"
 #include "error.hpp"
+#include "figures.hpp"
 #include "generate.hpp"
 #include "parse.hpp"
 #include "progress.hpp"
@@ -129,6 +130,8 @@ CLI::App *add_demo_command(CLI::App &app, DemoOptions &o)
     demo->add_option("--volumes", o.volumes,
                      "comma-separated built-in volumes to shade: sphere, phantom, cthead (may be empty)")
         ->capture_default_str();
+    demo->add_flag("--no-figures", o.no_figures,
+                   "skip the paper's figures (fig3_tables.png, fig5_sphere.png, fig6_cthead.png or fig6_phantom.png)");
     return demo;
 }
 
@@ -192,6 +195,14 @@ void run_demo(const DemoOptions &o)
     else
         std::cout << "all " << shaded << " volumes: every table kernel within 1.05 x the floor's RMSE N·L: "
                   << (all_ok ? "yes" : "NO") << "\n";
+
+    if (!o.no_figures) {
+        std::cout << "\n";
+        FigureSet figures;
+        figures.out_dir = out_dir;
+        figures.shared_dir = o.shared_dir;
+        write_figures(figures, std::cout);
+    }
 }
 
 } // namespace vsh

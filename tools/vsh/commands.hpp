@@ -27,6 +27,7 @@ struct DemoOptions {
     std::string light = "0.3,0.5,0.81";
     std::string raw, dims, type, endian = "little", aspect = "1:1:1";
     std::string volumes = "sphere,phantom,cthead";
+    bool no_figures = false; // figures 3, 5 and 6 of the paper (figures.hpp) unless --no-figures
 };
 CLI::App *add_demo_command(CLI::App &app, DemoOptions &options);
 void run_demo(const DemoOptions &options);

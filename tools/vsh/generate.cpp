@@ -1,10 +1,12 @@
-// generate.cpp - the built-in test volumes, computed in double and rounded to their scalar type.
+// generate.cpp - the built-in test volumes (sphere, phantom, hard cases), computed in double and rounded to their type.
 #include "generate.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/glm.hpp>
+
+#include "error.hpp"
 
 namespace vsh {
 namespace {
@@ -28,6 +30,32 @@ double ellipsoid_distance(const glm::dvec3 &p, const glm::dvec3 &semi)
 
 // 1 well inside, 0 well outside, smooth across the surface.
 double inside(double distance, double half_width) { return 1.0 - smoothstep(-half_width, half_width, distance); }
+
+const double degree = std::acos(-1.0) / 180.0;
+constexpr uint32_t hard_n = 64;
+
+// A plate: the points within half_thickness of the plane through `centre` with unit `normal`,
+// 255 inside and 0 outside with smoothstep faces; the largest plate value wins where two meet.
+struct Plate {
+    glm::dvec3 centre, normal;
+    double half_thickness;
+};
+
+Volume plates(const std::string &name, const std::vector<Plate> &list)
+{
+    Volume v(name, hard_n, hard_n, hard_n, VSH_SCALAR_U8, {1.0, 1.0, 1.0});
+    for (uint32_t z = 0; z < hard_n; ++z)
+        for (uint32_t y = 0; y < hard_n; ++y)
+            for (uint32_t x = 0; x < hard_n; ++x) {
+                double value = 0.0;
+                for (const Plate &p : list) {
+                    const double d = std::fabs(glm::dot(glm::dvec3(x, y, z) - p.centre, p.normal)) - p.half_thickness;
+                    value = std::max(value, 255.0 * inside(d, 1.5));
+                }
+                v.set(v.index(x, y, z), static_cast<int32_t>(std::lround(value)));
+            }
+    return v;
+}
 
 } // namespace
 
@@ -76,6 +104,76 @@ Volume make_phantom()
                 v.set(v.index(x, y, z), static_cast<int32_t>(std::lround(value)));
             }
     return v;
+}
+
+Volume make_flat()
+{
+    Volume v("flat", hard_n, hard_n, hard_n, VSH_SCALAR_U8, {1.0, 1.0, 1.0});
+    for (size_t i = 0; i < v.voxels(); ++i)
+        v.set(i, 200);
+    return v;
+}
+
+Volume make_planes_pole()
+{
+    const double tilt = 0.5 * degree;
+    return plates("planes_pole", {{{31.5, 31.5, 18.0}, {0.0, 0.0, 1.0}, 5.0},
+                                  {{31.5, 31.5, 44.0}, {std::sin(tilt) * std::cos(1.0), std::sin(tilt) * std::sin(1.0), std::cos(tilt)}, 5.0}});
+}
+
+Volume make_planes_seam()
+{
+    std::vector<Plate> list;
+    const double turn[3] = {-1.4 * degree, 0.0, 1.4 * degree};
+    const double at[3] = {13.0, 31.5, 50.0};
+    for (int i = 0; i < 3; ++i)
+        list.push_back({{at[i], 31.5, 31.5}, {std::cos(turn[i]), std::sin(turn[i]), 0.0}, 3.5});
+    return plates("planes_seam", list);
+}
+
+Volume make_noise()
+{
+    Volume v("noise", hard_n, hard_n, hard_n, VSH_SCALAR_U8, {1.0, 1.0, 1.0});
+    uint32_t state = 0x2545F491u;
+    for (size_t i = 0; i < v.voxels(); ++i) {
+        state ^= state << 13;
+        state ^= state >> 17;
+        state ^= state << 5;
+        v.set(i, static_cast<int32_t>(state >> 24));
+    }
+    return v;
+}
+
+Volume make_checkerboard()
+{
+    Volume v("checkerboard", hard_n, hard_n, hard_n, VSH_SCALAR_U8, {1.0, 1.0, 1.0});
+    for (uint32_t z = 0; z < hard_n; ++z)
+        for (uint32_t y = 0; y < hard_n; ++y)
+            for (uint32_t x = 0; x < hard_n; ++x)
+                v.set(v.index(x, y, z), ((x / 8 + y / 8 + z / 8) & 1u) ? 255 : 0);
+    return v;
+}
+
+const std::vector<std::string> &builtin_names()
+{
+    static const std::vector<std::string> names = {"sphere", "phantom", "flat", "planes_pole", "planes_seam", "noise",
+                                                   "checkerboard"};
+    return names;
+}
+
+Volume make_builtin(const std::string &name, const std::string &subject)
+{
+    if (name == "sphere") return make_sphere();
+    if (name == "phantom") return make_phantom();
+    if (name == "flat") return make_flat();
+    if (name == "planes_pole") return make_planes_pole();
+    if (name == "planes_seam") return make_planes_seam();
+    if (name == "noise") return make_noise();
+    if (name == "checkerboard") return make_checkerboard();
+    std::string known;
+    for (const std::string &n : builtin_names())
+        known += (known.empty() ? "" : ", ") + n;
+    throw Error(subject, "unknown volume '" + name + "' (known: " + known + ")");
 }
 
 } // namespace vsh

@@ -5,6 +5,8 @@
 
 #include "cmd_cacheprof.hpp"
 #include "cmd_plan_cost.hpp"
+#include "cmd_render.hpp"
+#include "cmd_tables.hpp"
 #include "commands.hpp"
 #include "error.hpp"
 
@@ -18,11 +20,15 @@ int main(int argc, char **argv)
         vsh::CrosscheckOptions crosscheck_options;
         vsh::CacheprofOptions cacheprof_options;
         vsh::PlanCostOptions plan_cost_options;
+        vsh::RenderOptions render_options;
+        vsh::TablesOptions tables_options;
         CLI::App *gen = vsh::add_gen_command(app, gen_options);
         CLI::App *demo = vsh::add_demo_command(app, demo_options);
         CLI::App *crosscheck = vsh::add_crosscheck_command(app, crosscheck_options);
         CLI::App *cacheprof = vsh::add_cacheprof_command(app, cacheprof_options);
         CLI::App *plan_cost = vsh::add_plan_cost_command(app, plan_cost_options);
+        CLI::App *render = vsh::add_render_command(app, render_options);
+        CLI::App *tables = vsh::add_tables_command(app, tables_options);
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError &e) {
@@ -41,6 +47,10 @@ int main(int argc, char **argv)
             vsh::run_cacheprof(cacheprof_options);
         else if (plan_cost->parsed())
             vsh::run_plan_cost(plan_cost_options);
+        else if (render->parsed())
+            vsh::run_render(render_options);
+        else if (tables->parsed())
+            vsh::run_tables(tables_options);
         return 0;
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";

@@ -1,0 +1,218 @@
+// cmd_render.cpp - `vsh render`: read the volume or scene, render with one method or compare two, write the PNG atomically.
+#include "cmd_render.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "error.hpp"
+#include "heatmap.hpp"
+#include "nvol_io.hpp"
+#include "render_run.hpp"
+#include "render_scenefile.hpp"
+#include "scene_json.hpp"
+#include "render_source.hpp"
+#include "text_table.hpp"
+
+namespace vsh {
+namespace {
+
+std::string vector_string(const std::array<double, 3> &v, int decimals = 3)
+{
+    return "(" + fixed(v[0], decimals) + ", " + fixed(v[1], decimals) + ", " + fixed(v[2], decimals) + ")";
+}
+
+const char *axis_name(vsh_axis a) { return a == VSH_AXIS_X ? "x" : a == VSH_AXIS_Y ? "y" : "z"; }
+
+std::pair<RenderMethod, RenderMethod> parse_pair(const std::string &text)
+{
+    const size_t comma = text.find(',');
+    if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
+        throw Error("--compare", "expected two methods like trad,table, got '" + text + "'");
+    return {parse_method(text.substr(0, comma), "--compare"), parse_method(text.substr(comma + 1), "--compare")};
+}
+
+// A .vshn file carries material indices, not what they mean: the preset says; "auto" guesses
+// from the largest index (0 .. 2: ct, else value).
+std::string preset_for_words(const NormalizedVolume &w, const std::string &preset)
+{
+    if (preset != "auto")
+        return preset;
+    uint32_t top = 0;
+    for (uint32_t v : w.words)
+        top = std::max(top, vsh_voxel_material(v));
+    return top <= 2 ? "ct" : "value";
+}
+
+} // namespace
+
+CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
+{
+    CLI::App *r = app.add_subcommand("render", "Render a volume with the library's shear-warp renderer (one method, or two compared)");
+    o.app = r;
+    r->add_option("volume", o.inputs,
+                  "VOLUME: a built-in (sphere, phantom, cthead, flat, planes_pole, planes_seam, noise, checkerboard), "
+                  "a raw file (with --dims --type), *.nrrd, *.nhdr, *.vshn, a DICOM file or series folder, slice images "
+                  "or a folder of them; or SCENE: a *.json scene file (scene_json.hpp, e.g. tools/scenes/cthead.json): its "
+                  "volume, materials, lights and view, each overridden by the option given")
+        ->required();
+    r->add_option("-o,--output", o.output, "PNG to write (written under a temporary name, then renamed)")->required();
+    r->add_option("--method", o.method, "trad (exact float normals), trad_fixed, table (= quarter), paper768, paper128, lut")
+        ->capture_default_str();
+    r->add_option("--compare", o.compare, "A,B: render with both (e.g. trad,table), write A | B | heat map, print PSNR");
+    r->add_option("--light", o.light, "towards the light, X,Y,Z; auto: up and left of the eye")->capture_default_str();
+    r->add_option("--view", o.view, "front, back, left, right, top, bottom, oblique, down, auto, or X,Y,Z from the eye into the volume")
+        ->capture_default_str();
+    r->add_option("--up", o.up, "up on the screen, X,Y,Z (default: the view's own)");
+    r->add_option("--size", o.size, "image size, N or WxH")->capture_default_str();
+    r->add_option("--preset", o.preset, "materials: auto, value (opacity = value, white), ct (air, skin, bone)")->capture_default_str();
+    r->add_flag("--two-sided", o.two_sided, "two-sided lighting |N.L|");
+    r->add_option("--ert", o.ert, "opacity that ends a ray, 0 .. 1")->capture_default_str();
+    r->add_option("--gain", o.gain, "heat map amplification of --compare (levels x gain)")->capture_default_str();
+    r->add_option("--dims", o.dims, "raw volume dimensions NXxNYxNZ");
+    r->add_option("--type", o.type, "raw sample type: u8, s8, u16, s16");
+    r->add_option("--endian", o.endian, "raw byte order: little or big")->capture_default_str();
+    r->add_option("--aspect", o.aspect, "voxel spacing X:Y:Z (overrides the file's; raw default 1:1:1)");
+    r->add_option("--shared", o.shared_dir, "shared folder holding data/cthead/ (default: $VSH_SHARED_DIR, else ../shared)");
+    r->add_option("--write-vshn", o.write_vshn, "also write the normalized voxels rendered (.vshn, big-endian)");
+    r->add_flag("--no-progress", o.no_progress, "no progress bar");
+    return r;
+}
+
+namespace {
+
+bool is_scene_file_name(const std::string &path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext == ".json";
+}
+
+} // namespace
+
+void run_render(const RenderOptions &o)
+{
+    auto given = [&](const char *name) { return o.app && o.app->get_option(name)->count() > 0; };
+
+    // Every option is checked before the volume is read.
+    std::optional<std::pair<RenderMethod, RenderMethod>> pair;
+    if (!o.compare.empty())
+        pair = parse_pair(o.compare);
+    RenderMethod method = parse_method(o.method, "--method");
+    const auto size = parse_size(o.size, "--size");
+    if (!(o.ert > 0.0 && o.ert <= 1.0))
+        throw Error("--ert", "must be within (0, 1], got " + std::to_string(o.ert));
+    if (o.gain < 1 || o.gain > 255)
+        throw Error("--gain", "must be 1 .. 255");
+
+    // SCENE: a scene file (scene_json.hpp) gives the volume, materials, lights and view.
+    std::optional<SceneFile> file;
+    VolumeArgs va{o.inputs, o.dims, o.type, o.endian, o.aspect, o.shared_dir};
+    if (o.inputs.size() == 1 && is_scene_file_name(o.inputs[0])) {
+        file = read_scene(o.inputs[0]);
+        if (given("--dims") || given("--type") || given("--preset"))
+            throw Error(given("--preset") ? "--preset" : given("--dims") ? "--dims" : "--type",
+                        "a scene file gives its own volume and materials");
+        va = scene_volume_args(*file, o.shared_dir);
+        if (given("--aspect"))
+            va.aspect = o.aspect;
+        if (!given("--method")) // the scene's layout
+            method = file->layout == VSH_LAYOUT_PAPER768 ? RenderMethod::paper768
+                   : file->layout == VSH_LAYOUT_PAPER128 ? RenderMethod::paper128 : RenderMethod::quarter;
+    }
+
+    LoadedVolume loaded = load_volume(va);
+    RenderScene scene;
+    if (file) {
+        scene = render_scene_of(*file, loaded.aspect);
+    } else if (loaded.volume) {
+        scene = make_render_scene(*loaded.volume, o.preset);
+    } else {
+        const std::string p = preset_for_words(*loaded.words, o.preset);
+        scene = make_render_scene(p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded.aspect, p, loaded.words->name);
+    }
+    std::cout << "vsh render: " << loaded.description() << "\n";
+    std::cout << "   materials: " << (file ? "" : "preset ") << scene.preset << ": " << scene.classification
+              << "; gradient weights " << int(scene.weights[0]) << "," << int(scene.weights[1]) << ","
+              << int(scene.weights[2]) << ", mag_shift " << int(scene.mag_shift) << "\n";
+    if (!scene.spacing_note.empty())
+        std::cout << "   note: " << scene.spacing_note << "\n";
+    RenderInput input = loaded.volume ? RenderInput(std::move(*loaded.volume), scene)
+                                      : RenderInput(std::move(*loaded.words), scene);
+
+    RenderSettings s;
+    s.method = method;
+    s.view = parse_view(o.view, o.up, scene.preset);
+    s.sides = o.two_sided ? VSH_TWO_SIDED : VSH_ONE_SIDED;
+    if (file)
+        apply_scene_lighting(*file, {given("--light"), given("--view") || given("--up"), given("--two-sided")}, s);
+    s.light = resolve_light(o.light, s.view);
+    s.width = size[0];
+    s.height = size[1];
+    s.ert_threshold = static_cast<uint32_t>(std::clamp(std::lround(o.ert * 65536.0), 1L, long(VSH_RENDER_ERT_MAX)));
+    s.progress = !o.no_progress;
+
+    if (s.lights.empty())
+        std::cout << "   light: towards " << vector_string({s.light.requested.x, s.light.requested.y, s.light.requested.z})
+                  << " -> codes phi " << int(s.light.light.phi) << ", theta " << int(s.light.light.theta) << " ("
+                  << fixed(s.light.error_degrees, 3) << " degrees off); ";
+    else
+        std::cout << "   lights: the scene's " << s.lights.size() << ", ambient " << fixed(s.ambient / double(VSH_UQ15_ONE), 3)
+                  << ", effects " << effects_string(s.effects) << "; ";
+    std::cout << (s.sides == VSH_TWO_SIDED ? "two-sided" : "one-sided") << "\n";
+
+    auto report = [&](const RenderResult &r) {
+        std::cout << "   " << r.shading << ": " << r.stats.slices << " slices, " << r.stats.samples << " samples ("
+                  << r.stats.transparent << " skipped transparent, " << r.stats.terminated << " terminated), "
+                  << fixed(r.seconds, 3) << " s\n";
+    };
+    auto report_view = [&](const RenderResult &r) {
+        const vsh_render_view &v = r.view;
+        std::cout << "   view: " << s.view.name << ", from the eye " << vector_string(s.view.dir) << ", up "
+                  << vector_string(s.view.up) << "; principal axis " << axis_name(v.axis) << ", " << v.nk
+                  << " slices, shear " << fixed(v.shear_i / 65536.0, 4) << ", " << fixed(v.shear_j / 65536.0, 4)
+                  << ", intermediate " << v.inter_w << "x" << v.inter_h << ", image " << v.width << "x" << v.height << "\n";
+    };
+
+    if (pair) {
+        RenderSettings a = s, b = s;
+        a.method = pair->first;
+        b.method = pair->second;
+        const RenderResult ra = render_volume(input, a);
+        const RenderResult rb = render_volume(input, b);
+        report_view(ra);
+        report(ra);
+        report(rb);
+        const ImageDiff d = compare_images(ra.image, rb.image, o.output);
+        const RgbImage heat = heat_map(ra.image, rb.image, o.gain);
+        const RgbImage out = side_by_side({&ra.image, &rb.image, &heat},
+                                          {method_name(a.method), method_name(b.method),
+                                           "|difference| x " + std::to_string(o.gain)});
+        write_png(out, o.output);
+        std::cout << "   compare " << method_name(a.method) << " vs " << method_name(b.method) << ": PSNR "
+                  << d.psnr_string() << ", max difference " << d.max_diff << " levels, within 2 levels: "
+                  << fixed(d.within2_percent(), 3) << "% of " << d.pixels << " pixels ("
+                  << fixed(d.foreground_within2_percent(), 3) << "% of the " << d.foreground << " not black)\n";
+    } else {
+        const RenderResult r = render_volume(input, s);
+        report_view(r);
+        report(r);
+        write_png(r.image, o.output);
+    }
+    if (!o.write_vshn.empty()) {
+        NormalizedVolume n;
+        n.name = input.name();
+        n.nx = input.dims()[0];
+        n.ny = input.dims()[1];
+        n.nz = input.dims()[2];
+        n.words = input.packed();
+        write_nvol(n, o.write_vshn);
+        std::cout << "   wrote " << o.write_vshn << " (normalized voxels)\n";
+    }
+    std::cout << "   wrote " << o.output << "\n";
+}
+
+} // namespace vsh

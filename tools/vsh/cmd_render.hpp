@@ -1,0 +1,34 @@
+// cmd_render.hpp - `vsh render VOLUME|SCENE -o OUT.png`: options, and the render (or comparison) it runs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace vsh {
+
+struct RenderOptions {
+    std::vector<std::string> inputs; // VOLUME (one name, or several slice files) or SCENE.json (scene_json.hpp)
+    std::string output;
+    std::string method = "table";
+    std::string compare;             // "A,B": render both, write A | B | heat map
+    std::string light = "auto";
+    std::string view = "auto", up;
+    std::string size = "512";
+    std::string preset = "auto";
+    bool two_sided = false;
+    double ert = 0.95;
+    int gain = 32;
+    std::string dims, type, endian = "little", aspect, shared_dir;
+    std::string write_vshn;
+    bool no_progress = false;
+    // The subcommand, to tell an option given on the command line (it overrides a scene file's
+    // value) from its default; null: none counts as given.
+    CLI::App *app = nullptr;
+};
+
+CLI::App *add_render_command(CLI::App &app, RenderOptions &options);
+void run_render(const RenderOptions &options);
+
+} // namespace vsh

@@ -1,0 +1,146 @@
+// render_png.cpp - pasting, captions and the atomic PNG writer (with the temporary file removed on a signal).
+#include "render_png.hpp"
+
+#include <algorithm>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include "atomic_file.hpp"
+#include "error.hpp"
+
+namespace vsh {
+namespace {
+
+// The temporary file being written, for the signal handler (async-signal-safe: unlink only).
+char pending_temp[4096];
+volatile std::sig_atomic_t pending = 0;
+
+extern "C" void remove_pending_and_reraise(int sig)
+{
+    if (pending)
+        ::unlink(pending_temp);
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+}
+
+// Installs the handler for the lifetime of one write; restores the previous ones after.
+class SignalGuard {
+public:
+    explicit SignalGuard(const std::string &temp)
+    {
+        const size_t n = std::min(temp.size(), sizeof pending_temp - 1);
+        std::memcpy(pending_temp, temp.data(), n);
+        pending_temp[n] = '\0';
+        pending = 1;
+        old_int_ = std::signal(SIGINT, remove_pending_and_reraise);
+        old_term_ = std::signal(SIGTERM, remove_pending_and_reraise);
+    }
+    ~SignalGuard()
+    {
+        std::signal(SIGINT, old_int_);
+        std::signal(SIGTERM, old_term_);
+        pending = 0;
+    }
+    SignalGuard(const SignalGuard &) = delete;
+    SignalGuard &operator=(const SignalGuard &) = delete;
+
+private:
+    void (*old_int_)(int) = SIG_DFL;
+    void (*old_term_)(int) = SIG_DFL;
+};
+
+} // namespace
+
+RgbImage::RgbImage(uint32_t w, uint32_t h, std::array<uint8_t, 3> fill) : width(w), height(h)
+{
+    rgb.resize(static_cast<size_t>(w) * h * 3);
+    for (size_t i = 0; i < rgb.size(); i += 3) {
+        rgb[i] = fill[0];
+        rgb[i + 1] = fill[1];
+        rgb[i + 2] = fill[2];
+    }
+}
+
+void paste(RgbImage &dst, const RgbImage &src, uint32_t x, uint32_t y)
+{
+    for (uint32_t row = 0; row < src.height && y + row < dst.height; ++row) {
+        if (x >= dst.width)
+            break;
+        const uint32_t n = std::min(src.width, dst.width - x);
+        std::memcpy(dst.at(x, y + row), src.at(0, row), static_cast<size_t>(n) * 3);
+    }
+}
+
+bool draw_text(RgbImage &image, int x, int y, const std::string &text, int size, std::array<uint8_t, 3> colour)
+{
+    if (image.width == 0 || image.height == 0 || text.empty())
+        return true;
+    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::UINT8);
+    OIIO::ImageBuf buf(spec, image.rgb.data()); // wraps our pixels: drawing writes straight into them
+    const float c[3] = {colour[0] / 255.0f, colour[1] / 255.0f, colour[2] / 255.0f};
+    // DejaVu Sans (Debian's fonts-dejavu-core) first, then whatever OpenImageIO finds by default.
+    for (const char *font : {"DejaVuSans", ""})
+        if (OIIO::ImageBufAlgo::render_text(buf, x, y, text, size, font, c, OIIO::ImageBufAlgo::TextAlignX::Left,
+                                            OIIO::ImageBufAlgo::TextAlignY::Top))
+            return true;
+    return false;
+}
+
+RgbImage side_by_side(const std::vector<const RgbImage *> &panels, const std::vector<std::string> &captions,
+                      uint32_t gap, std::array<uint8_t, 3> background)
+{
+    uint32_t width = gap, height = 0;
+    for (const RgbImage *p : panels) {
+        width += p->width + gap;
+        height = std::max(height, p->height);
+    }
+    const bool captioned = std::any_of(captions.begin(), captions.end(), [](const std::string &s) { return !s.empty(); });
+    const uint32_t strip = captioned ? 28 : 0;
+    RgbImage out(width, height + strip + 2 * gap, background);
+    uint32_t x = gap;
+    for (size_t i = 0; i < panels.size(); ++i) {
+        paste(out, *panels[i], x, gap + strip);
+        if (i < captions.size() && !captions[i].empty())
+            draw_text(out, static_cast<int>(x) + 2, static_cast<int>(gap) + 2, captions[i], 16);
+        x += panels[i]->width + gap;
+    }
+    return out;
+}
+
+void write_png(const RgbImage &image, const std::string &path)
+{
+    if (image.width == 0 || image.height == 0)
+        throw Error(path, "internal: an empty image");
+    const std::filesystem::path target(path);
+    const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec))
+        throw Error(path, "folder " + folder.string() + " does not exist");
+
+    AtomicFile file(path);
+    SignalGuard guard(file.temp_path().string());
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out)
+        throw Error(path, "OpenImageIO has no writer for this name: " + OIIO::geterror());
+    const OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::UINT8);
+    if (!out->open(file.temp_path().string(), spec))
+        throw Error(path, "cannot open " + file.temp_path().string() + ": " + out->geterror());
+    if (!out->write_image(OIIO::TypeDesc::UINT8, image.rgb.data())) {
+        const std::string why = out->geterror();
+        out->close();
+        throw Error(path, "write failed: " + why);
+    }
+    if (!out->close())
+        throw Error(path, "close failed: " + out->geterror());
+    file.commit();
+}
+
+} // namespace vsh

@@ -1,0 +1,155 @@
+// render_scene.cpp - the render presets: opacity by value for 8-bit volumes, air / skin / bone for CT, integer spacing.
+#include "render_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "error.hpp"
+#include "text_table.hpp"
+
+namespace vsh {
+namespace {
+
+vsh_uq15 uq15(double k) { return static_cast<vsh_uq15>(std::lround(std::clamp(k, 0.0, 1.0) * VSH_UQ15_ONE)); }
+
+// CT numbers of the CT head: air and noise below ~500, skin, brain and soft tissue 900..1200,
+// bone from ~1300 up (the demo's scene uses the same thresholds).
+constexpr int32_t ct_soft_from = 512;
+constexpr int32_t ct_bone_from = 1360;
+
+void set_spacing(RenderScene &s, const std::array<double, 3> &aspect, const std::string &subject)
+{
+    for (double a : aspect)
+        if (!(a > 0.0) || !std::isfinite(a))
+            throw Error(subject, "every voxel spacing must be a positive number");
+    const double smallest = std::min({aspect[0], aspect[1], aspect[2]});
+    const double largest = std::max({aspect[0], aspect[1], aspect[2]});
+    bool rounded = false;
+    for (size_t a = 0; a < 3; ++a) {
+        const double sp = aspect[a] / smallest, w = largest / aspect[a];
+        const long isp = std::clamp(std::lround(sp), 1L, static_cast<long>(VSH_RENDER_SPACING_MAX));
+        const long iw = std::clamp(std::lround(w), 1L, static_cast<long>(VSH_WEIGHT_MAX));
+        rounded = rounded || std::fabs(double(isp) - sp) > 1e-3 * sp || std::fabs(double(iw) - w) > 1e-3 * w;
+        s.spacing[a] = static_cast<uint8_t>(isp);
+        s.weights[a] = static_cast<uint8_t>(iw);
+    }
+    if (rounded)
+        s.spacing_note = "voxel spacing " + fixed(aspect[0], 4) + ":" + fixed(aspect[1], 4) + ":" + fixed(aspect[2], 4)
+                       + " rounded to " + std::to_string(s.spacing[0]) + ":" + std::to_string(s.spacing[1]) + ":"
+                       + std::to_string(s.spacing[2]) + " (gradient weights " + std::to_string(s.weights[0]) + ","
+                       + std::to_string(s.weights[1]) + "," + std::to_string(s.weights[2]) + ")";
+}
+
+RenderMaterial material(const std::string &name, double ka, double kd, uint8_t r, uint8_t g, uint8_t b, uint8_t a,
+                        uint8_t mag_lo = 0, uint8_t mag_hi = 0)
+{
+    RenderMaterial m;
+    m.name = name;
+    m.ka = ka;
+    m.kd = kd;
+    m.r = r;
+    m.g = g;
+    m.b = b;
+    m.a = a;
+    m.mag_lo = mag_lo;
+    m.mag_hi = mag_hi;
+    return m;
+}
+
+} // namespace
+
+bool RenderScene::has_ramp() const
+{
+    return std::any_of(materials.begin(), materials.end(), [](const RenderMaterial &m) { return m.mag_hi != 0; });
+}
+
+vsh_normalize_params RenderScene::params() const
+{
+    vsh_normalize_params p;
+    p.classify = classify.data();
+    p.classify_shift = classify_shift;
+    p.weight[0] = weights[0];
+    p.weight[1] = weights[1];
+    p.weight[2] = weights[2];
+    p.mag_shift = mag_shift;
+    return p;
+}
+
+std::vector<vsh_material> RenderScene::library_materials() const
+{
+    std::vector<vsh_material> out;
+    for (const RenderMaterial &m : materials) {
+        vsh_material v;
+        v.ka = uq15(m.ka);
+        v.kd = uq15(m.kd);
+        v.r = m.r;
+        v.g = m.g;
+        v.b = m.b;
+        v.a = m.a;
+        out.push_back(v);
+    }
+    return out;
+}
+
+uint8_t RenderScene::alpha(uint32_t material, uint32_t magnitude) const
+{
+    if (material >= materials.size())
+        return 0;
+    const RenderMaterial &m = materials[material];
+    if (m.mag_hi == 0 || magnitude >= m.mag_hi)
+        return m.a;
+    if (magnitude <= m.mag_lo)
+        return 0;
+    const uint32_t span = static_cast<uint32_t>(m.mag_hi - m.mag_lo);
+    return static_cast<uint8_t>((m.a * (magnitude - m.mag_lo) + span / 2) / span);
+}
+
+RenderScene make_render_scene(vsh_scalar type, const std::array<double, 3> &aspect, const std::string &preset,
+                              const std::string &subject)
+{
+    const bool wide = scalar_bytes(type) == 2;
+    RenderScene s;
+    s.preset = preset == "auto" ? (wide ? "ct" : "value") : preset;
+    set_spacing(s, aspect, subject);
+    if (scalar_bytes(type) == 0)
+        throw Error(subject, "unknown scalar type");
+    const int32_t lowest = scalar_min(type);
+
+    if (s.preset == "value") {
+        // 256 materials, one per map entry (the value itself for 8-bit types, its top byte for
+        // 16-bit ones, counted from the type's minimum), white, opacity equal to the entry.
+        s.classify_shift = wide ? 8u : 0u;
+        s.mag_shift = wide ? 4 : 0;
+        s.classify.assign(vsh_classify_map_length(type, s.classify_shift), 0);
+        s.materials.push_back(material("air", 0.0, 0.0, 0, 0, 0, 0));
+        for (uint32_t m = 1; m < 256; ++m)
+            s.materials.push_back(material("value " + std::to_string(m), 0.1, 0.9, 255, 255, 255, static_cast<uint8_t>(m)));
+        for (size_t i = 0; i < s.classify.size(); ++i)
+            s.classify[i] = static_cast<uint8_t>(i);
+        s.classification = std::string("256 materials by ") + (wide ? "the top byte of the value" : "value")
+                         + " from the type's minimum, white, opacity = that byte (0: air)";
+    } else if (s.preset == "ct") {
+        s.classify_shift = wide ? 4u : 0u;
+        s.mag_shift = wide ? 4 : 0;
+        s.classify.assign(vsh_classify_map_length(type, s.classify_shift), 0);
+        s.materials.push_back(material("air", 0.0, 0.0, 0, 0, 0, 0));
+        s.materials.push_back(material("skin", 0.2, 0.8, 236, 180, 150, 100, 6, 40));
+        s.materials.push_back(material("bone", 0.1, 0.9, 255, 248, 230, 255, 0, 0));
+        for (size_t i = 0; i < s.classify.size(); ++i) {
+            const int32_t v = lowest + static_cast<int32_t>(i << s.classify_shift);
+            s.classify[i] = static_cast<uint8_t>(v < ct_soft_from ? 0 : v < ct_bone_from ? 1 : 2);
+        }
+        s.classification = "value < " + std::to_string(ct_soft_from) + " air, < " + std::to_string(ct_bone_from)
+                         + " skin (alpha 100 where the gradient magnitude code is 40 or more, ramp from 6), else bone (opaque)";
+    } else {
+        throw Error("--preset", "unknown preset '" + preset + "' (known: auto, value, ct)");
+    }
+    return s;
+}
+
+RenderScene make_render_scene(const Volume &volume, const std::string &preset)
+{
+    return make_render_scene(volume.type, volume.aspect, preset, volume.name);
+}
+
+} // namespace vsh
