@@ -51,6 +51,7 @@ vsh_status vsh_shader_init(vsh_shader *shader, const vsh_shader_config *c)
     shader->sides = c->sides;
     shader->tables = c->tables;
     shader->lut = c->kernel == VSH_KERNEL_LUT ? c->lut : NULL;
+    shader->lut_levels = NULL;
     shader->materials = c->materials;
     shader->material_mask = rows - 1u;
     shader->light.phi = 0;
@@ -81,6 +82,18 @@ static int32_t clamp_q14(int32_t v)
     return v;
 }
 
+/* The level table from the LUT: the reference tail's sides and rounding, as
+ * the level's byte offset in a material row (4 * level). */
+static void build_lut_levels(vsh_shader *s)
+{
+    const int two = s->sides == VSH_TWO_SIDED;
+    uint32_t code;
+    for (code = 0; code < VSH_LUT_ENTRIES; ++code) {
+        uint32_t nl = (uint32_t)vshi_sided_nl(s->lut[code], two);
+        s->lut_levels[code] = (uint16_t)(((nl + (1u << (13 - VSH_OPT_NL_BITS))) >> (14 - VSH_OPT_NL_BITS)) << 2);
+    }
+}
+
 vsh_status vsh_shader_set_light(vsh_shader *shader, vsh_light light)
 {
     if (shader == NULL)
@@ -91,7 +104,27 @@ vsh_status vsh_shader_set_light(vsh_shader *shader, vsh_light light)
         uint32_t code;
         for (code = 0; code < VSH_LUT_ENTRIES; ++code)
             shader->lut[code] = (vsh_q14)clamp_q14(tables_nl(shader, code));
+        if (shader->lut_levels != NULL)
+            build_lut_levels(shader);
     }
+    return VSH_OK;
+}
+
+vsh_status vsh_shader_attach_lut_levels(vsh_shader *shader, uint16_t *levels, size_t bytes)
+{
+    if (shader == NULL)
+        return VSH_ERR_NULL;
+    if (shader->kernel != VSH_KERNEL_LUT)
+        return VSH_ERR_RANGE;
+    if (levels != NULL) {
+        if (bytes < VSH_LUT_LEVELS_BYTES)
+            return VSH_ERR_SIZE;
+        if (!VSH_IS_ALIGNED(levels, 2))
+            return VSH_ERR_ALIGN;
+    }
+    shader->lut_levels = levels;
+    if (levels != NULL && shader->light_set)
+        build_lut_levels(shader);
     return VSH_OK;
 }
 
@@ -105,10 +138,23 @@ vsh_q14 vsh_shader_code_nl(const vsh_shader *shader, uint32_t normal_code)
     return (vsh_q14)clamp_q14(tables_nl(shader, normal_code));
 }
 
+/* Do the n-element spans at a (a_size bytes each) and b (b_size) share a byte? */
+static int spans_overlap(const void *a, size_t a_size, const void *b, size_t b_size, size_t n)
+{
+    const uintptr_t pa = (uintptr_t)a, pb = (uintptr_t)b;
+    if (n == 0u)
+        return 0;
+    return pa < pb + b_size * n && pb < pa + a_size * n;
+}
+
 vsh_status vsh_shade(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n)
 {
     if (shader == NULL || voxels == NULL || rgba == NULL || !shader->light_set)
         return VSH_ERR_NULL;
+    if (!VSH_IS_ALIGNED(voxels, 4) || !VSH_IS_ALIGNED(rgba, 4))
+        return VSH_ERR_ALIGN;
+    if (spans_overlap(voxels, sizeof *voxels, rgba, sizeof *rgba, n))
+        return VSH_ERR_RANGE;
     switch (shader->kernel) {
     case VSH_KERNEL_PAPER768: vsh_kernel_paper768(shader, voxels, rgba, n); break;
     case VSH_KERNEL_PAPER128: vsh_kernel_paper128(shader, voxels, rgba, n); break;
@@ -124,6 +170,10 @@ vsh_status vsh_shade_nl(const vsh_shader *shader, const uint32_t *voxels, vsh_q1
     int two = 0;
     if (shader == NULL || voxels == NULL || nl == NULL || !shader->light_set)
         return VSH_ERR_NULL;
+    if (!VSH_IS_ALIGNED(voxels, 4) || !VSH_IS_ALIGNED(nl, 2))
+        return VSH_ERR_ALIGN;
+    if (spans_overlap(voxels, sizeof *voxels, nl, sizeof *nl, n))
+        return VSH_ERR_RANGE;
     two = shader->sides == VSH_TWO_SIDED;
     for (i = 0; i < n; ++i) {
         uint32_t w = voxels[i];

@@ -59,4 +59,21 @@
 #error "VSH_OPT_SPEC_BITS must be 6..12: set it in your VSH_CONFIG_FILE or with -D"
 #endif
 
+/* VSH_OPT_TUNED: 1 (default) makes vsh_kernel_paper768, _paper128, _quarter
+ * and _lut (and so vsh_shade and the plans' one-light kernel) the tuned
+ * loops: index arithmetic on byte offsets taken from the voxel word with the
+ * 8-bit delta-theta wrap as one mask, the light folded into per-call base
+ * pointers, sides, zero-gradient rule and rounding folded branch-free, four
+ * voxels per iteration with their loads first (MIPS I load-delay slots), and
+ * for the LUT kernel the optional per-light level table
+ * (vsh_shader_attach_lut_levels).  0 makes them the reference loops.  Either
+ * way the results are the same bits (tests/test_tuned.c), and the reference
+ * loops stay callable as vsh_kernel_*_ref (shade.h). */
+#ifndef VSH_OPT_TUNED
+#define VSH_OPT_TUNED 1
+#endif
+#if VSH_OPT_TUNED != 0 && VSH_OPT_TUNED != 1
+#error "VSH_OPT_TUNED must be 0 or 1: set it in your VSH_CONFIG_FILE or with -D"
+#endif
+
 #endif /* VSH_OPTIONS_H */

@@ -17,6 +17,8 @@
  * The LUT kernel (the approach of VolPack and VTK) instead rebuilds a
  * 65,536-entry table of clamped N.L for each light, from the layout tables by
  * additions only, and then reads one entry per voxel.
+ * VSH_OPT_TUNED (options.h) selects tuned loops for all four kernels, with
+ * the same bits as the reference loops vsh_kernel_*_ref.
  */
 #ifndef VSH_SHADE_H
 #define VSH_SHADE_H
@@ -35,6 +37,8 @@ typedef enum vsh_kernel {
 
 #define VSH_LUT_ENTRIES 65536u
 #define VSH_LUT_BYTES (VSH_LUT_ENTRIES * 2u) /* 131,072 */
+/* The LUT kernel's optional level table (vsh_shader_attach_lut_levels). */
+#define VSH_LUT_LEVELS_BYTES (VSH_LUT_ENTRIES * 2u) /* 131,072 */
 
 typedef struct vsh_shader_config {
     vsh_kernel kernel;
@@ -56,6 +60,7 @@ typedef struct vsh_shader {
     vsh_sides sides;
     const vsh_q14 *tables;
     vsh_q14 *lut;
+    uint16_t *lut_levels; /* NULL, or per code 4 * material level (attach_lut_levels) */
     const uint32_t *materials;
     uint32_t material_mask;
     vsh_light light;
@@ -71,12 +76,30 @@ vsh_status vsh_shader_init(vsh_shader *shader, const vsh_shader_config *config);
  * LUT (65,536 entries, additions only).  Errors: NULL. */
 vsh_status vsh_shader_set_light(vsh_shader *shader, vsh_light light);
 
-/* Shades n voxels into n RGBA8 words with the shader's kernel.  voxels and
- * rgba may not overlap.  Errors: NULL (also: light not set). */
+/* VSH_KERNEL_LUT only: attaches an optional caller-owned level table of
+ * VSH_LUT_LEVELS_BYTES (2-byte aligned), or detaches it with levels NULL.
+ * From then on vsh_shader_set_light (and this call, if the light is set)
+ * derives it from the LUT: per normal code the byte offset in a material row
+ * of the level, 4 * ((N.L after sides + 2^(13 - NL_BITS)) >> (14 - NL_BITS)),
+ * so the tuned LUT
+ * kernel (VSH_OPT_TUNED) reads one entry per voxel and applies only the
+ * zero-gradient rule; same bits as without it.  The shader's LUT itself keeps
+ * holding clamped Q1.14 N.L.  vsh_octa_shader_set_light (octa.h) refreshes
+ * it too; any other code that writes the LUT must call this again after (or
+ * the level table goes stale).  The table
+ * costs a second 65,536-entry pass per light move.  Errors: NULL (shader),
+ * RANGE (not a LUT shader), SIZE, ALIGN. */
+vsh_status vsh_shader_attach_lut_levels(vsh_shader *shader, uint16_t *levels, size_t bytes);
+
+/* Shades n voxels into n RGBA8 words with the shader's kernel.  Errors: NULL
+ * (also: light not set), ALIGN (voxels or rgba not 4-byte aligned), RANGE
+ * (voxels and rgba overlap). */
 vsh_status vsh_shade(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
 
 /* The N.L each voxel is shaded with (after clamp, sides and the zero-gradient
- * rule, before the level rounding), Q1.14.  For measurement and tests. */
+ * rule, before the level rounding), Q1.14.  For measurement and tests.
+ * Errors: NULL (also: light not set), ALIGN (voxels not 4-byte or nl not
+ * 2-byte aligned), RANGE (voxels and nl overlap). */
 vsh_status vsh_shade_nl(const vsh_shader *shader, const uint32_t *voxels, vsh_q14 *nl, size_t n);
 
 /* Signed clamped N.L for one normal code (low 16 bits of a voxel) with the
@@ -89,5 +112,14 @@ void vsh_kernel_paper768(const vsh_shader *shader, const uint32_t *voxels, uint3
 void vsh_kernel_paper128(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
 void vsh_kernel_quarter(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
 void vsh_kernel_lut(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
+
+/* The reference loops, compiled whatever VSH_OPT_TUNED says: the kernels
+ * above are the tuned loops when VSH_OPT_TUNED = 1 (options.h), and return
+ * the same bits as these.  The LUT reference reads the LUT, never the level
+ * table.  For tests and side-by-side measurement. */
+void vsh_kernel_paper768_ref(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
+void vsh_kernel_paper128_ref(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
+void vsh_kernel_quarter_ref(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
+void vsh_kernel_lut_ref(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
 
 #endif /* VSH_SHADE_H */

@@ -33,7 +33,7 @@ AccuracyReport measure_accuracy(VolumeRun &run, const LightSetup &light)
             a.nl = nl_errors(nl, ref.exact.nl, ref.nonzero);
             a.rgb = rgb_errors(run.rgba, ref.exact.rgb, ref.nonzero);
         }
-        if (m->family() == Family::table || m->name() == "lut")
+        if (m->family() == Family::table || m->name().rfind("lut", 0) == 0) // lut, lut_levels, lut_ref
             table_outputs[m->name()] = run.rgba;
         report.by_method[m->name()] = a;
     }

@@ -27,7 +27,7 @@ const MoveRow *find_move(const Analysis &a, const std::string &volume, const std
 
 bool is_volshade_table(const std::string &name)
 {
-    return name == "paper768" || name == "paper128" || name == "quarter" || name == "lut";
+    return name == "paper768" || name == "paper128" || name == "quarter" || name == "lut" || name == "lut_levels";
 }
 
 // The fastest row of a volume among those `pick` accepts.
@@ -162,7 +162,7 @@ Analysis analyse(const std::vector<VolumeInputs> &volumes, const Collector &coll
             return k.name == "paper768" || k.name == "paper128" || k.name == "quarter";
         });
         const MoveRow *never_move = never ? find_move(a, v.label, never->name) : nullptr;
-        for (const char *p : {"lut", "volpack", "volpack_1mat"}) {
+        for (const char *p : {"lut", "lut_levels", "volpack", "volpack_1mat"}) {
             const KernelRow *pk = find_kernel(a, v.label, p);
             const MoveRow *pm = find_move(a, v.label, p);
             if (never && never_move && pk && pm)

@@ -15,8 +15,8 @@
 # vectorized even at -O3 -march=native, so -march=native would not change that comparison either.
 #
 # Linked with the vsh tool objects it reuses (BENCH_VSH_PARTS: the GLM float reference, scenes and
-# materials, volumes, the sphere and phantom generators, raw reading, error statistics, tables,
-# lights), built by the Makefile's own rule - only those, so a fresh `make bench` does not wait for
+# materials, volumes, the sphere and phantom generators, raw reading and its size checks (parse),
+# error statistics, tables, lights), built by the Makefile's own rule - only those, so a fresh `make bench` does not wait for
 # the whole vsh tool - and with build/host/libvolshade.a, -lvolpack -lbenchmark -lpthread.
 
 BENCH_DIR      := $(BUILD)/bench
@@ -25,7 +25,7 @@ BENCH_SRC      := $(wildcard tools/bench/*.cpp)
 BENCH_OBJ      := $(patsubst tools/bench/%.cpp,$(BENCH_DIR)/obj/%.o,$(BENCH_SRC))
 BENCH_BIN      := $(BENCH_DIR)/bench
 BENCH_VSH_PARTS := $(patsubst %,$(HOST)/obj/vsh/%.o,reference scene volume generate raw_io atomic_file stats \
-                   layout_tables light_setup text_table)
+                   layout_tables light_setup text_table parse)
 BENCH_SIMD     := $(BENCH_DIR)/trad_float_simd.txt
 BENCH_JSON     := $(BENCH_DIR)/results.json
 BENCH_CXXFLAGS := -std=c++17 $(BENCH_OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh -Itools/bench

@@ -1,4 +1,4 @@
-// volshade_methods.cpp - the floor and volshade's kernels (trad_float, trad_fixed, paper768, paper128, quarter, lut) as Methods.
+// volshade_methods.cpp - the floor and volshade's kernels (trad_float, trad_fixed, paper768, paper128, quarter, lut, lut_levels, and the reference loops *_ref) as Methods.
 #include <algorithm>
 
 #include "floor_pass.hpp"
@@ -124,17 +124,28 @@ struct TableSpec {
     vsh_layout layout;
     KernelFn fn;
     const char *timed;
+    bool levels; // lut only: attach the level table (vsh_shader_attach_lut_levels)
 };
 
 const TableSpec table_specs[] = {
     {"paper768", VSH_KERNEL_PAPER768, VSH_LAYOUT_PAPER768, vsh_kernel_paper768,
-     "packed voxel: F and G lookups in the paper's two 768x256 tables (786,432 B), add, clamp, material-table read"},
+     "packed voxel: F and G lookups in the paper's two 768x256 tables (786,432 B), add, clamp, material-table read", false},
     {"paper128", VSH_KERNEL_PAPER128, VSH_LAYOUT_PAPER128, vsh_kernel_paper128,
-     "packed voxel: two lookups in one folded 257x256 table (131,584 B), add, clamp, material-table read"},
+     "packed voxel: two lookups in one folded 257x256 table (131,584 B), add, clamp, material-table read", false},
     {"quarter", VSH_KERNEL_QUARTER, VSH_LAYOUT_QUARTER, vsh_kernel_quarter,
-     "packed voxel: two lookups in one 129x129 quarter table (33,282 B) with sign folding, add, clamp, material-table read"},
+     "packed voxel: two lookups in one 129x129 quarter table (33,282 B) with sign folding, add, clamp, material-table read", false},
     {"lut", VSH_KERNEL_LUT, lut_source_layout, vsh_kernel_lut,
-     "packed voxel: one lookup in the per-light 65,536-entry N.L LUT (131,072 B), material-table read"},
+     "packed voxel: one lookup in the per-light 65,536-entry N.L LUT (131,072 B), material-table read", false},
+    {"lut_levels", VSH_KERNEL_LUT, lut_source_layout, vsh_kernel_lut,
+     "packed voxel: one lookup in the per-light level table (131,072 B, rebuilt with the LUT), material-table read",
+     true},
+    // The reference loops (VSH_OPT_TUNED off), beside the tuned ones above: same bits.
+    {"paper768_ref", VSH_KERNEL_PAPER768, VSH_LAYOUT_PAPER768, vsh_kernel_paper768_ref,
+     "reference loop of paper768", false},
+    {"paper128_ref", VSH_KERNEL_PAPER128, VSH_LAYOUT_PAPER128, vsh_kernel_paper128_ref,
+     "reference loop of paper128", false},
+    {"quarter_ref", VSH_KERNEL_QUARTER, VSH_LAYOUT_QUARTER, vsh_kernel_quarter_ref, "reference loop of quarter", false},
+    {"lut_ref", VSH_KERNEL_LUT, lut_source_layout, vsh_kernel_lut_ref, "reference loop of lut", false},
 };
 
 class TableMethod final : public Method {
@@ -158,6 +169,11 @@ public:
         config.n_materials = v.n_materials();
         config.sides = VSH_ONE_SIDED;
         check(vsh_shader_init(&shader_, &config), "vsh_shader_init", v.label + " " + spec.name);
+        if (spec.levels) {
+            levels_.assign(VSH_LUT_ENTRIES, 0);
+            check(vsh_shader_attach_lut_levels(&shader_, levels_.data(), VSH_LUT_LEVELS_BYTES),
+                  "vsh_shader_attach_lut_levels", v.label + " " + spec.name);
+        }
     }
 
     void set_light(const LightSetup &light) override
@@ -183,6 +199,7 @@ private:
     const BenchVolume &v_;
     KernelFn fn_;
     std::vector<vsh_q14> lut_;
+    std::vector<uint16_t> levels_;
     vsh_shader shader_{};
 };
 

@@ -1,6 +1,7 @@
 /* trace_runner.c - the freestanding MIPS I program the cross-check traces under qemu: one measured call per run.
  *
- *   trace_runner kernel NAME SAMPLE.vshn JOB   NAME: paper768 paper128 quarter lut trad_fixed
+ *   trace_runner kernel NAME SAMPLE.vshn JOB   NAME: paper768 paper128 quarter lut lut_levels trad_fixed
+ *                                              (lut_levels: lut with its level table attached)
  *   trace_runner light NAME SAMPLE.vshn JOB    one light move of kernel NAME
  *   trace_runner materials NAME SAMPLE.vshn JOB  the material table kernel NAME shades from
  *   trace_runner tables LAYOUT                 vsh_tables_build of paper768, paper128 or quarter
@@ -37,6 +38,7 @@ static vsh_material materials[256];
 static uint32_t material_table[256u * VSH_NL_LEVELS];
 static vsh_trad_material trad_materials[256];
 static vsh_q14 lut[VSH_LUT_ENTRIES];
+static uint16_t lut_levels[VSH_LUT_ENTRIES]; /* the tuned LUT kernel's level table (shade.h) */
 static vsh_q14 ram_tables[VSH_PAPER768_ENTRIES];
 static uint32_t probe_a[XC_PROBE_MAX], probe_b[XC_PROBE_MAX], probe_out[XC_PROBE_MAX];
 static uint32_t plan_workspace[XC_PLAN_WORKSPACE_BYTES / 4u];
@@ -69,10 +71,11 @@ static vsh_layout layout_named(const char *name)
     return (vsh_layout)0;
 }
 
-/* Table kernels by name; lut reads its LUT built from quarter tables, as the host tool's does. */
+/* Table kernels by name; lut reads its LUT built from quarter tables, as the host tool's does;
+ * lut_levels is the same kernel with its level table attached (see init_table_shader). */
 static int table_kernel_named(const char *name, vsh_kernel *kernel, vsh_layout *layout)
 {
-    if (same(name, "lut")) {
+    if (same(name, "lut") || same(name, "lut_levels")) {
         *kernel = VSH_KERNEL_LUT;
         *layout = VSH_LAYOUT_QUARTER;
         return 1;
@@ -128,7 +131,7 @@ static vsh_light job_light(const xc_job *job)
     return light;
 }
 
-static void init_table_shader(const xc_job *job, vsh_kernel kernel, vsh_layout layout, vsh_shader *s)
+static void init_table_shader(const xc_job *job, const char *name, vsh_kernel kernel, vsh_layout layout, vsh_shader *s)
 {
     vsh_shader_config c = { 0 };
     c.kernel = kernel;
@@ -144,6 +147,8 @@ static void init_table_shader(const xc_job *job, vsh_kernel kernel, vsh_layout l
     c.n_materials = job->n_materials;
     c.sides = job->sides ? VSH_TWO_SIDED : VSH_ONE_SIDED;
     require(vsh_shader_init(s, &c), "vsh_shader_init");
+    if (same(name, "lut_levels"))
+        require(vsh_shader_attach_lut_levels(s, lut_levels, sizeof lut_levels), "vsh_shader_attach_lut_levels");
 }
 
 static void build_materials(const xc_job *job)
@@ -183,7 +188,7 @@ static void run_kernel(const char *name, const xc_job *job)
     } else if (table_kernel_named(name, &kernel, &layout)) {
         vsh_shader s;
         build_materials(job);
-        init_table_shader(job, kernel, layout, &s);
+        init_table_shader(job, name, kernel, layout, &s);
         require(vsh_shader_set_light(&s, job_light(job)), "vsh_shader_set_light");
         xc_mark_begin();
         switch (kernel) {
@@ -220,7 +225,7 @@ static void run_light(const char *name, const xc_job *job)
         vsh_light light = job_light(job);
         vsh_status st;
         build_materials(job);
-        init_table_shader(job, kernel, layout, &s);
+        init_table_shader(job, name, kernel, layout, &s);
         xc_mark_begin();
         st = vsh_shader_set_light(&s, light);
         xc_mark_end();

@@ -218,14 +218,17 @@ double CycleModel::base_of(const std::string &layout) const
 
 std::map<std::string, double> default_base_cycles()
 {
-    // MIPS I cycles per voxel with every access hitting: qemu-mips exec traces of the r3000-be
-    // kernels over 16,384 voxels of the sphere's and the CT head's middle slices (one-sided light
-    // (0.3, 0.5, 0.81)), costed by tools/vsh/r3000_model (1 cycle per instruction, MULT->MFLO
-    // 12-cycle interlock, R3010 latencies); the mean of the two volumes.  Instructions / stalls:
-    // paper768 41.4 / 0, paper128 46.1 / 0, quarter 62.6 / 0, lut 29.4 / 0, trad_fixed 78.8 / 55,
-    // trad_float (hard-float for the R3010) 121.6 / 12.
-    return {{"paper768", 41.4}, {"paper128", 46.1}, {"quarter", 62.6},
-            {"lut", 29.4},      {"trad_fixed", 133.8}, {"trad_float", 133.6}};
+    // MIPS I cycles per voxel with every access hitting, costed by tools/vsh/r3000_model (1 cycle
+    // per instruction, MULT->MFLO 12-cycle interlock, R3010 latencies).  trad_fixed, trad_float:
+    // qemu-mips exec traces of the r3000-be kernels over 16,384 voxels of the sphere's and the CT
+    // head's middle slices (one-sided light (0.3, 0.5, 0.81)), the mean of the two volumes;
+    // instructions / stalls trad_fixed 78.8 / 55, trad_float (hard-float for the R3010) 121.6 / 12.
+    // The table kernels: the tuned loops (VSH_OPT_TUNED = 1, the default), `make crosscheck`'s
+    // dynamic traces over 65,536 sampled voxels, the same on the sphere and the CT head, no stall:
+    // paper768 33.5, paper128 43.5, quarter 52.5, lut 26.75, lut_levels 17.75 (the reference loops,
+    // VSH_OPT_TUNED = 0, by the first method: paper768 41.4, paper128 46.1, quarter 62.6, lut 29.4).
+    return {{"paper768", 33.5}, {"paper128", 43.5},    {"quarter", 52.5},      {"lut", 26.75},
+            {"lut_levels", 17.75}, {"trad_fixed", 133.8}, {"trad_float", 133.6}};
 }
 
 void parse_base_cycles(const std::string &text, const std::string &option, std::map<std::string, double> &into)
@@ -243,7 +246,8 @@ void parse_base_cycles(const std::string &text, const std::string &option, std::
         const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
         const auto &known = cacheprof_layouts();
         if (std::find(known.begin(), known.end(), name) == known.end())
-            throw Error(option, "unknown layout '" + name + "' (known: paper768, paper128, quarter, lut, trad_fixed, trad_float)");
+            throw Error(option, "unknown layout '" + name
+                                    + "' (known: paper768, paper128, quarter, lut, lut_levels, trad_fixed, trad_float)");
         char *end = nullptr;
         errno = 0;
         const double v = std::strtod(value.c_str(), &end);
@@ -255,7 +259,8 @@ void parse_base_cycles(const std::string &text, const std::string &option, std::
 
 const std::vector<std::string> &cacheprof_layouts()
 {
-    static const std::vector<std::string> names = {"paper768", "paper128", "quarter", "lut", "trad_fixed", "trad_float"};
+    static const std::vector<std::string> names = {"paper768", "paper128", "quarter",   "lut",
+                                                   "lut_levels", "trad_fixed", "trad_float"};
     return names;
 }
 
@@ -363,6 +368,7 @@ std::vector<ProfileRow> profile_layout(const VolumeSample &sample, const std::st
     const std::string context = sample.name + " " + layout;
     std::vector<uint32_t> out(n);
     std::vector<vsh_q14> lut;
+    std::vector<uint16_t> lut_levels; // "lut_levels": the level table the kernel then reads instead of the LUT
     KernelMemory mem;
     auto set = [&](Region r, const void *base, uint64_t bytes) {
         mem.base[index_of(r)] = base;
@@ -406,7 +412,7 @@ std::vector<ProfileRow> profile_layout(const VolumeSample &sample, const std::st
             config.kernel = VSH_KERNEL_QUARTER;
             config.layout = VSH_LAYOUT_QUARTER;
             table_kernel = vsh_kernel_quarter_traced;
-        } else if (layout == "lut") {
+        } else if (layout == "lut" || layout == "lut_levels") {
             config.kernel = VSH_KERNEL_LUT;
             config.layout = lut_source_layout;
             table_kernel = vsh_kernel_lut_traced;
@@ -423,10 +429,18 @@ std::vector<ProfileRow> profile_layout(const VolumeSample &sample, const std::st
         config.n_materials = sample.n_materials;
         config.sides = sides;
         check(vsh_shader_init(&shader, &config), "vsh_shader_init", context);
+        if (layout == "lut_levels") {
+            lut_levels.assign(VSH_LUT_ENTRIES, 0);
+            check(vsh_shader_attach_lut_levels(&shader, lut_levels.data(), VSH_LUT_LEVELS_BYTES),
+                  "vsh_shader_attach_lut_levels", context);
+        }
         check(vsh_shader_set_light(&shader, light.light), "vsh_shader_set_light", context);
         set(Region::voxels, sample.packed.data(), n * sizeof(uint32_t));
         set(Region::materials, sample.material_table.data(), config.material_bytes);
-        if (config.kernel == VSH_KERNEL_LUT)
+        // The LUT region is whichever per-light table the kernel reads: the level table when attached.
+        if (!lut_levels.empty())
+            set(Region::lut, lut_levels.data(), VSH_LUT_LEVELS_BYTES);
+        else if (config.kernel == VSH_KERNEL_LUT)
             set(Region::lut, lut.data(), VSH_LUT_BYTES);
         else
             set(Region::tables, config.tables, config.table_bytes);

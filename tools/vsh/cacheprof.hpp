@@ -133,7 +133,7 @@ std::map<std::string, double> default_base_cycles();
 // "paper128=46,quarter=62.5": overrides on top of `into`; throws Error(option, ...) on a bad item.
 void parse_base_cycles(const std::string &text, const std::string &option, std::map<std::string, double> &into);
 
-// "paper768", "paper128", "quarter", "lut", "trad_fixed", "trad_float".
+// "paper768", "paper128", "quarter", "lut", "lut_levels" (lut with its level table), "trad_fixed", "trad_float".
 const std::vector<std::string> &cacheprof_layouts();
 
 // What every layout shades for one volume: the sampled voxels in each kernel's input format

@@ -397,7 +397,8 @@ void write_cacheprof_plot(const std::string &path, const ReportContext &ctx, con
 {
     static const std::map<std::string, Rgb> colors = {
         {"paper768", {0.12f, 0.47f, 0.71f}}, {"paper128", {1.00f, 0.50f, 0.05f}},   {"quarter", {0.17f, 0.63f, 0.17f}},
-        {"lut", {0.84f, 0.15f, 0.16f}},      {"trad_fixed", {0.58f, 0.40f, 0.74f}}, {"trad_float", {0.55f, 0.34f, 0.29f}}};
+        {"lut", {0.84f, 0.15f, 0.16f}},      {"trad_fixed", {0.58f, 0.40f, 0.74f}}, {"trad_float", {0.55f, 0.34f, 0.29f}},
+        {"lut_levels", {0.89f, 0.47f, 0.76f}}};
     const auto layouts = distinct<std::string>(summary, [](const ProfileSummary &s) { return s.layout; });
     const auto placements = placements_in(summary);
     std::vector<uint32_t> lines;

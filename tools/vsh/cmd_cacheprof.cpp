@@ -47,12 +47,16 @@ Cycles
   r3000-be kernels over 16,384 voxels of the sphere's and the CT head's middle slices
   (one-sided, light 0.3,0.5,0.81), costed with tools/vsh/r3000_model (one cycle per
   instruction, 12-cycle MULT->MFLO interlock, R3010 FPU latencies), mean of the two volumes:
-    paper768 41.4, paper128 46.1, quarter 62.6, lut 29.4 (instructions, no stalls);
     trad_fixed 133.8 (78.8 instructions + 55 MULT/MFLO stall cycles);
     trad_float 133.6 (121.6 instructions + 12 R3010 stall cycles; hard-float build).
-  The traced stream has one access per voxel word; the MIPS table kernels also load the phi
-  byte of that word (lbu) right beside the word load: one of the two always hits, so the
-  misses are the same, only the access count differs (5 loads per voxel on MIPS, 4 traced).
+  The table kernels are the tuned loops (VSH_OPT_TUNED=1, the default), from make crosscheck's
+  dynamic traces over 65,536 sampled voxels (the same on both volumes; instructions, no stalls):
+    paper768 33.5, paper128 43.5, quarter 52.5, lut 26.75, lut_levels 17.75
+  (lut_levels: lut with its level table attached).  The reference loops (VSH_OPT_TUNED=0), by
+  the first method: paper768 41.4, paper128 46.1, quarter 62.6, lut 29.4; they also load the
+  phi byte of the voxel word (lbu) beside the word itself, a load that always hits.  The tuned
+  quarter loop reads two words of constant row folds per voxel (4,088 bytes, kernel_quarter.c)
+  that the traced stream leaves out.
 
 Placement
   naive    one arena, regions back to back (tables or LUT, materials, voxels, output).
@@ -158,7 +162,8 @@ void run_cacheprof(const CacheprofOptions &o)
     std::vector<std::string> layouts;
     for (const std::string &l : split_list(o.layouts)) {
         if (std::find(known.begin(), known.end(), l) == known.end())
-            throw Error("--layouts", "unknown layout '" + l + "' (known: paper768, paper128, quarter, lut, trad_fixed, trad_float)");
+            throw Error("--layouts", "unknown layout '" + l
+                                         + "' (known: paper768, paper128, quarter, lut, lut_levels, trad_fixed, trad_float)");
         if (std::find(layouts.begin(), layouts.end(), l) == layouts.end())
             layouts.push_back(l);
     }

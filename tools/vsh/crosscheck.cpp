@@ -185,7 +185,7 @@ std::optional<uint64_t> stated_multiplications(const std::string &kernel)
     // every table kernel and the LUT.
     if (kernel == "trad_float" || kernel == "trad_fixed")
         return 6;
-    if (kernel == "paper768" || kernel == "paper128" || kernel == "quarter" || kernel == "lut")
+    if (kernel == "paper768" || kernel == "paper128" || kernel == "quarter" || kernel == "lut" || kernel == "lut_levels")
         return 0;
     return std::nullopt;
 }

@@ -71,7 +71,7 @@ double modelled(const KernelFigures &k, const r3000::CostModel &m)
 
 bool is_table(const std::string &name)
 {
-    return name == "paper768" || name == "paper128" || name == "quarter" || name == "lut";
+    return name == "paper768" || name == "paper128" || name == "quarter" || name == "lut" || name == "lut_levels";
 }
 
 // T_trad and T_new of the headline ratio: trad_fixed (the library's traditional baseline, all
@@ -83,7 +83,7 @@ std::pair<const KernelFigures *, const KernelFigures *> headline(const VolumeFig
     if (!trad)
         trad = find(v, "trad_float");
     const KernelFigures *fresh = nullptr;
-    for (const char *n : {"paper768", "paper128", "quarter", "lut"})
+    for (const char *n : {"paper768", "paper128", "quarter", "lut", "lut_levels"})
         if (!fresh)
             fresh = find(v, n);
     return {trad, fresh};
@@ -291,15 +291,16 @@ void print_shared(std::ostream &out, const SharedFigures &s, const std::vector<V
             t.add({"per light move: " + l.kernel + " (" + l.what + ")", "-", "-", "-", "-", "-", "-", "-", "-"});
             continue;
         }
-        row("per light move: " + l.kernel + " (" + l.what + ")", l.kernel == "lut" ? VSH_LUT_ENTRIES : 0, l.static_mults,
+        const bool rebuilds = l.kernel == "lut" || l.kernel == "lut_levels";
+        row("per light move: " + l.kernel + " (" + l.what + ")", rebuilds ? VSH_LUT_ENTRIES : 0, l.static_mults,
             l.run);
     }
     t.print(out);
     for (const LightMove &l : s.light_moves) {
-        if (l.kernel != "lut" || !l.run.ran || !l.run.error.empty())
+        if ((l.kernel != "lut" && l.kernel != "lut_levels") || !l.run.ran || !l.run.error.empty())
             continue;
         for (const VolumeFigures &v : volumes)
-            out << "   lut: one light move costs " << l.run.trace.cycles << " modelled cycles, i.e. "
+            out << "   " << l.kernel << ": one light move costs " << l.run.trace.cycles << " modelled cycles, i.e. "
                 << fixed(double(l.run.trace.cycles) / double(v.voxels), 2) << " cycles per voxel of " << v.name
                 << " on top of its per-voxel cost (no multiplication: additions and table reads)\n";
     }

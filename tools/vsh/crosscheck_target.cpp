@@ -43,6 +43,8 @@ const KernelSpec specs[] = {
     {"paper128", "kernel_paper128.o", false, 1.0, "shader.o", "vsh_shader_set_light: new table origin only"},
     {"quarter", "kernel_quarter.o", false, 1.0, "shader.o", "vsh_shader_set_light: new table origin only"},
     {"lut", "kernel_lut.o", false, 1.0, "shader.o", "vsh_shader_set_light: LUT rebuild, 65,536 entries"},
+    {"lut_levels", "kernel_lut.o", false, 1.0, "shader.o",
+     "vsh_shader_set_light: LUT and level-table rebuild, 2 x 65,536 entries"},
 };
 
 const KernelSpec *spec_of(const std::string &name)
@@ -258,7 +260,7 @@ void Target::plan_shared(SharedFigures &s, const VolumeFigures &v, const LayoutT
     for (vsh_layout layout : LayoutTables::layouts()) {
         // Only the layouts the chosen kernels read (lut builds its LUT from quarter tables).
         const std::string name = vsh_layout_name(layout);
-        if (!wanted(name) && !(name == "quarter" && wanted("lut")))
+        if (!wanted(name) && !(name == "quarter" && (wanted("lut") || wanted("lut_levels"))))
             continue;
         TableBuild t;
         t.layout = vsh_layout_name(layout);
@@ -287,7 +289,8 @@ void Target::plan_shared(SharedFigures &s, const VolumeFigures &v, const LayoutT
         if (spec.light_objects) {
             l.static_mults = static_mults(words(spec.light_objects));
             l.run.expected_key = "light_fnv";
-            if (l.kernel == "lut") {
+            if (l.kernel == "lut" || l.kernel == "lut_levels") {
+                // The runner reports the LUT's checksum for both (the level table is derived from it).
                 vsh_shader shader{};
                 vsh_shader_config c{};
                 std::vector<vsh_q14> lut(VSH_LUT_ENTRIES);
@@ -318,7 +321,7 @@ void Target::plan_shared(SharedFigures &s, const VolumeFigures &v, const LayoutT
     for (LightMove &l : s.light_moves)
         if (const KernelSpec *spec = spec_of(l.kernel); spec && spec->light_objects)
             add_job(l.run, {"light", l.kernel, v.setup_sample_file.string(), v.setup_job_file.string()}, false, {},
-                    l.kernel == "lut" ? 65536.0 * 10 : 1000.0);
+                    l.kernel == "lut" || l.kernel == "lut_levels" ? 65536.0 * 10 : 1000.0);
 }
 
 void Target::plan_probe(TargetRun &run, uint32_t elements, uint32_t expected_fnv)

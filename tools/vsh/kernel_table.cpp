@@ -1,7 +1,8 @@
-// kernel_table.cpp - the table kernels behind the Kernel interface: paper768, paper128, quarter and the per-light LUT.
+// kernel_table.cpp - the table kernels behind the Kernel interface: paper768, paper128, quarter and the per-light LUT (with or without its level table).
 #include <algorithm>
 #include <cstdio>
 
+#include "error.hpp"
 #include "kernels.hpp"
 #include "timing.hpp"
 
@@ -15,7 +16,8 @@ constexpr vsh_layout lut_source_layout = VSH_LAYOUT_QUARTER;
 
 class TableKernel final : public Kernel {
 public:
-    TableKernel(vsh_kernel kernel, const KernelInputs &in) : voxels_(in.packed.data()), n_(in.packed.size())
+    TableKernel(vsh_kernel kernel, const KernelInputs &in, bool levels)
+        : voxels_(in.packed.data()), n_(in.packed.size())
     {
         const std::string &name = in.scene.volume.name;
         vsh_shader_config config{};
@@ -52,6 +54,11 @@ public:
         config.n_materials = static_cast<uint32_t>(in.scene.materials.size());
         config.sides = in.sides;
         check(vsh_shader_init(&shader_, &config), "vsh_shader_init", name);
+        if (levels) {
+            levels_.assign(VSH_LUT_ENTRIES, 0);
+            check(vsh_shader_attach_lut_levels(&shader_, levels_.data(), VSH_LUT_LEVELS_BYTES),
+                  "vsh_shader_attach_lut_levels", name);
+        }
 
         if (kernel == VSH_KERNEL_LUT) {
             vsh_status status = VSH_OK;
@@ -64,10 +71,11 @@ public:
             const char *layout_name = vsh_layout_name(lut_source_layout);
             char line[200];
             std::snprintf(line, sizeof line,
-                          "lut: per-light rebuild %.1f us (%u entries from %s tables, %u bytes), "
+                          "%s: per-light rebuild %.1f us (%u entries from %s tables, %u bytes%s), "
                           "i.e. +%.3f ns/voxel for one light over this volume",
-                          rebuild_seconds_ * 1e6, VSH_LUT_ENTRIES, layout_name ? layout_name : "?", VSH_LUT_BYTES,
-                          n_ ? rebuild_seconds_ * 1e9 / double(n_) : 0.0);
+                          levels ? "lut_levels" : "lut", rebuild_seconds_ * 1e6, VSH_LUT_ENTRIES,
+                          layout_name ? layout_name : "?", VSH_LUT_BYTES,
+                          levels ? ", and the level table" : "", n_ ? rebuild_seconds_ * 1e9 / double(n_) : 0.0);
             note_ = line;
         } else {
             check(vsh_shader_set_light(&shader_, in.light), "vsh_shader_set_light", name);
@@ -93,6 +101,7 @@ private:
     const uint32_t *voxels_;
     size_t n_;
     std::vector<vsh_q14> lut_;
+    std::vector<uint16_t> levels_;
     vsh_shader shader_{};
     KernelFn plain_ = nullptr;
     KernelFn counted_ = nullptr;
@@ -102,9 +111,11 @@ private:
 
 } // namespace
 
-std::unique_ptr<Kernel> make_table_kernel(vsh_kernel kernel, const KernelInputs &inputs)
+std::unique_ptr<Kernel> make_table_kernel(vsh_kernel kernel, const KernelInputs &inputs, bool levels)
 {
-    return std::make_unique<TableKernel>(kernel, inputs);
+    if (levels && kernel != VSH_KERNEL_LUT)
+        throw Error("kernel", "a level table belongs to the lut kernel only");
+    return std::make_unique<TableKernel>(kernel, inputs, levels);
 }
 
 } // namespace vsh

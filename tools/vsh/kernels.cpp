@@ -8,13 +8,14 @@ namespace vsh {
 const std::vector<std::string> &kernel_names()
 {
     static const std::vector<std::string> names = {"trad_float", "trad_fixed", "paper768",
-                                                   "paper128", "quarter", "lut"};
+                                                   "paper128", "quarter", "lut", "lut_levels"};
     return names;
 }
 
 bool is_table_kernel(const std::string &name)
 {
-    return name == "paper768" || name == "paper128" || name == "quarter" || name == "lut";
+    return name == "paper768" || name == "paper128" || name == "quarter" || name == "lut"
+        || name == "lut_levels";
 }
 
 std::unique_ptr<Kernel> make_kernel(const std::string &name, const KernelInputs &inputs)
@@ -31,6 +32,8 @@ std::unique_ptr<Kernel> make_kernel(const std::string &name, const KernelInputs 
         return make_table_kernel(VSH_KERNEL_QUARTER, inputs);
     if (name == "lut")
         return make_table_kernel(VSH_KERNEL_LUT, inputs);
+    if (name == "lut_levels")
+        return make_table_kernel(VSH_KERNEL_LUT, inputs, true);
     throw Error("kernel", "unknown kernel '" + name + "'");
 }
 

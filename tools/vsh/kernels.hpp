@@ -36,7 +36,8 @@ public:
     virtual std::string note() const { return {}; }
 };
 
-// "trad_float", "trad_fixed", "paper768", "paper128", "quarter", "lut", in that order.
+// "trad_float", "trad_fixed", "paper768", "paper128", "quarter", "lut", "lut_levels", in that order
+// ("lut_levels": the LUT kernel with its level table attached, vsh_shader_attach_lut_levels).
 const std::vector<std::string> &kernel_names();
 bool is_table_kernel(const std::string &name);
 
@@ -46,7 +47,8 @@ std::unique_ptr<Kernel> make_kernel(const std::string &name, const KernelInputs 
 // The two families (kernel_trad.cpp, kernel_table.cpp).
 std::unique_ptr<Kernel> make_trad_float_kernel(const KernelInputs &inputs);
 std::unique_ptr<Kernel> make_trad_fixed_kernel(const KernelInputs &inputs);
-std::unique_ptr<Kernel> make_table_kernel(vsh_kernel kernel, const KernelInputs &inputs);
+// levels (VSH_KERNEL_LUT only): attach the LUT kernel's level table.
+std::unique_ptr<Kernel> make_table_kernel(vsh_kernel kernel, const KernelInputs &inputs, bool levels = false);
 
 // Voxels shaded per batch when a kernel's N.L is converted to doubles.
 constexpr size_t nl_batch = 65536;
