@@ -965,6 +965,96 @@ static int write_nvol(const char *path)
     return 0;
 }
 
+/* ---- the octahedral normal code (golden.h's octa block) ---- */
+static uint32_t octa_encode_out[GOLDEN_ENCODE_CASES];
+static uint32_t octa_hard_encode_out[GOLDEN_HARD_ENCODES];
+static uint32_t octa_decode_fnv;
+static const golden_light octa_lights[GOLDEN_OCTA_LIGHTS] = {
+    { 0, 0, 0, 0 }, { 255, 128, 0, 0 }, { 128, 0, 0, 0 }, { 127, 255, 0, 0 }, { 64, 37, 0, 0 }, { 200, 201, 0, 0 },
+};
+static uint32_t octa_lut_fnv[GOLDEN_OCTA_LIGHTS];
+static int16_t octa_lut_samples[GOLDEN_OCTA_LIGHTS][GOLDEN_OCTA_LUT_SAMPLES];
+static uint32_t octa_norm_out[GOLDEN_NORM_VOXELS];
+
+static uint32_t octa_word(const golden_encode_case *e)
+{
+    uint32_t mag, code;
+    vsh_status st = vsh_octa_encode_gradient(e->g, e->mag_shift, &mag, &code);
+    if (st != VSH_OK)
+        die("vsh_octa_encode_gradient", st);
+    return mag << 16 | code;
+}
+
+/* Runs after encode_cases, normalize_case and hard_encode_cases (their inputs). */
+static void octa_cases(void)
+{
+    uint32_t k, i;
+    vsh_volume v;
+    vsh_normalize_params p;
+    vsh_status st;
+    for (k = 0; k < GOLDEN_ENCODE_CASES; ++k)
+        octa_encode_out[k] = octa_word(&enc[k]);
+    for (k = 0; k < GOLDEN_HARD_ENCODES; ++k)
+        octa_hard_encode_out[k] = octa_word(&hard_enc[k]);
+    octa_decode_fnv = VSH_FNV_OFFSET;
+    for (k = 0; k < 65536u; ++k) {
+        int32_t n[3];
+        uint32_t w[3];
+        vsh_octa_decode_q14(k, n);
+        for (i = 0; i < 3; ++i)
+            w[i] = (uint32_t)n[i];
+        octa_decode_fnv = vsh_fnv1a_words(octa_decode_fnv, w, 3);
+    }
+    for (k = 0; k < GOLDEN_OCTA_LIGHTS; ++k) {
+        vsh_light l;
+        l.phi = octa_lights[k].phi;
+        l.theta = octa_lights[k].theta;
+        if ((st = vsh_octa_lut_build(&l, lut, sizeof lut)) != VSH_OK)
+            die("vsh_octa_lut_build", st);
+        octa_lut_fnv[k] = golden_fnv_q14(lut, VSH_LUT_ENTRIES);
+        for (i = 0; i < GOLDEN_OCTA_LUT_SAMPLES; ++i)
+            octa_lut_samples[k][i] = lut[i * 97u];
+    }
+    v.data = norm_in;
+    v.type = VSH_SCALAR_S16;
+    v.nx = GOLDEN_NORM_NX;
+    v.ny = GOLDEN_NORM_NY;
+    v.nz = GOLDEN_NORM_NZ;
+    p.classify = classify;
+    p.classify_shift = 4;
+    p.weight[0] = 2;
+    p.weight[1] = 2;
+    p.weight[2] = 1;
+    p.mag_shift = 3;
+    if ((st = vsh_octa_normalize(&v, &p, octa_norm_out, GOLDEN_NORM_VOXELS)) != VSH_OK)
+        die("vsh_octa_normalize", st);
+}
+
+static void emit_octa(FILE *f)
+{
+    uint32_t k;
+    fprintf(f, "\n/* ---- the octahedral normal code ---- */\n");
+    EMIT_ARRAY(f, "const uint32_t golden_octa_encode[GOLDEN_ENCODE_CASES]", GOLDEN_ENCODE_CASES, "0x%08xu",
+               octa_encode_out[i_]);
+    EMIT_ARRAY(f, "const uint32_t golden_octa_hard_encode[GOLDEN_HARD_ENCODES]", GOLDEN_HARD_ENCODES, "0x%08xu",
+               octa_hard_encode_out[i_]);
+    fprintf(f, "const uint32_t golden_octa_decode_fnv = %uu;\n", octa_decode_fnv);
+    EMIT_ARRAY(f, "const golden_light golden_octa_lights[GOLDEN_OCTA_LIGHTS]", GOLDEN_OCTA_LIGHTS, "{ %u, %u, 0, 0 }",
+               octa_lights[i_].phi, octa_lights[i_].theta);
+    EMIT_ARRAY(f, "const uint32_t golden_octa_lut_fnv[GOLDEN_OCTA_LIGHTS]", GOLDEN_OCTA_LIGHTS, "%uu", octa_lut_fnv[i_]);
+    fprintf(f, "const int16_t golden_octa_lut_samples[GOLDEN_OCTA_LIGHTS][GOLDEN_OCTA_LUT_SAMPLES] = {");
+    for (k = 0; k < GOLDEN_OCTA_LIGHTS; ++k) {
+        fprintf(f, "\n  {");
+        uint32_t i;
+        for (i = 0; i < GOLDEN_OCTA_LUT_SAMPLES; ++i)
+            fprintf(f, "%s%d,", i % 12 == 0 ? "\n    " : " ", octa_lut_samples[k][i]);
+        fprintf(f, "\n  },");
+    }
+    fprintf(f, "\n};\n");
+    EMIT_ARRAY(f, "const uint32_t golden_octa_norm_out[GOLDEN_NORM_VOXELS]", GOLDEN_NORM_VOXELS, "0x%08xu",
+               octa_norm_out[i_]);
+}
+
 int main(int argc, char **argv)
 {
     char tmp[4096];
@@ -988,6 +1078,7 @@ int main(int argc, char **argv)
     hard_shape_cases();
     hard_light_cases();
     render_cases();
+    octa_cases();
     snprintf(tmp, sizeof tmp, "%s.tmp", argv[2]);
     f = fopen(tmp, "w");
     if (f == NULL) {
@@ -995,6 +1086,7 @@ int main(int argc, char **argv)
         return 1;
     }
     emit(f);
+    emit_octa(f);
     if (fclose(f) != 0 || rename(tmp, argv[2]) != 0) {
         perror(argv[2]);
         remove(tmp);

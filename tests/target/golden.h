@@ -244,4 +244,20 @@ extern const uint32_t golden_render_view_words[GOLDEN_RENDER_VIEWS][GOLDEN_VIEW_
 extern const uint32_t golden_render_stats[GOLDEN_RENDER_VIEWS][4]; /* slices, samples, transparent, terminated (low words) */
 extern const uint8_t golden_render_rgb[GOLDEN_RENDER_VIEWS][GOLDEN_RENDER_IMAGE_BYTES];
 
+/* ---- the octahedral normal code (octa.h) ----------------------------------
+ * The gradients of golden_encode and golden_hard_encode again, octa-coded
+ * (magnitude << 16 | code); vsh_octa_decode_q14 of all 65,536 codes (FNV-1a
+ * of the components as 32-bit words); the octa LUT of a few lights (FNV-1a
+ * of every entry, and every 97th entry); and vsh_octa_normalize of the
+ * golden normalization volume with check_normalize's parameters. */
+#define GOLDEN_OCTA_LIGHTS 6
+#define GOLDEN_OCTA_LUT_SAMPLES 676 /* entries 0, 97, 194, ... */
+extern const uint32_t golden_octa_encode[GOLDEN_ENCODE_CASES];
+extern const uint32_t golden_octa_hard_encode[GOLDEN_HARD_ENCODES];
+extern const uint32_t golden_octa_decode_fnv;
+extern const golden_light golden_octa_lights[GOLDEN_OCTA_LIGHTS];
+extern const uint32_t golden_octa_lut_fnv[GOLDEN_OCTA_LIGHTS];
+extern const int16_t golden_octa_lut_samples[GOLDEN_OCTA_LIGHTS][GOLDEN_OCTA_LUT_SAMPLES];
+extern const uint32_t golden_octa_norm_out[GOLDEN_NORM_VOXELS];
+
 #endif /* VSH_GOLDEN_H */

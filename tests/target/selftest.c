@@ -582,6 +582,67 @@ static void check_nvol_file(const char *path)
     }
 }
 
+/* ---- the octahedral normal code (golden.h's octa block) ---- */
+static vsh_q14 octa_lut[VSH_LUT_ENTRIES];
+static uint32_t octa_norm[GOLDEN_NORM_VOXELS];
+
+static uint32_t octa_word(const golden_encode_case *e)
+{
+    uint32_t mag = 0, code = 0;
+    (void)vsh_octa_encode_gradient(e->g, e->mag_shift, &mag, &code);
+    return mag << 16 | code;
+}
+
+static void check_octa(void)
+{
+    uint32_t k, i, h, got;
+    vsh_volume v;
+    vsh_normalize_params p;
+    for (k = 0; k < GOLDEN_ENCODE_CASES; ++k) {
+        got = octa_word(&golden_encode[k]);
+        check(got == golden_octa_encode[k], "octa encode", k, got, golden_octa_encode[k]);
+    }
+    for (k = 0; k < GOLDEN_HARD_ENCODES; ++k) {
+        got = octa_word(&golden_hard_encode[k]);
+        check(got == golden_octa_hard_encode[k], "octa hard encode", k, got, golden_octa_hard_encode[k]);
+    }
+    h = VSH_FNV_OFFSET;
+    for (k = 0; k < 65536u; ++k) {
+        int32_t n[3];
+        uint32_t w[3];
+        vsh_octa_decode_q14(k, n);
+        for (i = 0; i < 3; ++i)
+            w[i] = (uint32_t)n[i];
+        h = vsh_fnv1a_words(h, w, 3);
+    }
+    check(h == golden_octa_decode_fnv, "octa decode checksum", 0, h, golden_octa_decode_fnv);
+    for (k = 0; k < GOLDEN_OCTA_LIGHTS; ++k) {
+        vsh_light l;
+        l.phi = golden_octa_lights[k].phi;
+        l.theta = golden_octa_lights[k].theta;
+        check(vsh_octa_lut_build(&l, octa_lut, sizeof octa_lut) == VSH_OK, "octa lut build", k, 0, 0);
+        h = golden_fnv_q14(octa_lut, VSH_LUT_ENTRIES);
+        check(h == golden_octa_lut_fnv[k], "octa lut checksum", k, h, golden_octa_lut_fnv[k]);
+        for (i = 0; i < GOLDEN_OCTA_LUT_SAMPLES; ++i)
+            check(octa_lut[i * 97u] == golden_octa_lut_samples[k][i], "octa lut entry", k * 65536u + i * 97u,
+                  (uint32_t)(uint16_t)octa_lut[i * 97u], (uint32_t)(uint16_t)golden_octa_lut_samples[k][i]);
+    }
+    v.data = golden_norm_in;
+    v.type = VSH_SCALAR_S16;
+    v.nx = GOLDEN_NORM_NX;
+    v.ny = GOLDEN_NORM_NY;
+    v.nz = GOLDEN_NORM_NZ;
+    p.classify = golden_norm_classify;
+    p.classify_shift = 4;
+    p.weight[0] = 2;
+    p.weight[1] = 2;
+    p.weight[2] = 1;
+    p.mag_shift = 3;
+    check(vsh_octa_normalize(&v, &p, octa_norm, GOLDEN_NORM_VOXELS) == VSH_OK, "octa normalize", 0, 0, 0);
+    for (i = 0; i < GOLDEN_NORM_VOXELS; ++i)
+        check(octa_norm[i] == golden_octa_norm_out[i], "octa normalize", i, octa_norm[i], golden_octa_norm_out[i]);
+}
+
 int vsh_selftest_main(long *sp)
 {
     long argc = sp[0];
@@ -596,6 +657,7 @@ int vsh_selftest_main(long *sp)
     check_lights();
     check_hard_cases();
     check_renders();
+    check_octa();
     if (argc > 1)
         check_nvol_file(argv[1]);
     out_u32(passed);
