@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cmd_tradeoff.hpp"
+
 namespace vsh {
 
 struct GenOptions {

@@ -22,6 +22,7 @@ int main(int argc, char **argv)
         vsh::PlanCostOptions plan_cost_options;
         vsh::RenderOptions render_options;
         vsh::TablesOptions tables_options;
+        vsh::TradeoffOptions tradeoff_options;
         CLI::App *gen = vsh::add_gen_command(app, gen_options);
         CLI::App *demo = vsh::add_demo_command(app, demo_options);
         CLI::App *crosscheck = vsh::add_crosscheck_command(app, crosscheck_options);
@@ -29,6 +30,7 @@ int main(int argc, char **argv)
         CLI::App *plan_cost = vsh::add_plan_cost_command(app, plan_cost_options);
         CLI::App *render = vsh::add_render_command(app, render_options);
         CLI::App *tables = vsh::add_tables_command(app, tables_options);
+        CLI::App *tradeoff = vsh::add_tradeoff_command(app, tradeoff_options);
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError &e) {
@@ -51,6 +53,8 @@ int main(int argc, char **argv)
             vsh::run_render(render_options);
         else if (tables->parsed())
             vsh::run_tables(tables_options);
+        else if (tradeoff->parsed())
+            vsh::run_tradeoff(tradeoff_options);
         return 0;
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";

@@ -1,0 +1,208 @@
+// tradeoff_target.cpp - the trade-off's qemu runs: runner and object per configuration, link-map ranges, parallel traces, checksums.
+#include "tradeoff_target.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "crosscheck_process.hpp"
+#include "error.hpp"
+#include "mips_trace.hpp"
+#include "progress.hpp"
+
+namespace vsh {
+namespace {
+
+// ".text 0x00402390 0x230 path/lib.a(object.o)" lines of a GNU ld map: object basename -> range.
+std::map<std::string, std::pair<uint64_t, uint64_t>> text_ranges(const std::filesystem::path &map)
+{
+    std::ifstream in(map);
+    if (!in)
+        throw Error(map.string(), "cannot read the runner's link map (run `make tradeoff`)");
+    std::map<std::string, std::pair<uint64_t, uint64_t>> out;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind(" .text", 0) != 0 || (line.size() > 6 && line[6] != ' '))
+            continue;
+        std::istringstream f(line);
+        std::string section, addr, size, object;
+        if (!(f >> section >> addr >> size >> object) || addr.rfind("0x", 0) != 0)
+            continue;
+        const uint64_t a = std::stoull(addr, nullptr, 16), s = std::stoull(size, nullptr, 16);
+        if (s == 0)
+            continue;
+        if (const size_t open = object.find('('); open != std::string::npos && object.back() == ')')
+            object = object.substr(open + 1, object.size() - open - 2);
+        else
+            object = std::filesystem::path(object).filename().string();
+        out[object] = {a, s};
+    }
+    return out;
+}
+
+struct Runner {
+    std::filesystem::path path;
+    std::map<std::string, std::pair<uint64_t, uint64_t>> ranges;
+    const char *cpu;
+};
+
+std::string hex(uint64_t v)
+{
+    char b[24];
+    std::snprintf(b, sizeof b, "0x%llx", static_cast<unsigned long long>(v));
+    return b;
+}
+
+std::string fnv_text(uint32_t v)
+{
+    char b[16];
+    std::snprintf(b, sizeof b, "0x%08x", v);
+    return b;
+}
+
+struct Run {
+    const TargetJob *job;
+    std::vector<std::string> argv;
+    TraceCounts counts;
+    std::string fnv, error;
+};
+
+} // namespace
+
+void run_tradeoff_target(const TradeoffTarget &t, const std::vector<TargetJob> &jobs, std::vector<ConfigResult> &results,
+                         std::vector<std::string> &notes)
+{
+    const std::filesystem::path xc = t.build / "crosscheck" / "r3000-be";
+    const std::filesystem::path variant = t.build / "tradeoff" / "r3000-be" / "variant_runner";
+    std::map<std::string, Runner> runners;
+    auto runner = [&](const std::string &key, const std::filesystem::path &p, const char *cpu) -> Runner & {
+        auto it = runners.find(key);
+        if (it != runners.end())
+            return it->second;
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(p, ec))
+            throw Error(p.string(), "MIPS runner not built: run `make tradeoff` (or pass --no-target)");
+        return runners[key] = Runner{p, text_ranges(p.string() + ".map"), cpu};
+    };
+    std::vector<Run> runs;
+    for (const TargetJob &j : jobs) {
+        const ConfigResult *cr = nullptr;
+        for (const ConfigResult &r : results)
+            if (r.config.name == j.config)
+                cr = &r;
+        if (!cr)
+            continue;
+        const TradeoffConfig &c = cr->config;
+        Run r;
+        r.job = &j;
+        const Runner *rn = nullptr;
+        std::vector<std::string> args, objects;
+        if (c.family == "spherical") {
+            rn = &runner("variant", variant, "4Kc");
+            args = {"kernel", c.ops->name, c.layout, j.sample_file.string(), j.job_file.string(),
+                    std::to_string(j.light_phi), std::to_string(j.light_theta)};
+            objects = {std::string(c.ops->name) + "_variant_kernels.o"};
+        } else if (c.family == "octahedral") {
+            rn = &runner("variant", variant, "4Kc");
+            args = {"octa", j.sample_file.string(), j.job_file.string()};
+            objects = {"kernel_lut.o"};
+        } else if (c.family == "trad_fixed") {
+            rn = &runner("trad", xc / "trace_runner", "4Kc");
+            args = {"kernel", "trad_fixed", j.sample_file.string(), j.job_file.string()};
+            objects = {"kernel_trad_fixed.o"};
+        } else {
+            rn = &runner("trad_fp", xc / "trace_runner_fp", "24Kf");
+            args = {"kernel", "trad_float", j.sample_file.string(), j.job_file.string()};
+            objects = {"kernel_trad_float.o"};
+        }
+        objects.push_back("runner_mark.o");
+        std::string filter;
+        for (const std::string &o : objects) {
+            const auto it = rn->ranges.find(o);
+            if (it == rn->ranges.end())
+                throw Error(o, "not in the runner's link map (" + rn->path.string() + ".map)");
+            filter += (filter.empty() ? "" : ",") + hex(it->second.first) + "+" + hex(it->second.second);
+        }
+        r.argv = {t.qemu, "-cpu", rn->cpu, "-d", "in_asm,exec,nochain", "-dfilter", filter, rn->path.string()};
+        r.argv.insert(r.argv.end(), args.begin(), args.end());
+        runs.push_back(std::move(r));
+    }
+
+    const std::filesystem::path work = t.build / "tradeoff" / "work";
+    std::error_code ec;
+    std::filesystem::create_directories(work, ec);
+    std::atomic<size_t> next{0}, done{0};
+    std::mutex mutex;
+    auto execute = [&](Run &r) {
+        const std::filesystem::path out = work / (r.job->volume + "_" + r.job->config + ".out");
+        try {
+            TraceAnalyzer analyzer(t.model);
+            const int status = run_streaming_stderr(r.argv, out, [&](std::string_view c) { analyzer.feed(c); });
+            std::ifstream in(out);
+            std::string line, error;
+            while (std::getline(in, line)) {
+                std::istringstream f(line);
+                std::string tag, key, value;
+                if (!(f >> tag >> key) || tag != "xc")
+                    continue;
+                std::getline(f, value);
+                value.erase(0, value.find_first_not_of(' '));
+                if (key == "error")
+                    error = value;
+                else if (key == "rgba_fnv")
+                    r.fnv = value;
+            }
+            if (status != 0 || !error.empty())
+                throw Error(r.job->config, "runner failed (exit status " + std::to_string(status) + ") " + error
+                                               + "; command: " + command_line(r.argv));
+            r.counts = analyzer.finish();
+        } catch (const std::exception &e) {
+            r.error = e.what();
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        progress("qemu trace " + std::to_string(++done) + "/" + std::to_string(runs.size()) + ": " + r.job->volume + " "
+                 + r.job->config + (r.error.empty() ? "" : " FAILED"));
+    };
+    std::vector<std::thread> pool;
+    for (int k = 0; k < std::max(1, std::min<int>(t.jobs, int(runs.size()))); ++k)
+        pool.emplace_back([&] {
+            for (size_t i; (i = next.fetch_add(1)) < runs.size();)
+                execute(runs[i]);
+        });
+    for (std::thread &th : pool)
+        th.join();
+
+    for (const Run &r : runs) {
+        for (ConfigResult &cr : results) {
+            if (cr.config.name != r.job->config)
+                continue;
+            for (VolumeFigures10 &f : cr.volumes) {
+                if (f.volume != r.job->volume)
+                    continue;
+                if (!r.error.empty()) {
+                    notes.push_back(r.job->volume + " " + r.job->config + ": MIPS run failed: " + r.error);
+                    continue;
+                }
+                const double n = double(r.job->voxels);
+                f.core_cycles = double(r.counts.cycles) / n;
+                if (f.mults_source.empty()) {
+                    f.mults_per_voxel = double(r.counts.multiplies) / n;
+                    f.mults_source = "MIPS trace";
+                }
+                f.target_matches = r.fnv == fnv_text(r.job->expected_fnv);
+                if (!f.target_matches)
+                    notes.push_back(r.job->volume + " " + r.job->config + ": qemu checksum " + r.fnv + " != host "
+                                    + fnv_text(r.job->expected_fnv));
+                if (!std::isnan(f.misses_per_voxel))
+                    f.r3000_cycles = r3000::with_misses(f.core_cycles, f.misses_per_voxel, t.model);
+            }
+        }
+    }
+}
+
+} // namespace vsh
