@@ -36,6 +36,8 @@ static uint32_t channel(uint32_t intensity, uint32_t colour)
 uint32_t vsh_material_shade_level(const vsh_material *m, uint32_t level)
 {
     uint32_t intensity;
+    if (m == NULL)
+        return 0u; /* transparent black, as a row past the last material */
     if (level >= VSH_NL_LEVELS)
         level = VSH_NL_LEVELS - 1u;
     intensity = ((uint32_t)m->ka << VSH_OPT_NL_BITS) + (uint32_t)m->kd * level;

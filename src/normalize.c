@@ -66,6 +66,12 @@ static int32_t axis_diff(const vsh_volume *v, size_t i, uint32_t a, uint32_t n, 
     return vshi_sample(v, i + st) - vshi_sample(v, i - st);
 }
 
+/* The samples must be aligned for their type (normalize.h). */
+static int data_aligned(const vsh_volume *volume)
+{
+    return type_bits(volume->type) == 8u || VSH_IS_ALIGNED(volume->data, 2);
+}
+
 static int weights_ok(const uint8_t w[3])
 {
     int a;
@@ -97,6 +103,8 @@ vsh_status vsh_gradient(const vsh_volume *volume, const uint8_t weight[3],
         return st;
     if (x >= volume->nx || y >= volume->ny || z >= volume->nz || !weights_ok(weight))
         return VSH_ERR_RANGE;
+    if (!data_aligned(volume))
+        return VSH_ERR_ALIGN;
     vshi_gradient_at(volume, weight, x, y, z, g);
     return VSH_OK;
 }
@@ -117,7 +125,17 @@ static vsh_status check_params(const vsh_volume *volume, const vsh_normalize_par
     if (vsh_classify_map_length(volume->type, params->classify_shift) == 0u || !weights_ok(params->weight)
         || params->mag_shift > VSH_MAG_SHIFT_MAX)
         return VSH_ERR_RANGE;
+    if (!data_aligned(volume))
+        return VSH_ERR_ALIGN;
     return VSH_OK;
+}
+
+/* 1 when the words [out, out + words) share a byte with the volume's samples. */
+static int out_overlaps_samples(const vsh_volume *volume, size_t voxels, const uint32_t *out, size_t words)
+{
+    const uintptr_t d0 = (uintptr_t)volume->data, o0 = (uintptr_t)out;
+    const uintptr_t d1 = d0 + voxels * (type_bits(volume->type) / 8u), o1 = o0 + words * sizeof(uint32_t);
+    return o0 < d1 && d0 < o1;
 }
 
 vsh_status vshi_check_normalize(const vsh_volume *volume, const vsh_normalize_params *params,
@@ -148,6 +166,8 @@ vsh_status vshi_normalize_slab_with(const vsh_volume *volume, const vsh_normaliz
         return VSH_ERR_SIZE;
     if (!VSH_IS_ALIGNED(out, 4))
         return VSH_ERR_ALIGN;
+    if (out_overlaps_samples(volume, n, out, slice * (z_end - z_begin)))
+        return VSH_ERR_RANGE;
 
     for (z = z_begin; z < z_end; ++z) {
         for (y = 0; y < volume->ny; ++y) {

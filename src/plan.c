@@ -279,7 +279,14 @@ static vsh_status snap(const int32_t v[3], vsh_light *codes, int16_t q[3])
     return vsh_light_vector_q14(codes, q);
 }
 
-static vsh_status set_lights(const vsh_scene *s, const needs *n, vsh_plan *plan)
+/* The codes of each light and half vector, worked out before the plan is
+ * written (so a failing build leaves the plan untouched). */
+typedef struct light_codes {
+    uint8_t phi[VSH_PLAN_MAX_LIGHTS], theta[VSH_PLAN_MAX_LIGHTS];
+    uint8_t half_phi[VSH_PLAN_MAX_LIGHTS], half_theta[VSH_PLAN_MAX_LIGHTS];
+} light_codes;
+
+static vsh_status set_lights(const vsh_scene *s, const needs *n, light_codes *out)
 {
     uint32_t l;
     int16_t vq[3] = { 0, 0, 0 };
@@ -297,9 +304,9 @@ static vsh_status set_lights(const vsh_scene *s, const needs *n, vsh_plan *plan)
         int16_t lq[3];
         if ((st = snap(s->lights[n->light_index[l]].dir, &codes, lq)) != VSH_OK)
             return st;
-        plan->light_phi[l] = codes.phi;
-        plan->light_theta[l] = codes.theta;
-        plan->half_phi[l] = plan->half_theta[l] = 0;
+        out->phi[l] = codes.phi;
+        out->theta[l] = codes.theta;
+        out->half_phi[l] = out->half_theta[l] = 0;
         if (n->effects & VSH_EFFECT_SPECULAR) {
             int32_t h[3];
             int a;
@@ -309,8 +316,8 @@ static vsh_status set_lights(const vsh_scene *s, const needs *n, vsh_plan *plan)
                 return VSH_ERR_ZERO;
             if ((st = vsh_light_from_vector(h[0], h[1], h[2], &codes)) != VSH_OK)
                 return st;
-            plan->half_phi[l] = codes.phi;
-            plan->half_theta[l] = codes.theta;
+            out->half_phi[l] = codes.phi;
+            out->half_theta[l] = codes.theta;
         }
     }
     return VSH_OK;
@@ -334,8 +341,10 @@ vsh_status vsh_plan_build(vsh_plan *plan, const vsh_scene *scene, void *workspac
     needs n;
     parts p;
     size_t need;
-    uint32_t *w = workspace;
+    uint32_t *w = workspace, l;
     vsh_status st;
+    vsh_plan_fn kernel;
+    light_codes codes;
     if (plan == NULL || workspace == NULL)
         return VSH_ERR_NULL;
     if ((st = analyse(scene, &n)) != VSH_OK)
@@ -345,6 +354,14 @@ vsh_status vsh_plan_build(vsh_plan *plan, const vsh_scene *scene, void *workspac
         return VSH_ERR_SIZE;
     if (!VSH_IS_ALIGNED(workspace, 4))
         return VSH_ERR_ALIGN;
+    /* Every check before the first write: the plan and workspace are left
+     * untouched by a failing build. */
+    kernel = n.family == VSH_PLAN_DIFFUSE1 ? NULL
+           : vshi_plan_kernel(scene->layout, n.effects, scene->sides == VSH_TWO_SIDED, n.lights == 1u);
+    if (n.family != VSH_PLAN_DIFFUSE1 && kernel == NULL)
+        return VSH_ERR_LAYOUT; /* not in VSH_OPT_PLAN_LAYOUTS */
+    if ((st = set_lights(scene, &n, &codes)) != VSH_OK)
+        return st;
     clear_plan(plan);
     plan->effects = n.effects;
     plan->family = n.family;
@@ -357,8 +374,12 @@ vsh_status vsh_plan_build(vsh_plan *plan, const vsh_scene *scene, void *workspac
     plan->table_bytes = need;
     plan->depth_front = (n.effects & VSH_EFFECT_DEPTH_CUE) ? scene->depth_front : VSH_UQ15_ONE;
     plan->depth_back = (n.effects & VSH_EFFECT_DEPTH_CUE) ? scene->depth_back : VSH_UQ15_ONE;
-    if ((st = set_lights(scene, &n, plan)) != VSH_OK)
-        return st;
+    for (l = 0; l < n.lights; ++l) {
+        plan->light_phi[l] = codes.phi[l];
+        plan->light_theta[l] = codes.theta[l];
+        plan->half_phi[l] = codes.half_phi[l];
+        plan->half_theta[l] = codes.half_theta[l];
+    }
 
     switch (n.family) {
     case VSH_PLAN_AMBIENT:
@@ -399,10 +420,7 @@ vsh_status vsh_plan_build(vsh_plan *plan, const vsh_scene *scene, void *workspac
         build_opacity(scene, &n, (uint8_t *)w);
         plan->opacity = (const uint8_t *)w;
     }
-    plan->kernel = n.family == VSH_PLAN_DIFFUSE1 ? NULL
-                 : vshi_plan_kernel(scene->layout, n.effects, scene->sides == VSH_TWO_SIDED, n.lights == 1u);
-    if (n.family != VSH_PLAN_DIFFUSE1 && plan->kernel == NULL)
-        return VSH_ERR_LAYOUT; /* not in VSH_OPT_PLAN_LAYOUTS */
+    plan->kernel = kernel;
     return VSH_OK;
 }
 

@@ -64,6 +64,8 @@ vsh_status vsh_shade_nl_trad_fixed(const vsh_trad_shader *shader, const vsh_trad
     size_t i;
     if (shader == NULL || voxels == NULL || nl == NULL)
         return VSH_ERR_NULL;
+    if (!VSH_IS_ALIGNED(voxels, 2) || !VSH_IS_ALIGNED(nl, 2))
+        return VSH_ERR_ALIGN;
     for (i = 0; i < n; ++i) {
         const vsh_trad_voxel *v = &voxels[i];
         int32_t d = v->n[0] * shader->l[0] + v->n[1] * shader->l[1] + v->n[2] * shader->l[2]; /* Q1.29 */

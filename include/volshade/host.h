@@ -11,11 +11,12 @@
 
 /* The float encoder: the same codes as vsh_encode_gradient by definition
  * (voxel.h), computed with atan2/sqrt in double.  Zero gradient handled
- * before any atan2, so no undefined angle is ever formed. */
+ * before any atan2, so no undefined angle is ever formed.  Errors: as
+ * vsh_encode_gradient (NULL, RANGE). */
 vsh_status vsh_encode_gradient_float(const int32_t g[3], uint32_t mag_shift,
                                      uint32_t *magnitude, uint32_t *phi, uint32_t *theta);
 
-/* vsh_normalize with the float encoder. */
+/* vsh_normalize with the float encoder; its errors. */
 vsh_status vsh_normalize_float(const vsh_volume *volume, const vsh_normalize_params *params,
                                uint32_t *out, size_t out_count);
 
@@ -28,6 +29,7 @@ typedef struct vsh_float_voxel {
     uint8_t magnitude;
 } vsh_float_voxel;
 
+/* Errors: those of vsh_normalize (NULL, RANGE, SIZE, ALIGN, OVERFLOW). */
 vsh_status vsh_trad_voxels_float(const vsh_volume *volume, const vsh_normalize_params *params,
                                  vsh_float_voxel *out, size_t out_count);
 vsh_status vsh_trad_voxels_q15(const vsh_volume *volume, const vsh_normalize_params *params,
@@ -48,6 +50,8 @@ typedef struct vsh_trad_float_shader {
     uint32_t material_mask;
 } vsh_trad_float_shader;
 
+/* Size: 0 for n 0 or above 256.  Build: NULL, RANGE (n, Ka, Kd), SIZE.
+ * Shader: NULL, RANGE (n, sides), SIZE.  Shading: NULL. */
 size_t vsh_trad_float_materials_size(uint32_t n_materials);
 vsh_status vsh_trad_float_materials_build(const vsh_material *materials, uint32_t n_materials,
                                           vsh_trad_float_material *out, size_t bytes);

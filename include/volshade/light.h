@@ -17,7 +17,8 @@ typedef struct vsh_light {
     uint8_t theta; /* azimuth code, as in voxel.h */
 } vsh_light;
 
-/* Light from codes.  Errors: NULL, RANGE (a code above 255). */
+/* Light from codes.  Errors: NULL, RANGE (a code above 255); *light is
+ * written only on success (likewise below). */
 vsh_status vsh_light_from_codes(uint32_t phi, uint32_t theta, vsh_light *light);
 
 /* Light towards the integer vector (x, y, z), any scale, each component in

@@ -38,13 +38,15 @@ uint32_t vsh_material_table_rows(uint32_t n_materials);
 /* Bytes of the material table for n materials (4-byte aligned buffer). */
 size_t vsh_material_table_size(uint32_t n_materials);
 
-/* Fills the table.  Errors: NULL, RANGE (n is 0 or > 256, a Ka or Kd above
- * 1), SIZE, ALIGN. */
+/* Fills the table.  Errors: NULL (materials, table), RANGE (n is 0 or > 256,
+ * a Ka or Kd above 1), SIZE (bytes below vsh_material_table_size), ALIGN
+ * (table not 4-byte aligned).  Nothing is written on an error. */
 vsh_status vsh_material_table_build(const vsh_material *materials, uint32_t n_materials,
                                     uint32_t *table, size_t bytes);
 
-/* The RGBA8 word of one material at one N.L level (0 .. VSH_NL_LEVELS-1),
- * the same arithmetic as the table. */
+/* The RGBA8 word of one material at one N.L level (0 .. VSH_NL_LEVELS-1,
+ * a level above is taken as the last), the same arithmetic as the table; 0
+ * (transparent black) for a NULL material.  Cannot fail. */
 uint32_t vsh_material_shade_level(const vsh_material *m, uint32_t level);
 
 #endif /* VSH_MATERIAL_H */

@@ -57,20 +57,38 @@ size_t vsh_classify_map_length(vsh_scalar type, uint32_t classify_shift);
  * size_t on this target). */
 vsh_status vsh_volume_voxels(const vsh_volume *volume, size_t *count);
 
-/* The doubled, weighted central-difference gradient at (x, y, z), exact. */
+/* The doubled, weighted central-difference gradient at (x, y, z), exact.
+ * Errors: NULL, RANGE (dimension, type, a coordinate outside the volume, a
+ * weight outside 1..16), OVERFLOW, ALIGN (16-bit samples not 2-byte aligned). */
 vsh_status vsh_gradient(const vsh_volume *volume, const uint8_t weight[3],
                         uint32_t x, uint32_t y, uint32_t z, int32_t g[3]);
 
 /* Magnitude code of |g|, and the phi and theta codes of the direction of g
  * itself (components in [-2^25, 2^25]), integer-only; vsh_normalize passes
- * -g, the normal.  Errors: NULL, RANGE. */
+ * -g, the normal.  Errors: NULL (any pointer), RANGE (mag_shift above 24, a
+ * component beyond 2^25); nothing is written on an error. */
 vsh_status vsh_encode_gradient(const int32_t g[3], uint32_t mag_shift,
                                uint32_t *magnitude, uint32_t *phi, uint32_t *theta);
 
 /* Normalizes slices z_begin .. z_end-1 (their gradient reads one slice of
  * halo on each side from the volume) into out, (z_end - z_begin) * nx * ny
- * words.  vsh_normalize does the whole volume.  Errors: NULL, RANGE, SIZE,
- * OVERFLOW. */
+ * words.  vsh_normalize does the whole volume.
+ *
+ * Streaming (a volume that is not all in memory): a vsh_volume may describe
+ * only a window of slices of the real volume.  To normalize slices z0 .. z1-1
+ * of a volume of nz slices, hold the window w0 = max(0, z0 - 1) .. w1 =
+ * min(nz, z1 + 1) - the slab with its one-slice halo, clipped at the real
+ * borders - pass it as a volume of w1 - w0 slices, and z_begin = z0 - w0,
+ * z_end = z1 - w0.  A window edge is then a border only where the real
+ * volume ends, so the words are bit-identical to vsh_normalize of the whole
+ * volume (tests/test_slab.c checks every slab size and border).
+ *
+ * Errors: NULL (volume, its data, params, the map, out), RANGE (a zero
+ * dimension, unknown type, classify_shift above the type's bits, a weight
+ * outside 1..16, mag_shift above 24, z_begin >= z_end or z_end > nz, or out
+ * overlapping the samples), OVERFLOW (the voxel count), SIZE (out_count
+ * below the slab's words), ALIGN (out not 4-byte aligned, 16-bit samples not
+ * 2-byte aligned).  Nothing is written on an error. */
 vsh_status vsh_normalize_slab(const vsh_volume *volume, const vsh_normalize_params *params,
                               uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count);
 vsh_status vsh_normalize(const vsh_volume *volume, const vsh_normalize_params *params,

@@ -35,7 +35,8 @@ typedef struct vsh_nvol_info {
 } vsh_nvol_info;
 
 /* FNV-1a over words (each as 4 bytes, most significant first); pass
- * VSH_FNV_OFFSET to start, or a previous result to continue. */
+ * VSH_FNV_OFFSET to start, or a previous result to continue.  Cannot fail:
+ * n = 0 returns hash (words may then be NULL). */
 #define VSH_FNV_OFFSET 2166136261u
 uint32_t vsh_fnv1a_words(uint32_t hash, const uint32_t *words, size_t n);
 
@@ -47,15 +48,21 @@ uint32_t vsh_fnv1a_words(uint32_t hash, const uint32_t *words, size_t n);
 vsh_status vsh_nvol_parse_header(const uint8_t header[VSH_NVOL_HEADER_BYTES], size_t file_bytes,
                                  vsh_nvol_info *info);
 
-/* Decodes count words starting at word `first` of a payload into out. */
+/* Decodes count words starting at word `first` of a payload into out.
+ * Errors: NULL (info, payload, out), RANGE (first + count beyond the
+ * volume's words); nothing is written on an error. */
 vsh_status vsh_nvol_decode(const vsh_nvol_info *info, const uint8_t *payload, size_t first, size_t count,
                            uint32_t *out);
 
-/* Writes a header for words (computing their checksum into the header). */
+/* Writes a header for words (computing their checksum into the header).
+ * Errors: NULL, RANGE (byte order not 0 or 1, a zero dimension), OVERFLOW
+ * (the byte count does not fit size_t); nothing is written on an error. */
 vsh_status vsh_nvol_make_header(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order,
                                 const uint32_t *words, uint8_t header[VSH_NVOL_HEADER_BYTES]);
 
-/* Encodes count words into 4 * count bytes in the given byte order. */
+/* Encodes count words into 4 * count bytes in the given byte order.
+ * Errors: NULL, RANGE (byte order not 0 or 1); nothing is written on an
+ * error. */
 vsh_status vsh_nvol_encode(uint32_t byte_order, const uint32_t *words, size_t count, uint8_t *out);
 
 #endif /* VSH_NVOL_H */

@@ -125,11 +125,18 @@ struct vsh_plan {
 size_t vsh_plan_workspace_size(const vsh_scene *scene);
 
 /* Builds the plan (all multiplications happen here, none per voxel).
- * Errors: NULL, RANGE (counts, coefficients, shininess, a zero light or view
- * vector used, sides, ramp mag_lo > mag_hi), LAYOUT, SIZE, ALIGN, ZERO. */
+ * Errors: NULL (plan, scene, workspace, tables, materials, lights when
+ * n_lights > 0), RANGE (counts, coefficients above 1, shininess 0 with
+ * ks > 0, sides, effect bits, a light or view component beyond 2^24, ramp
+ * mag_lo > mag_hi), LAYOUT (unknown layout, or one left out of
+ * VSH_OPT_PLAN_LAYOUTS), SIZE (tables or workspace too small), ALIGN
+ * (tables not 2-byte or workspace not 4-byte aligned), ZERO (a zero light
+ * vector, a zero view or half vector when specular is used).  Nothing is
+ * written to the plan or the workspace on an error. */
 vsh_status vsh_plan_build(vsh_plan *plan, const vsh_scene *scene, void *workspace, size_t bytes);
 
-/* Shades n voxels with the plan's kernel.  Errors: NULL. */
+/* Shades n voxels with the plan's kernel.  Errors: NULL (plan, voxels,
+ * rgba, or a plan never built), or vsh_shade's for a DIFFUSE1 plan. */
 vsh_status vsh_plan_shade(const vsh_plan *plan, const uint32_t *voxels, uint32_t *rgba, size_t n);
 
 /* Depth-cue factor of slice k of n_slices front to back, UQ1.15 (1.0 without

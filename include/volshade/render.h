@@ -104,7 +104,13 @@
  * Slices.  The renderer asks for each slice in turn, front to back, through
  * a callback that writes ni x nj RGBA8 words (voxel.h's vsh_rgba layout:
  * R bits 0..7, G, B, A bits 24..31, A = opacity), i fastest, then j.  Only
- * one slice exists at a time: the shaded volume is never held.
+ * one slice exists at a time: the shaded volume is never held.  Nor need the
+ * voxels be: for the z axis the slices come in z order, so a callback can
+ * normalize and shade slab by slab from a window of raw slices
+ * (normalize.h, "Streaming"); for any axis it can read each slice from
+ * storage where the normalized words were written slice by slice (vsh
+ * render --slab does that; tests/test_slab.c shows both bit-identical to
+ * the whole-volume render).
  * vsh_render_shade_voxels is the callback for packed voxels (voxel.h) and a
  * vsh_shader (or any span shader, such as a shading plan).
  */
@@ -180,17 +186,22 @@ typedef struct vsh_render_stats {
 } vsh_render_stats;
 
 /* Clears the intermediate image and composites every slice, front to back.
- * Errors: NULL, RANGE (a view not from vsh_render_view_init), SIZE, ALIGN
- * (workspace not 4-byte aligned), or the callback's status. */
+ * Errors: NULL (view, callback, workspace), RANGE (a view not from
+ * vsh_render_view_init), OVERFLOW, SIZE, ALIGN (workspace not 4-byte
+ * aligned), or the callback's status (the workspace is then partly
+ * composited; stats are written only on success). */
 vsh_status vsh_render_composite(const vsh_render_view *view, vsh_render_slice_fn shade_slice, void *ctx,
                                 void *workspace, size_t workspace_bytes, vsh_render_stats *stats);
 
 /* Warps the composited intermediate image into the RGB8 image.  Errors:
- * NULL, RANGE, SIZE (workspace or image), ALIGN. */
+ * NULL, RANGE (a view not from vsh_render_view_init, or the image overlaps
+ * the workspace), OVERFLOW, SIZE (workspace or image), ALIGN.  Nothing is
+ * written on an error. */
 vsh_status vsh_render_warp(const vsh_render_view *view, const void *workspace, size_t workspace_bytes,
                            uint8_t *image, size_t image_bytes);
 
-/* vsh_render_composite, then vsh_render_warp. */
+/* vsh_render_composite, then vsh_render_warp; the errors of both, the
+ * image's (SIZE, the overlap's RANGE) checked before any work. */
 vsh_status vsh_render(const vsh_render_view *view, vsh_render_slice_fn shade_slice, void *ctx,
                       void *workspace, size_t workspace_bytes, uint8_t *image, size_t image_bytes,
                       vsh_render_stats *stats);

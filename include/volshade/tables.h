@@ -64,11 +64,13 @@ const char *vsh_layout_name(vsh_layout layout);
 
 /* Fills buf (bytes >= vsh_tables_size(layout), 2-byte aligned) with the
  * layout's tables, integer-only.  Needs no other state; deterministic on every
- * target.  Errors: NULL, LAYOUT, SIZE, ALIGN. */
+ * target.  Errors: NULL (buf), LAYOUT (unknown layout), SIZE (bytes below
+ * vsh_tables_size), ALIGN (buf not 2-byte aligned); nothing is written on an
+ * error. */
 vsh_status vsh_tables_build(vsh_layout layout, vsh_q14 *buf, size_t bytes);
 
 /* One entry E(k, d) = round(2^14 cos(k pi/256) cos^2(d pi/256)), for any
- * integer k and d (both periodic). */
+ * integer k and d (both periodic).  Cannot fail. */
 vsh_q14 vsh_table_entry(int32_t k, int32_t d);
 
 /* cos(k pi / 512) in Q2.30 (2^30 = 1.0), integer-only, for any integer k.

@@ -38,6 +38,8 @@ typedef struct vsh_trad_material {
 /* Bytes for the precomputed materials (rows as in material.h: a power of two,
  * unused rows transparent black). */
 size_t vsh_trad_materials_size(uint32_t n_materials);
+/* Errors: NULL, RANGE (n is 0 or > 256, a Ka or Kd above 1), SIZE, ALIGN
+ * (out not 4-byte aligned).  Nothing is written on an error. */
 vsh_status vsh_trad_materials_build(const vsh_material *materials, uint32_t n_materials,
                                     vsh_trad_material *out, size_t bytes);
 
@@ -48,14 +50,18 @@ typedef struct vsh_trad_shader {
     uint32_t material_mask;
 } vsh_trad_shader;
 
-/* Errors: NULL, RANGE (n_materials, sides), SIZE, ALIGN. */
+/* Errors: NULL (shader, light, materials), RANGE (n_materials 0 or > 256,
+ * sides), SIZE (bytes below vsh_trad_materials_size), ALIGN (materials not
+ * 4-byte aligned).  Nothing is written on an error. */
 vsh_status vsh_trad_shader_init(vsh_trad_shader *shader, const vsh_light *light, vsh_sides sides,
                                 const vsh_trad_material *materials, size_t bytes, uint32_t n_materials);
 
+/* The kernel (kernel_trad_fixed.c).  Errors: NULL (shader, voxels, rgba). */
 vsh_status vsh_shade_trad_fixed(const vsh_trad_shader *shader, const vsh_trad_voxel *voxels,
                                 uint32_t *rgba, size_t n);
 
-/* N.L after sides and clamp, as Q1.14 (from the kernel's Q15 value). */
+/* N.L after sides and clamp, as Q1.14 (from the kernel's Q15 value).
+ * Errors: NULL, ALIGN (voxels or nl not 2-byte aligned). */
 vsh_status vsh_shade_nl_trad_fixed(const vsh_trad_shader *shader, const vsh_trad_voxel *voxels,
                                    vsh_q14 *nl, size_t n);
 

@@ -6,7 +6,10 @@
 namespace vsh {
 
 // Until commit() the data lives in temp_path(); the destructor removes it if commit() never ran,
-// so a failed or interrupted write never leaves a half-written file under the final name.
+// and so does SIGINT or SIGTERM while it exists (the process then dies of the signal as it would
+// have), so a failed or interrupted write never leaves a half-written file under the final name
+// nor a stray temporary.  commit() fsyncs the data, renames, then fsyncs the folder.  SIGKILL
+// cannot be caught: the old output stays intact and only the hidden temporary may remain.
 class AtomicFile {
 public:
     explicit AtomicFile(std::filesystem::path final_path);
@@ -24,6 +27,7 @@ private:
     std::filesystem::path final_;
     std::filesystem::path temp_;
     bool committed_ = false;
+    int slot_ = -1; // in the signal handler's list of temporaries
 };
 
 } // namespace vsh

@@ -5,12 +5,15 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 
 #include "error.hpp"
 #include "heatmap.hpp"
 #include "nvol_io.hpp"
+#include "parse.hpp"
+#include "parse.hpp"
 #include "render_run.hpp"
 #include "render_scenefile.hpp"
 #include "scene_json.hpp"
@@ -78,7 +81,15 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
     r->add_option("--aspect", o.aspect, "voxel spacing X:Y:Z (overrides the file's; raw default 1:1:1)");
     r->add_option("--shared", o.shared_dir, "shared folder holding data/cthead/ (default: $VSH_SHARED_DIR, else ../shared)");
     r->add_option("--write-vshn", o.write_vshn, "also write the normalized voxels rendered (.vshn, big-endian)");
+    r->add_option("--slab", o.slab,
+                  "N: stream a raw volume (--dims --type) N slices at a time with a one-slice halo, in bounded memory "
+                  "(a z principal axis shades each slab as it comes; x or y go through an unlinked scratch file beside "
+                  "the output); the image is bit-identical to the whole-volume render")
+        ->check(CLI::Range(1u, VSH_RENDER_DIM_MAX));
     r->add_flag("--no-progress", o.no_progress, "no progress bar");
+    r->add_option_function<std::string>(
+        "--max-voxels", [](const std::string &t) { set_max_voxels(parse_max_voxels(t, "--max-voxels")); },
+        "most voxels an input volume may have (default: $VSH_MAX_VOXELS, else 1073741824 = 1024^3)");
     return r;
 }
 
@@ -89,6 +100,43 @@ bool is_scene_file_name(const std::string &path)
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext == ".json";
+}
+
+// The process's peak resident memory (VmHWM of /proc/self/status) in KiB; 0 if unknown.
+unsigned long peak_rss_kib()
+{
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0)
+            return std::strtoul(line.c_str() + 6, nullptr, 10);
+    return 0;
+}
+
+// --slab: a raw file given by --dims and --type, read slab by slab, never whole.
+RenderInput slab_input(const RenderOptions &o, RenderScene &scene)
+{
+    if (o.inputs.size() != 1 || is_scene_file_name(o.inputs[0]))
+        throw Error("--slab", "streams one raw volume file (with --dims and --type); got "
+                                  + (o.inputs.size() == 1 ? "a scene file" : std::to_string(o.inputs.size()) + " inputs"));
+    if (o.dims.empty() || o.type.empty())
+        throw Error("--slab", "needs a raw volume: give --dims NXxNYxNZ and --type");
+    if (!o.write_vshn.empty())
+        throw Error("--write-vshn", "needs the whole normalized volume, which --slab never holds");
+    SlabInput in;
+    in.path = o.inputs[0];
+    in.name = std::filesystem::path(in.path).filename().string();
+    in.dims = parse_dims(o.dims, "--dims");
+    in.type = parse_scalar(o.type, "--type");
+    in.order = parse_byte_order(o.endian, "--endian");
+    in.slab = o.slab;
+    const std::filesystem::path out(o.output);
+    in.temp_folder = out.has_parent_path() ? out.parent_path().string() : ".";
+    const std::array<double, 3> aspect = o.aspect.empty() ? std::array<double, 3>{1, 1, 1} : parse_aspect(o.aspect, "--aspect");
+    scene = make_render_scene(in.type, aspect, o.preset, in.path);
+    std::cout << "vsh render: " << in.name << ": raw " << o.dims << " " << o.type << ", streamed in slabs of " << in.slab
+              << " slices (+1 of halo each side)\n";
+    return RenderInput(std::move(in), scene);
 }
 
 } // namespace
@@ -124,24 +172,40 @@ void run_render(const RenderOptions &o)
                    : file->layout == VSH_LAYOUT_PAPER128 ? RenderMethod::paper128 : RenderMethod::quarter;
     }
 
-    LoadedVolume loaded = load_volume(va);
     RenderScene scene;
-    if (file) {
-        scene = render_scene_of(*file, loaded.aspect);
-    } else if (loaded.volume) {
-        scene = make_render_scene(*loaded.volume, o.preset);
+    std::optional<RenderInput> streamed, held;
+    if (o.slab > 0) {
+        if (file)
+            throw Error("--slab", "streams a raw volume file given with --dims and --type, not a scene file");
+        streamed.emplace(slab_input(o, scene));
     } else {
-        const std::string p = preset_for_words(*loaded.words, o.preset);
-        scene = make_render_scene(p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded.aspect, p, loaded.words->name);
+        std::optional<LoadedVolume> loaded;
+        try {
+            loaded.emplace(load_volume(va));
+        } catch (const std::bad_alloc &) {
+            throw Error(o.inputs.empty() ? "volume" : o.inputs[0],
+                        "out of memory reading the whole volume; a raw volume can be rendered in bounded memory with --slab N");
+        }
+        if (file) {
+            scene = render_scene_of(*file, loaded->aspect);
+        } else if (loaded->volume) {
+            scene = make_render_scene(*loaded->volume, o.preset);
+        } else {
+            const std::string p = preset_for_words(*loaded->words, o.preset);
+            scene = make_render_scene(p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
+        }
+        std::cout << "vsh render: " << loaded->description() << "\n";
+        if (loaded->volume)
+            held.emplace(std::move(*loaded->volume), scene);
+        else
+            held.emplace(std::move(*loaded->words), scene);
     }
-    std::cout << "vsh render: " << loaded.description() << "\n";
+    RenderInput &input = streamed ? *streamed : *held;
     std::cout << "   materials: " << (file ? "" : "preset ") << scene.preset << ": " << scene.classification
               << "; gradient weights " << int(scene.weights[0]) << "," << int(scene.weights[1]) << ","
               << int(scene.weights[2]) << ", mag_shift " << int(scene.mag_shift) << "\n";
     if (!scene.spacing_note.empty())
         std::cout << "   note: " << scene.spacing_note << "\n";
-    RenderInput input = loaded.volume ? RenderInput(std::move(*loaded.volume), scene)
-                                      : RenderInput(std::move(*loaded.words), scene);
 
     RenderSettings s;
     s.method = method;
@@ -213,6 +277,7 @@ void run_render(const RenderOptions &o)
         std::cout << "   wrote " << o.write_vshn << " (normalized voxels)\n";
     }
     std::cout << "   wrote " << o.output << "\n";
+    std::cout << "   peak memory: " << fixed(peak_rss_kib() / 1024.0, 1) << " MiB resident (VmHWM)\n";
 }
 
 } // namespace vsh

@@ -22,6 +22,7 @@ struct RenderOptions {
     int gain = 32;
     std::string dims, type, endian = "little", aspect, shared_dir;
     std::string write_vshn;
+    uint32_t slab = 0;               // --slab N: stream a raw volume N slices at a time (0: whole volume)
     bool no_progress = false;
     // The subcommand, to tell an option given on the command line (it overrides a scene file's
     // value) from its default; null: none counts as given.

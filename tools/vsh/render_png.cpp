@@ -1,8 +1,7 @@
-// render_png.cpp - pasting, captions and the atomic PNG writer (with the temporary file removed on a signal).
+// render_png.cpp - pasting, captions and the atomic PNG writer (AtomicFile removes the temporary on a signal).
 #include "render_png.hpp"
 
 #include <algorithm>
-#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
@@ -17,47 +16,6 @@
 #include "error.hpp"
 
 namespace vsh {
-namespace {
-
-// The temporary file being written, for the signal handler (async-signal-safe: unlink only).
-char pending_temp[4096];
-volatile std::sig_atomic_t pending = 0;
-
-extern "C" void remove_pending_and_reraise(int sig)
-{
-    if (pending)
-        ::unlink(pending_temp);
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-}
-
-// Installs the handler for the lifetime of one write; restores the previous ones after.
-class SignalGuard {
-public:
-    explicit SignalGuard(const std::string &temp)
-    {
-        const size_t n = std::min(temp.size(), sizeof pending_temp - 1);
-        std::memcpy(pending_temp, temp.data(), n);
-        pending_temp[n] = '\0';
-        pending = 1;
-        old_int_ = std::signal(SIGINT, remove_pending_and_reraise);
-        old_term_ = std::signal(SIGTERM, remove_pending_and_reraise);
-    }
-    ~SignalGuard()
-    {
-        std::signal(SIGINT, old_int_);
-        std::signal(SIGTERM, old_term_);
-        pending = 0;
-    }
-    SignalGuard(const SignalGuard &) = delete;
-    SignalGuard &operator=(const SignalGuard &) = delete;
-
-private:
-    void (*old_int_)(int) = SIG_DFL;
-    void (*old_term_)(int) = SIG_DFL;
-};
-
-} // namespace
 
 RgbImage::RgbImage(uint32_t w, uint32_t h, std::array<uint8_t, 3> fill) : width(w), height(h)
 {
@@ -126,7 +84,6 @@ void write_png(const RgbImage &image, const std::string &path)
         throw Error(path, "folder " + folder.string() + " does not exist");
 
     AtomicFile file(path);
-    SignalGuard guard(file.temp_path().string());
     auto out = OIIO::ImageOutput::create(path);
     if (!out)
         throw Error(path, "OpenImageIO has no writer for this name: " + OIIO::geterror());

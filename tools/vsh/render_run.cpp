@@ -6,10 +6,16 @@
 #include <cmath>
 #include <map>
 
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <glm/glm.hpp>
 
 #include "error.hpp"
 #include "parse.hpp"
+#include "raw_slab_reader.hpp"
 #include "reference.hpp"
 #include "render_progress.hpp"
 #include "vsh_api.hpp"
@@ -227,6 +233,187 @@ vsh_status wrapped_slice(void *ctx, vsh_axis axis, uint32_t k, uint32_t *rgba)
     return st;
 }
 
+// ---- streaming slabs (--slab) ---------------------------------------------------------------
+
+// Normalizes slabs of a raw file: slices z0 .. z1-1 from a window holding them and their halo.
+class SlabNormalizer {
+public:
+    SlabNormalizer(const SlabInput &in, const vsh_normalize_params &params)
+        : in_(in), params_(params), reader_(in.path, in.dims, in.type, in.order)
+    {
+    }
+    uint32_t nz() const { return in_.dims[2]; }
+    size_t plane() const { return static_cast<size_t>(in_.dims[0]) * in_.dims[1]; }
+
+    // The normalized words of slices z0 .. z1-1 into words (resized), bit-identical to vsh_normalize.
+    void normalize(uint32_t z0, uint32_t z1, std::vector<uint32_t> &words)
+    {
+        const uint32_t w0 = z0 > 0 ? z0 - 1 : 0, w1 = std::min(nz(), z1 + 1);
+        reader_.read(w0, w1, raw_);
+        vsh_volume v{};
+        v.data = raw_.data();
+        v.type = in_.type;
+        v.nx = in_.dims[0];
+        v.ny = in_.dims[1];
+        v.nz = w1 - w0;
+        words.resize(plane() * (z1 - z0));
+        check(vsh_normalize_slab(&v, &params_, z0 - w0, z1 - w0, words.data(), words.size()), "vsh_normalize_slab",
+              in_.path);
+    }
+
+private:
+    const SlabInput &in_;
+    vsh_normalize_params params_;
+    RawSlabReader reader_;
+    std::vector<uint8_t> raw_;
+};
+
+// The slice callback of a streamed render.  z axis: the slab holding slice k is normalized when
+// the renderer first asks for one of its slices (slices come in order, so each slab once); x, y:
+// the words were written slice by slice to a scratch file, and slice k is read from it.
+class SlabStream {
+public:
+    SlabStream(const SlabInput &in, const vsh_normalize_params &params, const vsh_render_view &view,
+               const vsh_render_source &shading, bool progress)
+        : in_(in), norm_(in, params), view_(view), shading_(shading)
+    {
+        if (view.axis != VSH_AXIS_Z)
+            write_scratch(progress);
+    }
+    ~SlabStream()
+    {
+        if (fd_ >= 0)
+            ::close(fd_);
+    }
+    SlabStream(const SlabStream &) = delete;
+    SlabStream &operator=(const SlabStream &) = delete;
+
+    static vsh_status slice(void *ctx, vsh_axis axis, uint32_t k, uint32_t *rgba)
+    {
+        return static_cast<SlabStream *>(ctx)->shade(axis, k, rgba);
+    }
+    uint32_t slabs_normalized() const { return slabs_; }
+    std::string error; // set when a callback failed (an Error cannot cross the C renderer)
+
+private:
+    vsh_status shade(vsh_axis axis, uint32_t k, uint32_t *rgba)
+    {
+        try {
+            vsh_render_source src = shading_;
+            if (axis == VSH_AXIS_Z) {
+                if (!(k >= z0_ && k < z1_)) {
+                    z0_ = k / in_.slab * in_.slab;
+                    z1_ = std::min(norm_.nz(), z0_ + in_.slab);
+                    norm_.normalize(z0_, z1_, words_);
+                    ++slabs_;
+                }
+                src.voxels = words_.data();
+                src.nx = in_.dims[0];
+                src.ny = in_.dims[1];
+                src.nz = z1_ - z0_;
+                return vsh_render_shade_voxels(&src, VSH_AXIS_Z, k - z0_, rgba);
+            }
+            const size_t n = static_cast<size_t>(view_.ni) * view_.nj;
+            words_.resize(n);
+            read_at(static_cast<uint64_t>(k) * n, words_.data(), n);
+            src.voxels = words_.data();
+            src.nx = view_.ni;
+            src.ny = view_.nj;
+            src.nz = 1;
+            return vsh_render_shade_voxels(&src, VSH_AXIS_Z, 0, rgba);
+        } catch (const Error &e) {
+            error = e.subject() + ": " + e.what();
+        } catch (const std::exception &e) {
+            error = in_.path + ": " + e.what();
+        }
+        return VSH_ERR_RANGE;
+    }
+
+    // Normalizes slab by slab and scatters each slab into slice order for the view's axis:
+    // slice k of axis x holds (y, z) with y fastest, of axis y (x, z) with x fastest; a slab
+    // z0 .. z1-1 is one contiguous run of (z1 - z0) * ni words in every slice.
+    void write_scratch(bool progress)
+    {
+        const std::string name = in_.temp_folder + "/.vsh-slab-" + std::to_string(static_cast<long>(::getpid())) + ".words";
+        fd_ = ::open(name.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+        if (fd_ < 0)
+            throw Error(name, std::string("cannot create the scratch file for --slab: ") + std::strerror(errno));
+        ::unlink(name.c_str()); // anonymous from here on: nothing is left behind, whatever ends the process
+        const uint32_t nx = in_.dims[0], ny = in_.dims[1], nz = in_.dims[2];
+        const size_t plane = norm_.plane();
+        std::unique_ptr<ProgressBar> bar;
+        if (progress)
+            bar = std::make_unique<ProgressBar>("normalize " + in_.name + " in slabs of " + std::to_string(in_.slab),
+                                                (nz + in_.slab - 1) / in_.slab);
+        std::vector<uint32_t> run;
+        for (uint32_t z0 = 0; z0 < nz; z0 += in_.slab) {
+            const uint32_t z1 = std::min(nz, z0 + in_.slab), dz = z1 - z0;
+            norm_.normalize(z0, z1, words_);
+            ++slabs_;
+            if (view_.axis == VSH_AXIS_X) {
+                run.resize(static_cast<size_t>(dz) * ny);
+                for (uint32_t x = 0; x < nx; ++x) {
+                    for (uint32_t z = 0; z < dz; ++z)
+                        for (uint32_t y = 0; y < ny; ++y)
+                            run[static_cast<size_t>(z) * ny + y] = words_[z * plane + static_cast<size_t>(y) * nx + x];
+                    write_at((static_cast<uint64_t>(x) * nz + z0) * ny, run.data(), run.size(), name);
+                }
+            } else {
+                run.resize(static_cast<size_t>(dz) * nx);
+                for (uint32_t y = 0; y < ny; ++y) {
+                    for (uint32_t z = 0; z < dz; ++z)
+                        std::copy_n(words_.begin() + static_cast<std::ptrdiff_t>(z * plane + static_cast<size_t>(y) * nx), nx,
+                                    run.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(z) * nx));
+                    write_at((static_cast<uint64_t>(y) * nz + z0) * nx, run.data(), run.size(), name);
+                }
+            }
+            if (bar)
+                bar->step();
+        }
+        if (bar)
+            bar->done();
+        scratch_ = name;
+    }
+
+    void write_at(uint64_t word, const uint32_t *w, size_t n, const std::string &name)
+    {
+        const char *p = reinterpret_cast<const char *>(w);
+        size_t done = 0, bytes = n * 4;
+        while (done < bytes) {
+            const ssize_t r = ::pwrite(fd_, p + done, bytes - done, static_cast<off_t>(word * 4 + done));
+            if (r < 0 && errno == EINTR)
+                continue;
+            if (r <= 0)
+                throw Error(name, std::string("scratch file write failed: ") + std::strerror(errno));
+            done += static_cast<size_t>(r);
+        }
+    }
+
+    void read_at(uint64_t word, uint32_t *w, size_t n)
+    {
+        char *p = reinterpret_cast<char *>(w);
+        size_t done = 0, bytes = n * 4;
+        while (done < bytes) {
+            const ssize_t r = ::pread(fd_, p + done, bytes - done, static_cast<off_t>(word * 4 + done));
+            if (r < 0 && errno == EINTR)
+                continue;
+            if (r <= 0)
+                throw Error(scratch_, std::string("scratch file read failed: ")
+                                          + (r < 0 ? std::strerror(errno) : "short read"));
+            done += static_cast<size_t>(r);
+        }
+    }
+
+    const SlabInput &in_;
+    SlabNormalizer norm_;
+    vsh_render_view view_;
+    vsh_render_source shading_;
+    std::vector<uint32_t> words_;
+    uint32_t z0_ = 0, z1_ = 0, slabs_ = 0;
+    int fd_ = -1;
+    std::string scratch_;
+};
+
 } // namespace
 
 bool plain_lighting(const RenderScene &scene, const RenderSettings &s)
@@ -328,6 +515,14 @@ RenderInput::RenderInput(Volume volume, RenderScene scene)
 {
 }
 
+RenderInput::RenderInput(SlabInput slab, RenderScene scene)
+    : name_(slab.name), dims_(slab.dims), scene_(std::move(scene)), slab_(std::move(slab))
+{
+    if (slab_->slab < 1 || slab_->slab > dims_[2])
+        throw Error("--slab", "must be 1 .. " + std::to_string(dims_[2]) + " (the volume's slices), got "
+                                  + std::to_string(slab_->slab));
+}
+
 RenderInput::RenderInput(NormalizedVolume words, RenderScene scene)
     : name_(words.name), dims_{words.nx, words.ny, words.nz}, scene_(std::move(scene)), packed_(std::move(words.words))
 {
@@ -335,6 +530,9 @@ RenderInput::RenderInput(NormalizedVolume words, RenderScene scene)
 
 const Volume &RenderInput::volume() const
 {
+    if (slab_)
+        throw Error(name_, "streamed with --slab: neither the samples nor the normalized words are held whole; "
+                           "the traditional methods (and --write-vshn) need them - use a table method, or no --slab");
     if (!volume_)
         throw Error(name_, "only the normalized voxels are known (a .vshn file): the traditional methods need the "
                            "scalar volume; use a table method");
@@ -428,6 +626,7 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
     vsh_plan plan{};
     bool have_plan = false;
     vsh_render_source source{};
+    std::unique_ptr<SlabStream> stream;
 
     if (s.method == RenderMethod::trad) {
         trad.scene = &scene;
@@ -482,10 +681,9 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
         fn = trad_slice;
         ctx = &trad;
     } else {
-        const std::vector<uint32_t> &words = input.packed();
         const vsh_layout layout = layout_of(s.method);
         const std::vector<vsh_q14> &tables = layout_tables(layout);
-        source.voxels = words.data();
+        source.voxels = input.streamed() ? nullptr : input.packed().data();
         source.nx = dims[0];
         source.ny = dims[1];
         source.nz = dims[2];
@@ -565,6 +763,13 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
         }
         fn = vsh_render_shade_voxels;
         ctx = &source;
+        if (input.streamed()) {
+            stream = std::make_unique<SlabStream>(input.slab(), scene.params(), result.view, source, s.progress);
+            fn = SlabStream::slice;
+            ctx = stream.get();
+            result.shading += ", streamed in slabs of " + std::to_string(input.slab().slab) + " slices"
+                            + (result.view.axis == VSH_AXIS_Z ? "" : " through a slice-ordered scratch file");
+        }
     }
 
     std::unique_ptr<ProgressBar> bar;
@@ -585,9 +790,11 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
     if (depth && !is_trad_method(s.method) && !have_plan)
         throw Error(label, "internal: a depth cue without a plan");
     const auto start = std::chrono::steady_clock::now();
-    check(vsh_render(&result.view, wrapped_slice, &w, workspace.data(), ws_bytes, result.image.rgb.data(), image_bytes,
-                     &result.stats),
-          "vsh_render", label);
+    const vsh_status rendered = vsh_render(&result.view, wrapped_slice, &w, workspace.data(), ws_bytes,
+                                           result.image.rgb.data(), image_bytes, &result.stats);
+    if (rendered != VSH_OK && stream && !stream->error.empty())
+        throw Error(label, stream->error);
+    check(rendered, "vsh_render", label);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (bar)
         bar->done();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "byte_order.hpp"
 #include "light_setup.hpp"
 #include "nvol_io.hpp"
 #include "render_png.hpp"
@@ -60,6 +61,20 @@ struct RenderSettings {
     bool progress = true; // a progress bar on stderr
 };
 
+// A raw volume rendered slab by slab (vsh render --slab N), never held whole: slices are read
+// `slab` at a time with one slice of halo on each side and normalized (normalize.h,
+// "Streaming").  For a z principal axis each slab is shaded as the renderer reaches it; for x and
+// y the normalized words are first written slab by slab, in the order the renderer asks for
+// them, to an unlinked scratch file in temp_folder, and each slice is read back from it.
+struct SlabInput {
+    std::string path, name;
+    std::array<uint32_t, 3> dims{};
+    vsh_scalar type = VSH_SCALAR_U8;
+    ByteOrder order = ByteOrder::little;
+    uint32_t slab = 8;       // slices normalized at a time, 1 .. nz
+    std::string temp_folder; // for the x / y scratch file
+};
+
 // A volume ready to render: the scalar samples (if known) or only the normalized words (.vshn),
 // with the scene that classifies and colours them.  The per-method voxel data is computed on
 // first use and kept.
@@ -67,11 +82,14 @@ class RenderInput {
 public:
     RenderInput(Volume volume, RenderScene scene);
     RenderInput(NormalizedVolume words, RenderScene scene);
+    RenderInput(SlabInput slab, RenderScene scene);
 
     const std::string &name() const { return name_; }
     std::array<uint32_t, 3> dims() const { return dims_; }
     const RenderScene &scene() const { return scene_; }
     bool has_scalar() const { return volume_.has_value(); }
+    bool streamed() const { return slab_.has_value(); } // --slab: neither samples nor words are held
+    const SlabInput &slab() const { return *slab_; }
     const Volume &volume() const; // throws when only words are known
 
     const std::vector<uint32_t> &packed();                 // vsh_normalize (integer encoder)
@@ -83,6 +101,7 @@ private:
     std::array<uint32_t, 3> dims_{};
     RenderScene scene_;
     std::optional<Volume> volume_;
+    std::optional<SlabInput> slab_;
     std::vector<uint32_t> packed_;
     std::vector<vsh_float_voxel> float_;
     std::vector<vsh_trad_voxel> q15_;
