@@ -36,7 +36,13 @@ VSH_STATIC_ASSERT(sizeof(uint32_t) == 4 && (unsigned char)-1 == 255u, needs_8_bi
  * The plain build has neither: the macros are the bare operations. */
 #if defined(VSH_COUNT_MULS)
 extern unsigned long long vsh_mul_count;
-#define VSH_MUL(a, b) (vsh_mul_count++, (a) * (b))
+/* The count goes through a call: two VSH_MUL in one expression are then
+ * indeterminately sequenced, never two unsequenced writes of the counter. */
+static inline void vshi_mul_tick(void)
+{
+    ++vsh_mul_count;
+}
+#define VSH_MUL(a, b) (vshi_mul_tick(), (a) * (b))
 #define VSH_VARIANT(name) name##_counted
 #else
 #define VSH_MUL(a, b) ((a) * (b))

@@ -329,6 +329,23 @@ void test_plan_within_reference_bound(void **)
     assert_false(b.ok());
 }
 
+// Bad input (issue #11): directions too short to normalize, NRRD paths that are not files.
+void test_bad_input_regressions(void **)
+{
+    // (1e-320, 0, 0) is not zero, but its length underflows: it once normalized to NaN
+    expect_error(scene_text(two_materials, R"("lights": [{"direction": [1e-320, 0, 0]}])"),
+                 "/lights/0/direction: is too short to have a direction");
+    expect_error(scene_text(two_materials, R"("view": [0, -4e-324, 0])"), "/view: is too short to have a direction");
+    // an NRRD "path" that is a folder (or a device) is refused before its header is read
+    const std::string folder = R"({"volume": {"path": ".", "format": "nrrd"}, "classification": {}, "materials": )"
+                             + two_materials + "}";
+    expect_error(folder, "/volume/path: must name a regular file");
+    // a key with a newline in it (found by fuzz_scene): the error stays one line
+    const std::string line = error_of("{\"bad\\nkey\": 1}");
+    assert_true(line.find('\n') == std::string::npos);
+    assert_true(line.find("/bad\\nkey: unknown key") != std::string::npos);
+}
+
 } // namespace
 
 int main()
@@ -336,7 +353,7 @@ int main()
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_shipped_scenes_parse),     cmocka_unit_test(test_defaults_and_conversions),
         cmocka_unit_test(test_errors_name_the_pointer),  cmocka_unit_test(test_nrrd_volumes),
-        cmocka_unit_test(test_plan_within_reference_bound),
+        cmocka_unit_test(test_plan_within_reference_bound), cmocka_unit_test(test_bad_input_regressions),
     };
     const int failed = cmocka_run_group_tests(tests, nullptr, nullptr);
     std::error_code ec;

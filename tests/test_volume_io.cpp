@@ -30,6 +30,7 @@ extern "C" {
 #include "error.hpp"
 #include "nrrd_io.hpp"
 #include "nvol_io.hpp"
+#include "parse.hpp"
 #include "raw_io.hpp"
 #include "render_source.hpp"
 #include "stack_io.hpp"
@@ -675,6 +676,87 @@ void test_load_volume_dispatch(void **)
     expect_error_naming([&] { load_volume(a); }, "no_such_builtin", nullptr);
 }
 
+// ---- bad input (issue #11): sizes checked before allocation, the voxel limit, gaps ----------
+
+void test_limits_and_lying_sizes(void **)
+{
+    TempDir dir;
+    const std::string empty = dir.file("empty.raw");
+    write_bytes(empty, {});
+    // a byte count that wraps 64 bits would once have allocated 0 bytes for 2^64 voxels
+    expect_error_naming([&] { read_raw(empty, "e", {4194304u, 4194304u, 1048576u}, VSH_SCALAR_U8, ByteOrder::little, {1, 1, 1}); },
+                        empty, "overflows 64 bits");
+    expect_error_naming([&] { read_raw(empty, "e", {2097152u, 2097152u, 2097152u}, VSH_SCALAR_U16, ByteOrder::little, {1, 1, 1}); },
+                        empty, "overflows size_t");
+    // a header that lies: refused by size before anything is allocated
+    expect_error_naming([&] { read_raw(empty, "e", {2048, 2048, 2048}, VSH_SCALAR_U8, ByteOrder::little, {1, 1, 1}); },
+                        empty, "over the limit");
+    const std::string small = dir.file("small.raw");
+    write_bytes(small, std::vector<uint8_t>(64, 7));
+    set_max_voxels(63);
+    expect_error_naming([&] { read_raw(small, "s", {4, 4, 4}, VSH_SCALAR_U8, ByteOrder::little, {1, 1, 1}); }, small,
+                        "64 voxels, over the limit of 63");
+    set_max_voxels(64);
+    assert_int_equal(read_raw(small, "s", {4, 4, 4}, VSH_SCALAR_U8, ByteOrder::little, {1, 1, 1}).voxels(), 64);
+    set_max_voxels(default_max_voxels);
+    expect_error_naming([&] { parse_max_voxels("0", "--max-voxels"); }, "--max-voxels", "whole number");
+    assert_int_equal(parse_max_voxels("1000", "--max-voxels"), 1000);
+
+    // NRRD: a header with huge sizes is refused before Teem allocates for them
+    const std::string huge = dir.file("huge.nrrd");
+    const std::string text = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 100000 100000 100000\nencoding: raw\n\nxx";
+    write_bytes(huge, std::vector<uint8_t>(text.begin(), text.end()));
+    expect_error_naming([&] { read_nrrd(huge); }, huge, "over the limit");
+    const std::string dev = dir.file("dev.nhdr");
+    const std::string dtext = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: /dev/zero\n";
+    write_bytes(dev, std::vector<uint8_t>(dtext.begin(), dtext.end()));
+    expect_error_naming([&] { read_nrrd(dev); }, dev, "not a regular file");
+
+    // .vshn whose header integers were written little-endian: said so
+    NormalizedVolume w;
+    w.nx = 3;
+    w.ny = w.nz = 1;
+    w.words = {1, 2, 3};
+    const std::string vshn = dir.file("w.vshn");
+    write_nvol(w, vshn);
+    std::vector<uint8_t> bytes = read_bytes(vshn);
+    for (size_t field = 12; field < 24; field += 4) {
+        std::swap(bytes[field], bytes[field + 3]);
+        std::swap(bytes[field + 1], bytes[field + 2]);
+    }
+    write_bytes(vshn, bytes);
+    expect_error_naming([&] { read_nvol(vshn); }, vshn, "little-endian");
+}
+
+void test_missing_slices(void **)
+{
+    TempDir dir;
+    // a zero-padded sequence with a gap: the slice after it is named
+    std::vector<std::string> files;
+    for (uint32_t n : {1u, 2u, 4u}) {
+        const auto px = slice_pixels<uint8_t>(6, 4, n);
+        files.push_back(dir.file("slice_00" + std::to_string(n) + ".png"));
+        oiio_write(files.back(), 6, 4, 1, OIIO::TypeDesc::UINT8, px.data());
+    }
+    expect_error_naming([&] { read_slice_stack(files, "g", {1, 1, 1}); }, files[2], "slice 3 is missing");
+    // a constant step is not a gap
+    assert_int_equal(read_slice_stack({files[0], files[1]}, "g", {1, 1, 1}).nz, 2);
+
+    // a DICOM series whose positions jump by two steps
+    std::vector<std::string> series;
+    for (double z : {0.0, 3.0, 9.0, 12.0}) {
+        DicomSlice s;
+        s.z = z;
+        series.push_back(dir.file("ct" + std::to_string(series.size()) + ".dcm"));
+        write_dicom(series.back(), s);
+    }
+    expect_error_naming([&] { read_dicom_series(series, "d"); }, series[2], "a slice is missing");
+    // and the limit holds for DICOM too, before DCMTK decodes the pixels
+    set_max_voxels(19);
+    expect_error_naming([&] { read_dicom_series({series[0]}, "d"); }, series[0], "over the limit of 19");
+    set_max_voxels(default_max_voxels);
+}
+
 } // namespace
 
 int main()
@@ -692,6 +774,8 @@ int main()
         cmocka_unit_test(test_dicom_order_by_name_and_unsigned),
         cmocka_unit_test(test_dicom_bad_inputs),
         cmocka_unit_test(test_load_volume_dispatch),
+        cmocka_unit_test(test_limits_and_lying_sizes),
+        cmocka_unit_test(test_missing_slices),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

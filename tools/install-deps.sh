@@ -25,6 +25,8 @@ libcmocka-dev        C unit tests
 gcc-mips-linux-gnu   MIPS I big-endian cross compiler (R3000)
 gcc-mipsel-linux-gnu MIPS I little-endian cross compiler (R3000, MIPS32)
 qemu-user            runs the MIPS self-tests (qemu-mips, qemu-mipsel)
+clang                make fuzz: libFuzzer targets (clang++ -fsanitize=fuzzer)
+libclang-rt-14-dev   make fuzz: the libFuzzer, ASan and UBSan runtimes of clang 14
 "
 
 quiet=0

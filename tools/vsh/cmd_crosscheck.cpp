@@ -111,6 +111,9 @@ CLI::App *add_crosscheck_command(CLI::App &app, CrosscheckOptions &o)
     c->add_option("--shared", o.shared_dir,
                   "shared folder holding data/cthead/ (default: $VSH_SHARED_DIR, else ../shared)");
     c->add_option("--raw", o.raw, "also check this raw volume (needs --dims and --type)");
+    c->add_option_function<std::string>(
+        "--max-voxels", [](const std::string &t) { set_max_voxels(parse_max_voxels(t, "--max-voxels")); },
+        "most voxels an input volume may have (default: $VSH_MAX_VOXELS, else 1073741824 = 1024^3)");
     c->add_option("--dims", o.dims, "dimensions of --raw, NXxNYxNZ");
     c->add_option("--type", o.type, "sample type of --raw: u8, s8, u16, s16");
     c->add_option("--endian", o.endian, "byte order of --raw: little or big")->capture_default_str();

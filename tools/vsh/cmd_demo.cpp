@@ -123,6 +123,9 @@ CLI::App *add_demo_command(CLI::App &app, DemoOptions &o)
     demo->add_flag("--two-sided", o.two_sided, "two-sided lighting |N·L| instead of one-sided max(0, N·L)");
     demo->add_option("--light", o.light, "light direction X,Y,Z (any scale)")->capture_default_str();
     demo->add_option("--raw", o.raw, "also shade this raw volume (needs --dims and --type)");
+    demo->add_option_function<std::string>(
+        "--max-voxels", [](const std::string &t) { set_max_voxels(parse_max_voxels(t, "--max-voxels")); },
+        "most voxels an input volume may have (default: $VSH_MAX_VOXELS, else 1073741824 = 1024^3)");
     demo->add_option("--dims", o.dims, "dimensions of --raw, NXxNYxNZ (e.g. 256x256x113)");
     demo->add_option("--type", o.type, "sample type of --raw: u8, s8, u16, s16");
     demo->add_option("--endian", o.endian, "byte order of --raw: little or big")->capture_default_str();

@@ -21,6 +21,7 @@
 #include <dcmtk/oflog/oflog.h>
 
 #include "error.hpp"
+#include "parse.hpp"
 #include "progress.hpp"
 #include "stack_io.hpp"
 
@@ -122,6 +123,17 @@ void copy_values(const void *data, unsigned long count, std::vector<int32_t> &ou
 
 Pixels read_pixels(const std::string &file, DcmFileFormat &ff)
 {
+    // The header's size against the voxel limit, before DCMTK allocates for the pixels.
+    DcmDataset &ds = *ff.getDataset();
+    Uint16 rows = 0, columns = 0;
+    Sint32 frames = 1;
+    if (ds.findAndGetUint16(DCM_Rows, rows).bad() || ds.findAndGetUint16(DCM_Columns, columns).bad())
+        throw Error(file, "has no Rows and Columns: not an image");
+    if (ds.findAndGetSint32(DCM_NumberOfFrames, frames).bad())
+        frames = 1;
+    if (frames < 1)
+        throw Error(file, "NumberOfFrames is " + std::to_string(frames));
+    check_voxel_count(file, columns, rows, static_cast<uint64_t>(frames), 4);
     DicomImage image(&ff, ff.getDataset()->getOriginalXfer());
     if (image.getStatus() != EIS_Normal)
         throw Error(file, std::string("cannot decode the pixels: ") + DicomImage::getString(image.getStatus()));
@@ -288,8 +300,17 @@ Volume read_dicom_series(const std::vector<std::string> &files, const std::strin
         std::vector<double> steps;
         for (size_t i = 1; i < order.size(); ++i)
             steps.push_back(slices[order[i]].key.position - slices[order[i - 1]].key.position);
+        std::vector<double> sorted = steps;
+        std::sort(sorted.begin(), sorted.end());
+        dz = sorted[sorted.size() / 2];
+        // A step half again the median's is a gap: a slice of the series is not among the files.
+        for (size_t i = 0; i < steps.size(); ++i)
+            if (steps[i] > 1.5 * dz)
+                throw Error(slices[order[i + 1]].file,
+                            "a slice is missing before it: its position " + std::to_string(slices[order[i + 1]].key.position)
+                                + " is " + std::to_string(steps[i]) + " from the previous slice (" + slices[order[i]].file
+                                + "), but the series steps by " + std::to_string(dz));
         std::sort(steps.begin(), steps.end());
-        dz = steps[steps.size() / 2];
         if (steps.back() - steps.front() > 0.01 * dz)
             progress(name + ": slice spacing varies from " + std::to_string(steps.front()) + " to "
                      + std::to_string(steps.back()) + "; using the median " + std::to_string(dz));

@@ -8,6 +8,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
 #include <memory>
 #include <system_error>
 #include <vector>
@@ -16,6 +19,7 @@
 
 #include "atomic_file.hpp"
 #include "error.hpp"
+#include "parse.hpp"
 
 namespace vsh {
 namespace {
@@ -100,6 +104,76 @@ double axis_spacing(const Nrrd &n, unsigned axis)
     return 1.0;
 }
 
+// The axes that make x, y, z: a 4-D NRRD with a first axis of size 1 drops it.  Throws for
+// any other dimension.
+unsigned first_volume_axis(const std::string &path, const Nrrd &n)
+{
+    if (n.dim == 4 && n.axis[0].size == 1)
+        return 1;
+    if (n.dim != 3 && n.dim != 2)
+        throw Error(path, "a " + std::to_string(n.dim) + "-D NRRD; a volume needs 3 axes (or 2 for one slice)");
+    return 0;
+}
+
+// What must hold before Teem reads the data (Teem would allocate what the header claims, and
+// read a detached "data file" whatever it is): the voxel count of "sizes" within the limit and
+// a detached data file that is a regular file.  Only these two fields are looked at (in the
+// header's first 64 KiB); everything else, and every syntax error, is Teem's to report.
+void prescan_header(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error(path, "cannot open for reading");
+    std::string line;
+    size_t read = 0;
+    while (read < 65536 && std::getline(in, line)) {
+        read += line.size() + 1;
+        if (!line.empty() && line.back() == '\r')
+            line.pop_back();
+        if (line.empty())
+            break;
+        const size_t colon = line.find(": ");
+        if (colon == std::string::npos || line[0] == '#')
+            continue;
+        std::string field = line.substr(0, colon);
+        std::transform(field.begin(), field.end(), field.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        const std::string value = line.substr(colon + 2);
+        if (field == "sizes") {
+            uint64_t count = 1;
+            bool numbers = true, overflow = false;
+            std::istringstream words(value);
+            std::string w;
+            while (words >> w) {
+                if (w.empty() || w.find_first_not_of("0123456789") != std::string::npos) {
+                    numbers = false; // not a count: Teem's parser says what is wrong with it
+                    break;
+                }
+                if (w.size() > 19) // more digits than any 64-bit count has
+                    throw Error(path, "sizes " + value + ": " + w + " does not fit 64 bits");
+                const uint64_t v = std::stoull(w);
+                if (v != 0 && count > std::numeric_limits<uint64_t>::max() / v)
+                    overflow = true;
+                else
+                    count *= v;
+            }
+            if (numbers && overflow)
+                throw Error(path, "sizes " + value + ": the voxel count overflows 64 bits");
+            if (numbers && count > max_voxels())
+                throw Error(path, "sizes " + value + ": " + std::to_string(count) + " voxels, over the limit of "
+                                      + std::to_string(max_voxels()) + " (--max-voxels or VSH_MAX_VOXELS)");
+        } else if (field == "data file" || field == "datafile") {
+            if (value.rfind("LIST", 0) == 0 || value.find('%') != std::string::npos)
+                throw Error(path, "detached data in several files (data file: " + value + ") is not read here");
+            std::filesystem::path data(value);
+            if (data.is_relative())
+                data = std::filesystem::path(path).parent_path() / data;
+            std::error_code ec;
+            if (std::filesystem::exists(data, ec) && !std::filesystem::is_regular_file(data, ec))
+                throw Error(path, "its data file " + data.string() + " is not a regular file");
+        }
+    }
+}
+
 } // namespace
 
 bool is_nrrd_name(const std::string &path)
@@ -115,6 +189,9 @@ Volume read_nrrd(const std::string &path)
     if (!std::filesystem::is_regular_file(path, ec))
         throw Error(path, ec ? ec.message() : "no such regular file");
 
+    // The header's sizes and data file first, before Teem allocates for the data they claim.
+    prescan_header(path);
+
     std::unique_ptr<Nrrd, NrrdNuke> n(nrrdNew());
     if (!n)
         throw Error(path, "Teem could not allocate a nrrd");
@@ -126,12 +203,7 @@ Volume read_nrrd(const std::string &path)
         throw Error(path, std::string("sample type '") + airEnumStr(nrrdType, n->type)
                               + "' is not a volume type here (uchar, char, ushort or short)");
 
-    // The axes that make x, y, z.
-    unsigned first = 0;
-    if (n->dim == 4 && n->axis[0].size == 1)
-        first = 1;
-    else if (n->dim != 3 && n->dim != 2)
-        throw Error(path, "a " + std::to_string(n->dim) + "-D NRRD; a volume needs 3 axes (or 2 for one slice)");
+    const unsigned first = first_volume_axis(path, *n);
     const unsigned axes = n->dim - first;
     std::array<size_t, 3> size{1, 1, 1};
     std::array<double, 3> spacing{1.0, 1.0, 1.0};
@@ -144,6 +216,7 @@ Volume read_nrrd(const std::string &path)
     if (axes == 2)
         spacing[2] = std::min(spacing[0], spacing[1]);
 
+    check_voxel_count(path, size[0], size[1], size[2], scalar_bytes(type));
     const std::string name = std::filesystem::path(path).stem().string();
     Volume v(name, static_cast<uint32_t>(size[0]), static_cast<uint32_t>(size[1]), static_cast<uint32_t>(size[2]), type,
              spacing);

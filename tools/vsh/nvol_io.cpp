@@ -3,10 +3,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <system_error>
 
 #include "atomic_file.hpp"
 #include "error.hpp"
+#include "parse.hpp"
 #include "vsh_api.hpp"
 
 namespace vsh {
@@ -58,31 +60,44 @@ NormalizedVolume read_nvol(const std::string &path)
         throw Error(path, "file is " + std::to_string(size) + " bytes, shorter than the "
                               + std::to_string(VSH_NVOL_HEADER_BYTES) + "-byte .vshn header");
 
-    std::vector<uint8_t> bytes(static_cast<size_t>(size));
-    {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw Error(path, "cannot open for reading");
-        in.read(reinterpret_cast<char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-        if (static_cast<size_t>(in.gcount()) != bytes.size())
-            throw Error(path, "short read: got " + std::to_string(in.gcount()) + " of " + std::to_string(bytes.size())
-                                  + " bytes");
-    }
+    // The header first: the payload is read only once its size is known to match the file.
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw Error(path, "cannot open for reading");
+    uint8_t header[VSH_NVOL_HEADER_BYTES];
+    in.read(reinterpret_cast<char *>(header), sizeof header);
+    if (static_cast<size_t>(in.gcount()) != sizeof header)
+        throw Error(path, "short read of the header: got " + std::to_string(in.gcount()) + " bytes");
 
+    const uint32_t nx = be32(header + 12), ny = be32(header + 16), nz = be32(header + 20);
+    const std::string dims = std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz);
+    const size_t file_bytes = size > std::numeric_limits<size_t>::max() ? std::numeric_limits<size_t>::max()
+                                                                         : static_cast<size_t>(size);
     vsh_nvol_info info{};
-    const vsh_status st = vsh_nvol_parse_header(bytes.data(), bytes.size(), &info);
+    const vsh_status st = vsh_nvol_parse_header(header, file_bytes, &info);
     if (st == VSH_ERR_RANGE)
-        throw Error(path, header_fault(bytes.data()));
-    if (st == VSH_ERR_SIZE) {
-        const unsigned long long want = VSH_NVOL_HEADER_BYTES
-                                      + 4ull * be32(&bytes[12]) * be32(&bytes[16]) * be32(&bytes[20]);
-        throw Error(path, "file is " + std::to_string(size) + " bytes, but its header (" + std::to_string(be32(&bytes[12]))
-                              + "x" + std::to_string(be32(&bytes[16])) + "x" + std::to_string(be32(&bytes[20]))
-                              + ") needs exactly " + std::to_string(want) + " (truncated or padded)");
-    }
+        throw Error(path, header_fault(header));
+    // Header integers are big-endian; a writer that used its own little-endian order is common,
+    // and then the byte-swapped dimensions fit the file exactly.
+    const auto swapped = [](uint32_t v) { return (v >> 24) | ((v >> 8) & 0xFF00u) | ((v << 8) & 0xFF0000u) | (v << 24); };
+    const unsigned __int128 want_swapped = VSH_NVOL_HEADER_BYTES
+                                         + (unsigned __int128)4u * swapped(nx) * swapped(ny) * swapped(nz);
+    const std::string little = want_swapped == size ? ": the header's dimensions are little-endian (they must be big-endian)" : "";
     if (st == VSH_ERR_OVERFLOW)
-        throw Error(path, "its dimensions are too large for this host");
+        throw Error(path, "its dimensions " + dims + " are too large for this host (the byte count overflows size_t)" + little);
+    if (st == VSH_ERR_SIZE) {
+        const unsigned long long want = VSH_NVOL_HEADER_BYTES + 4ull * nx * ny * nz;
+        throw Error(path, "file is " + std::to_string(size) + " bytes, but its header (" + dims + ") needs exactly "
+                              + std::to_string(want) + (little.empty() ? " (truncated or padded)" : little));
+    }
     check(st, "vsh_nvol_parse_header", path);
+    check_voxel_count(path, nx, ny, nz, 4);
+
+    std::vector<uint8_t> payload(info.voxels * 4u);
+    in.read(reinterpret_cast<char *>(payload.data()), static_cast<std::streamsize>(payload.size()));
+    if (static_cast<size_t>(in.gcount()) != payload.size())
+        throw Error(path, "short read: got " + std::to_string(in.gcount()) + " of " + std::to_string(payload.size())
+                              + " payload bytes");
 
     NormalizedVolume v;
     v.name = std::filesystem::path(path).stem().string();
@@ -91,12 +106,12 @@ NormalizedVolume read_nvol(const std::string &path)
     v.nz = info.nz;
     v.file_order = info.byte_order == VSH_NVOL_LITTLE_ENDIAN ? ByteOrder::little : ByteOrder::big;
     v.words.resize(info.voxels);
-    check(vsh_nvol_decode(&info, bytes.data() + VSH_NVOL_HEADER_BYTES, 0, info.voxels, v.words.data()),
-          "vsh_nvol_decode", path);
+    check(vsh_nvol_decode(&info, payload.data(), 0, info.voxels, v.words.data()), "vsh_nvol_decode", path);
     const uint32_t sum = vsh_fnv1a_words(VSH_FNV_OFFSET, v.words.data(), v.words.size());
     if (sum != info.checksum)
         throw Error(path, "payload checksum does not match the header (stored " + std::to_string(info.checksum)
-                              + ", computed " + std::to_string(sum) + "): the file is damaged");
+                              + ", computed " + std::to_string(sum) + "): the file is damaged, or its payload byte order "
+                              "is not the one byte 8 says");
     return v;
 }
 

@@ -1,9 +1,10 @@
-// parse.cpp - parsing of the tool's option values, each error naming the option and the bad text.
+// parse.cpp - parsing of the tool's option values, each error naming the option and the bad text; the voxel limit.
 #include "parse.hpp"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <vector>
 
 #include "error.hpp"
@@ -62,7 +63,67 @@ std::array<double, 3> three_numbers(const std::string &text, char sep, const std
     return v;
 }
 
+uint64_t limit_in_force = 0; // 0: not read from the environment yet
+
+// A whole number 1 .. 2^48 from text, or 0 when it is not one.
+uint64_t to_limit(const std::string &s)
+{
+    if (s.empty() || s.size() > 15)
+        return 0;
+    uint64_t v = 0;
+    for (char c : s) {
+        if (c < '0' || c > '9')
+            return 0;
+        v = v * 10 + static_cast<unsigned>(c - '0');
+    }
+    return v <= (uint64_t(1) << 48) ? v : 0;
+}
+
 } // namespace
+
+uint64_t max_voxels()
+{
+    if (limit_in_force == 0) {
+        const char *env = std::getenv("VSH_MAX_VOXELS");
+        if (env && *env) {
+            limit_in_force = to_limit(env);
+            if (limit_in_force == 0)
+                throw Error("VSH_MAX_VOXELS", "'" + std::string(env) + "' is not a whole number 1 .. 2^48");
+        } else {
+            limit_in_force = default_max_voxels;
+        }
+    }
+    return limit_in_force;
+}
+
+void set_max_voxels(uint64_t limit) { limit_in_force = limit; }
+
+uint64_t parse_max_voxels(const std::string &text, const std::string &option)
+{
+    const uint64_t v = to_limit(text);
+    if (v == 0)
+        throw Error(option, "expected a whole number of voxels 1 .. 2^48, got '" + text + "'");
+    return v;
+}
+
+uint64_t check_voxel_count(const std::string &subject, uint64_t nx, uint64_t ny, uint64_t nz, uint64_t bytes_per)
+{
+    const std::string dims = std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz);
+    if (nx == 0 || ny == 0 || nz == 0)
+        throw Error(subject, "dimensions " + dims + ": every dimension must be at least 1");
+    const uint64_t top = std::numeric_limits<uint64_t>::max();
+    if (ny > top / nx || nz > top / (nx * ny))
+        throw Error(subject, "dimensions " + dims + ": the voxel count overflows 64 bits");
+    const uint64_t count = nx * ny * nz;
+    const uint64_t size_max = std::numeric_limits<size_t>::max();
+    if (bytes_per != 0 && count > size_max / bytes_per)
+        throw Error(subject, "dimensions " + dims + ": " + std::to_string(count) + " voxels x " + std::to_string(bytes_per)
+                                 + " bytes overflows size_t");
+    if (count > max_voxels())
+        throw Error(subject, "dimensions " + dims + ": " + std::to_string(count) + " voxels, over the limit of "
+                                 + std::to_string(max_voxels()) + " (--max-voxels or VSH_MAX_VOXELS)");
+    return count;
+}
 
 std::array<uint32_t, 3> parse_dims(const std::string &text, const std::string &option)
 {

@@ -1,4 +1,4 @@
-// parse.hpp - parsing of the tool's option values (dims, scalar type, byte order, aspect, vectors).
+// parse.hpp - parsing of the tool's option values (dims, scalar type, byte order, aspect, vectors) and the input voxel limit.
 #pragma once
 
 #include <array>
@@ -16,5 +16,18 @@ vsh_scalar parse_scalar(const std::string &text, const std::string &option);    
 ByteOrder parse_byte_order(const std::string &text, const std::string &option);          // little | big
 std::array<double, 3> parse_aspect(const std::string &text, const std::string &option);  // "1:1:2"
 std::array<double, 3> parse_vector(const std::string &text, const std::string &option);  // "0.3,0.5,0.81"
+
+// The most voxels a reader accepts from any input file (raw, NRRD, .vshn, slice stacks, DICOM):
+// --max-voxels N where a command has it, else $VSH_MAX_VOXELS, else 2^30 (1024^3).  Checked
+// before a reader allocates anything, so a header that lies about its size cannot exhaust memory.
+constexpr uint64_t default_max_voxels = uint64_t(1) << 30;
+uint64_t max_voxels();                  // the limit in force (reads $VSH_MAX_VOXELS the first time)
+void set_max_voxels(uint64_t limit);    // from --max-voxels; 0 is refused by parse_max_voxels
+uint64_t parse_max_voxels(const std::string &text, const std::string &option); // 1 .. 2^48
+
+// Throws Error(subject, ...) when nx * ny * nz does not fit 64 bits, when nx * ny * nz * bytes_per
+// (bytes_per: the reader's largest per-voxel need) does not fit size_t, or when the count is above
+// max_voxels().  Returns the count.
+uint64_t check_voxel_count(const std::string &subject, uint64_t nx, uint64_t ny, uint64_t nz, uint64_t bytes_per);
 
 } // namespace vsh

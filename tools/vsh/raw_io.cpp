@@ -8,6 +8,7 @@
 
 #include "atomic_file.hpp"
 #include "error.hpp"
+#include "parse.hpp"
 
 namespace vsh {
 namespace {
@@ -30,12 +31,19 @@ Volume read_raw(const std::string &path, const std::string &name, const std::arr
     if (ec)
         throw Error(path, "cannot read its size: " + ec.message());
 
+    const size_t bytes_per = scalar_bytes(type);
+    if (bytes_per == 0)
+        throw Error(path, "unknown sample type");
+    // Sizes first, allocation after: dimensions that lie must not reach the allocator.
+    const uint64_t voxels = check_voxel_count(path, dims[0], dims[1], dims[2], bytes_per);
+    const uint64_t want = voxels * bytes_per;
+    if (size != want)
+        throw Error(path, "file is " + std::to_string(size) + " bytes, but " + std::to_string(dims[0]) + "x"
+                              + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " " + scalar_name(type)
+                              + " needs exactly " + std::to_string(want) + " bytes (" + std::to_string(voxels)
+                              + " voxels x " + std::to_string(bytes_per) + ")"
+                              + (size < want ? ": truncated, or the dimensions are wrong" : ""));
     Volume volume(name, dims[0], dims[1], dims[2], type, aspect);
-    if (size != volume.bytes.size())
-        throw Error(path, "file is " + std::to_string(size) + " bytes, but " + volume.dims_string() + " "
-                              + scalar_name(type) + " needs exactly " + std::to_string(volume.bytes.size())
-                              + " bytes (" + std::to_string(volume.voxels()) + " voxels x "
-                              + std::to_string(scalar_bytes(type)) + ")");
 
     std::ifstream in(path, std::ios::binary);
     if (!in)

@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <set>
 #include <sstream>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -199,6 +200,10 @@ public:
                 fail("must not be the zero vector (it has no direction)");
             if (!std::isfinite(glm::length(v)))
                 fail("is too long: its length overflows a double");
+            // A length that underflows (subnormal components) normalizes to NaN: no direction either.
+            const glm::dvec3 unit = v / glm::length(v);
+            if (!(glm::length(v) > 0.0) || !std::isfinite(unit.x) || !std::isfinite(unit.y) || !std::isfinite(unit.z))
+                fail("is too short to have a direction (its length underflows a double)");
         }
         return v;
     }
@@ -329,6 +334,9 @@ void read_volume(const Node &n, const std::filesystem::path &file, SceneVolume &
         for (const char *k : {"dims", "type", "endian", "aspect"})
             if (n.has(k))
                 n.child(k).fail("not allowed for an NRRD file (its header gives the size, type, byte order and spacing)");
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(v.path, ec))
+            p.fail("must name a regular file, and " + v.path.string() + " is not one");
         const NrrdHeader h = read_nrrd_header(v.path);
         v.dims = h.dims;
         v.type = h.type;

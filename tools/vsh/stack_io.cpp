@@ -16,6 +16,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "error.hpp"
+#include "parse.hpp"
 
 namespace vsh {
 namespace {
@@ -129,6 +130,12 @@ void read_slice(OIIO::ImageInput &in, const std::string &file, int subimage, Sli
                               + " is not a volume type (uint8, int8, uint16 or int16 grey)");
     if (spec.depth > 1)
         throw Error(file, "is a 3-D image" + where + "; give a stack of 2-D slices");
+    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
+        throw Error(file, "image" + where + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height)
+                              + " with " + std::to_string(spec.nchannels) + " channels: nothing to read");
+    // Before any pixel buffer is allocated: the image's own size against the voxel limit.
+    check_voxel_count(file, static_cast<uint64_t>(spec.width), static_cast<uint64_t>(spec.height), 1,
+                      static_cast<uint64_t>(spec.nchannels) * scalar_bytes(type));
     if (first) {
         shape.width = spec.width;
         shape.height = spec.height;
@@ -260,11 +267,66 @@ std::vector<std::string> list_image_files(const std::string &folder)
     return files;
 }
 
+namespace {
+
+void check_numbering(const std::vector<std::string> &files)
+{
+    // Only a zero-padded sequence says for certain which numbers it should hold: every name the
+    // same but for one fixed-width run of digits with a leading zero somewhere (slice_001.png).
+    if (files.size() < 2)
+        return;
+    struct Parts {
+        std::string prefix, digits, suffix;
+    };
+    auto split_number = [](const std::string &name, Parts &p) {
+        const size_t end = name.find_last_of("0123456789");
+        if (end == std::string::npos)
+            return false;
+        size_t begin = end;
+        while (begin > 0 && std::isdigit(static_cast<unsigned char>(name[begin - 1])))
+            --begin;
+        p.prefix = name.substr(0, begin);
+        p.digits = name.substr(begin, end + 1 - begin);
+        p.suffix = name.substr(end + 1);
+        return p.digits.size() <= 9;
+    };
+    std::vector<Parts> parts(files.size());
+    bool padded = false;
+    for (size_t i = 0; i < files.size(); ++i) {
+        if (!split_number(std::filesystem::path(files[i]).filename().string(), parts[i]))
+            return;
+        if (parts[i].prefix != parts[0].prefix || parts[i].suffix != parts[0].suffix
+            || parts[i].digits.size() != parts[0].digits.size())
+            return;
+        padded = padded || (parts[i].digits.size() > 1 && parts[i].digits[0] == '0');
+    }
+    if (!padded)
+        return;
+    long step = 0;
+    for (size_t i = 1; i < files.size(); ++i) {
+        const long d = std::stol(parts[i].digits) - std::stol(parts[i - 1].digits);
+        if (d > 0 && (step == 0 || d < step))
+            step = d;
+    }
+    for (size_t i = 1; i < files.size(); ++i) {
+        const long a = std::stol(parts[i - 1].digits), b = std::stol(parts[i].digits);
+        if (b == a)
+            throw Error(files[i], "has the same slice number as " + files[i - 1]);
+        if (b - a != step)
+            throw Error(files[i], "slice " + std::to_string(a + step) + " is missing: the numbered sequence steps by "
+                                      + std::to_string(step) + ", but jumps from " + std::to_string(a) + " to "
+                                      + std::to_string(b));
+    }
+}
+
+} // namespace
+
 Volume read_slice_stack(const std::vector<std::string> &files, const std::string &name,
                         const std::array<double, 3> &aspect)
 {
     if (files.empty())
         throw Error(name, "no slice images to read");
+    check_numbering(files);
     SliceShape shape;
     std::vector<std::vector<uint8_t>> planes;
     std::vector<uint8_t> plane;
@@ -275,6 +337,8 @@ Volume read_slice_stack(const std::vector<std::string> &files, const std::string
             if (files.size() > 1 && subimage > 0)
                 break; // one slice per file in a series of files
             read_slice(*in, files[f], subimage, shape, planes.empty(), plane);
+            check_voxel_count(files[f], static_cast<uint64_t>(shape.width), static_cast<uint64_t>(shape.height),
+                              planes.size() + 1, scalar_bytes(shape.type));
             planes.push_back(plane);
             ++subimage;
         } while (files.size() == 1 && in->seek_subimage(subimage, 0));

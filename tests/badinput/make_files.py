@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+# make_files.py - writes the tiny bad input files of tests/badinput/files/ (run once; the files are committed; DICOM through DCMTK's dump2dcm).
+import os
+import shutil
+import struct
+import subprocess
+import tempfile
+import zlib
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+FILES = os.path.join(HERE, "files")
+
+
+def put(name, data):
+    path = os.path.join(FILES, name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def png(width, height, pixels, colour_type=0):
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+    bpp = 3 if colour_type == 2 else 1
+    rows = b"".join(b"\0" + pixels[y * width * bpp:(y + 1) * width * bpp] for y in range(height))
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, colour_type, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b"")
+
+
+def fnv1a_words(words):
+    h = 2166136261
+    for w in words:
+        for shift in (24, 16, 8, 0):
+            h ^= (w >> shift) & 0xFF
+            h = (h * 16777619) & 0xFFFFFFFF
+    return h
+
+
+def vshn_header(nx, ny, nz, checksum, order=0, version=1, fmt=1, reserved=0, dims_fmt=">III"):
+    return (b"VSHNVOL" + bytes([version, order, fmt, 0, 0]) + struct.pack(dims_fmt, nx, ny, nz)
+            + struct.pack(">I", checksum) + struct.pack(">I", reserved))
+
+
+if os.path.isdir(FILES):
+    shutil.rmtree(FILES)
+os.makedirs(FILES)
+
+# ---- raw
+put("raw_100_bytes.raw", bytes(100))          # 8x8x8 u8 needs 512
+put("raw_600_bytes.raw", bytes(600))          # padded
+put("raw_512_bytes.raw", bytes(512))          # right for 8x8x8 u8; used with limits
+put("raw_empty.raw", b"")                     # for dimensions whose byte count overflows
+
+# ---- NRRD
+nrrd_head = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 8 8 8\nencoding: raw\n"
+put("nrrd_truncated.nrrd", nrrd_head + "\n" + "x" * 10)
+put("nrrd_lies_huge.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 100000 100000 100000\nencoding: raw\n\n" + "x" * 16)
+put("nrrd_size_beyond_64_bits.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 3 288888888888888888888888888 2\nencoding: raw\n\n" + "\x01" * 8)  # found by fuzz_nrrd
+put("nrrd_float.nrrd", "NRRD0004\ntype: float\ndimension: 3\nsizes: 1 1 1\nendian: little\nencoding: raw\n\n" + "\0" * 4)
+put("nrrd_bad_magic.nrrd", "NRRX0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n\nx")
+put("nrrd_zero_size.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 0 2 2\nencoding: raw\n\n")
+put("nrrd_negative_size.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: -2 2 2\nencoding: raw\n\nxxxxxxxx")
+put("nrrd_5d.nrrd", "NRRD0004\ntype: uchar\ndimension: 5\nsizes: 1 1 1 1 2\nencoding: raw\n\nxx")
+put("nrrd_dev_zero.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 64 64 64\nencoding: raw\ndata file: /dev/zero\n")
+put("nrrd_no_data_file.nhdr", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: not_there.raw\n")
+put("nrrd_bad_endian.nrrd", "NRRD0004\ntype: short\ndimension: 3\nsizes: 1 1 1\nendian: middle\nencoding: raw\n\nxx")
+put("nrrd_bad_gzip.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 4 4 4\nencoding: gzip\n\n" + "not gzip at all")
+put("nrrd_empty.nrrd", b"")
+put("nrrd_no_type.nrrd", "NRRD0004\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n\nx")
+
+# ---- .vshn
+two = [0x01020304, 0x05060708]
+ok_payload = b"".join(struct.pack(">I", w) for w in two)
+put("vshn_ok_2x1x1.vshn", vshn_header(2, 1, 1, fnv1a_words(two)) + ok_payload)
+put("vshn_truncated.vshn", vshn_header(4, 4, 4, 0) + bytes(20))
+put("vshn_short_header.vshn", b"VSHNVOL\x01\0\x01")
+put("vshn_bad_magic.vshn", b"VSHNVOX" + vshn_header(2, 1, 1, fnv1a_words(two))[7:] + ok_payload)
+put("vshn_order_code_2.vshn", vshn_header(2, 1, 1, fnv1a_words(two), order=2) + ok_payload)
+put("vshn_payload_order_wrong.vshn",
+    vshn_header(2, 1, 1, fnv1a_words(two), order=0) + b"".join(struct.pack("<I", w) for w in two))
+put("vshn_le_header.vshn", vshn_header(2, 1, 1, fnv1a_words(two), dims_fmt="<III") + ok_payload)
+put("vshn_zero_dim.vshn", vshn_header(2, 0, 1, 0))
+put("vshn_overflow.vshn", vshn_header(0xFFFFFFFF, 0xFFFFFFFF, 0xFFFFFFFF, 0) + bytes(8))
+put("vshn_version_2.vshn", vshn_header(2, 1, 1, fnv1a_words(two), version=2) + ok_payload)
+put("vshn_reserved.vshn", vshn_header(2, 1, 1, fnv1a_words(two), reserved=7) + ok_payload)
+put("vshn_format_9.vshn", vshn_header(2, 1, 1, fnv1a_words(two), fmt=9) + ok_payload)
+
+# ---- scene JSON
+material = '{"ka": 0.1, "kd": 0.9, "colour": [200, 200, 200]}'
+def scene(extra="", volume='{"builtin": "sphere"}', materials=None, classification="{}"):
+    return ('{"volume": %s, "classification": %s, "materials": [%s]%s}\n'
+            % (volume, classification, materials or material, extra))
+put("scene_nan.json", scene(', "ambient": NaN'))
+put("scene_infinity.json", scene(', "ambient": Infinity'))
+put("scene_overflow.json", scene(', "lights": [{"direction": [1e999, 0, 0]}]'))
+put("scene_zero_light.json", scene(', "lights": [{"direction": [0, 0, 0]}]'))
+put("scene_tiny_light.json", scene(', "lights": [{"direction": [1e-320, 0, 0]}]'))
+put("scene_unknown_key.json", scene(', "lihgts": []'))
+put("scene_unknown_material_key.json", scene(materials='{"ka": 0.1, "kd": 0.9, "colour": [1, 2, 3], "shine": 4}'))
+put("scene_duplicate_key.json", scene(', "ambient": 0.5, "ambient": 0.7'))
+put("scene_truncated.json", scene()[:40])
+put("scene_empty.json", "")
+put("scene_ka_range.json", scene(materials='{"ka": -0.5, "kd": 0.9, "colour": [1, 2, 3]}'))
+put("scene_zero_view.json", scene(', "view": [0, 0, 0]'))
+put("scene_string_number.json", scene(', "ambient": "NaN"'))
+put("scene_raw_lies.json", scene(volume='{"path": "raw_100_bytes.raw", "dims": [64, 64, 64], "type": "u8"}'))
+put("scene_no_volume_file.json", scene(volume='{"path": "not_there.raw", "dims": [2, 2, 2], "type": "u8"}'))
+put("scene_nrrd_folder.json", scene(volume='{"path": "stack_empty", "format": "nrrd"}'))
+
+# ---- slice stacks
+grey = bytes((x * 7) & 0xFF for x in range(24))
+os.makedirs(os.path.join(FILES, "stack_empty"))
+put("stack_empty/.keep", "")  # hidden: the folder holds no image
+put("stack_mixed/s1.png", png(6, 4, grey))
+put("stack_mixed/s2.png", png(6, 4, grey))
+put("stack_mixed/s3.png", png(7, 4, grey + bytes(4)))
+put("stack_gap/slice_001.png", png(6, 4, grey))
+put("stack_gap/slice_002.png", png(6, 4, grey))
+put("stack_gap/slice_004.png", png(6, 4, grey))
+put("stack_truncated/s1.png", png(6, 4, grey))
+put("stack_truncated/s2.png", png(6, 4, grey)[:40])
+put("stack_not_images/notes.txt", "no images here\n")
+put("stack_not_images/data.csv", "1,2,3\n")
+put("garbage.png", b"\x5a" * 64)
+put("colour.png", png(2, 2, bytes([255, 0, 0, 0, 255, 0, 0, 0, 255, 9, 9, 9]), colour_type=2))
+put("notes.xyz", "not a volume\n")
+put("zero_size.png", png(0, 0, b""))
+
+# ---- DICOM (dump2dcm from DCMTK): a series with a missing slice, mixed sizes, garbage
+def dicom(name, rows, cols, z, sop):
+    pixels = " ".join("%04x" % ((i * 11) & 0xFFFF) for i in range(rows * cols))
+    dump = "\n".join([
+        "(0008,0016) UI [1.2.840.10008.5.1.4.1.1.2]",
+        "(0008,0018) UI [1.2.3.4.%d]" % sop,
+        "(0008,0060) CS [CT]",
+        "(0020,000d) UI [1.2.3.4]",
+        "(0020,000e) UI [1.2.3.4.1]",
+        "(0020,0032) DS [0\\0\\%g]" % z,
+        "(0020,0037) DS [1\\0\\0\\0\\1\\0]",
+        "(0028,0002) US 1",
+        "(0028,0004) CS [MONOCHROME2]",
+        "(0028,0010) US %d" % rows,
+        "(0028,0011) US %d" % cols,
+        "(0028,0030) DS [1\\1]",
+        "(0028,0100) US 16",
+        "(0028,0101) US 16",
+        "(0028,0102) US 15",
+        "(0028,0103) US 0",
+        "(7fe0,0010) OW " + pixels.replace(" ", "\\"),
+    ]) + "\n"
+    with tempfile.NamedTemporaryFile("w", suffix=".dump", delete=False) as t:
+        t.write(dump)
+    out = os.path.join(FILES, name)
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    subprocess.run(["dump2dcm", "--quiet", "--write-file", "--write-xfer-little", t.name, out], check=True)
+    os.unlink(t.name)
+
+for i, z in enumerate([0.0, 2.0, 6.0, 8.0]):  # 4.0 is missing
+    dicom("dicom_gap/im%d.dcm" % (i + 1), 4, 4, z, 10 + i)
+for i, z in enumerate([0.0, 2.0, 4.0]):
+    dicom("dicom_mixed/im%d.dcm" % (i + 1), 4, 4 if i < 2 else 5, z, 20 + i)
+put("dicom_garbage.dcm", b"\0" * 128 + b"DICM" + b"\xff" * 40)
