@@ -142,7 +142,7 @@ $(VSH): $(TOOL_OBJ) $(HOST_LIB)
 	$(CXX) $(SAN_FLAGS) $(TOOL_OBJ) $(HOST_LIB) $(TOOL_LIBS) -o $@
 
 # ---- tests --------------------------------------------------------------
-$(HOST)/tests/%: tests/%.c $(TEST_SUPPORT) $(HOST_LIB) $(wildcard tests/support/*.h)
+$(HOST)/tests/%: tests/%.c $(TEST_SUPPORT) $(HOST_LIB) $(wildcard tests/support/*.h tests/support/*.hpp)
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) $< $(TEST_SUPPORT) $(HOST_LIB) -lcmocka -lm -o $@
 
@@ -151,7 +151,7 @@ $(EXAMPLE): tools/examples/shade_span.c $(HOST_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) $< $(HOST_LIB) -o $@
 
-$(HOST)/tests/%: tests/%.cpp $(TOOL_PART_OBJ) $(HOST_LIB) $(wildcard tests/support/*.h)
+$(HOST)/tests/%: tests/%.cpp $(TOOL_PART_OBJ) $(HOST_LIB) $(wildcard tests/support/*.h tests/support/*.hpp)
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) -Itests $< $(TOOL_PART_OBJ) $(HOST_LIB) $(TOOL_LIBS) -lcmocka -o $@
 

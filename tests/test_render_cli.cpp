@@ -24,6 +24,8 @@ extern "C" {
 #include <cmocka.h>
 }
 
+#include "support/tool_test.hpp"
+
 #include <OpenImageIO/imageio.h>
 
 #include "error.hpp"
@@ -38,34 +40,10 @@ extern "C" {
 #include "vsh_api.hpp"
 
 using namespace vsh;
+using vsh_test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        char tmpl[] = "/tmp/vsh_test_render_cli_XXXXXX";
-        const char *p = ::mkdtemp(tmpl);
-        assert_non_null(p);
-        path = p;
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string file(const std::string &name) const { return (path / name).string(); }
-    std::vector<std::string> names() const
-    {
-        std::vector<std::string> out;
-        for (const auto &e : fs::directory_iterator(path))
-            out.push_back(e.path().filename().string());
-        std::sort(out.begin(), out.end());
-        return out;
-    }
-};
 
 // Runs f and returns the Error's "subject: what" (empty when nothing is thrown).
 std::string error_of(const std::function<void()> &f)
@@ -327,7 +305,7 @@ RenderOptions options(const std::vector<std::string> &inputs, const std::string 
 
 void test_render_command(void **)
 {
-    TempDir dir;
+    TempDir dir("render_cli");
     RenderOptions o = options({"planes_pole"}, dir.file("cmp.png"));
     o.compare = "trad,table";
     run_render(o);
@@ -411,7 +389,7 @@ void test_render_command(void **)
 
 void test_write_png_atomic(void **)
 {
-    TempDir dir;
+    TempDir dir("render_cli");
     RgbImage img(3, 2, {10, 20, 30});
     img.at(2, 1)[0] = 250;
     const std::string path = dir.file("a.png");

@@ -20,6 +20,8 @@ extern "C" {
 #include <cmocka.h>
 }
 
+#include "support/tool_test.hpp"
+
 #include "error.hpp"
 #include "raw_io.hpp"
 #include "raw_slab_reader.hpp"
@@ -28,27 +30,10 @@ extern "C" {
 #include "vsh_api.hpp"
 
 using namespace vsh;
+using vsh_test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        char tmpl[] = "/tmp/vsh_test_render_slab_XXXXXX";
-        const char *p = ::mkdtemp(tmpl);
-        assert_non_null(p);
-        path = p;
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string file(const std::string &name) const { return (path / name).string(); }
-    size_t entries() const { return static_cast<size_t>(std::distance(fs::directory_iterator(path), fs::directory_iterator())); }
-};
 
 // A lumpy ball (two densities, noise on the rim) written as a raw file in `order`.
 Volume ball(uint32_t nx, uint32_t ny, uint32_t nz, vsh_scalar type)
@@ -99,7 +84,7 @@ void test_slab_render_identical(void **)
     };
     const std::array<double, 3> views[] = {{0.2, -0.3, 1}, {-0.1, 0.3, -1}, {1, 0.3, -0.2},
                                            {-1, 0.2, 0.4}, {0.3, 1, 0.2}, {-0.2, -1, -0.3}};
-    TempDir dir;
+    TempDir dir("render_slab");
     int compared = 0;
     for (const Case &c : cases) {
         const Volume v = ball(c.nx, c.ny, c.nz, c.type);
@@ -150,7 +135,7 @@ void test_slab_render_identical(void **)
 // vsh_normalize of the whole volume, slab borders included.
 void test_slab_words_identical(void **)
 {
-    TempDir dir;
+    TempDir dir("render_slab");
     const Volume v = ball(9, 7, 12, VSH_SCALAR_S16);
     const std::string raw = dir.file("words.raw");
     write_raw(v, raw, ByteOrder::big);
@@ -177,7 +162,7 @@ void test_slab_words_identical(void **)
 
 void test_slab_errors(void **)
 {
-    TempDir dir;
+    TempDir dir("render_slab");
     const Volume v = ball(8, 8, 5, VSH_SCALAR_U8);
     const std::string raw = dir.file("e.raw");
     write_raw(v, raw, ByteOrder::little);

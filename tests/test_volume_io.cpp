@@ -19,6 +19,8 @@ extern "C" {
 #include <cmocka.h>
 }
 
+#include "support/tool_test.hpp"
+
 #include <OpenImageIO/imageio.h>
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
@@ -36,6 +38,7 @@ extern "C" {
 #include "stack_io.hpp"
 
 using namespace vsh;
+using vsh_test::TempDir;
 namespace fs = std::filesystem;
 
 // OpenImageIO 2.4's PNG reader leaks one std::string when libpng longjmps out of its read
@@ -49,24 +52,6 @@ extern "C" const char *__lsan_default_suppressions()
 extern "C" const char *__asan_default_options() { return "fast_unwind_on_malloc=0"; }
 
 namespace {
-
-// A fresh folder under the system's temporary folder, removed with everything in it.
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        char tmpl[] = "/tmp/vsh_test_volume_io_XXXXXX";
-        const char *p = ::mkdtemp(tmpl);
-        assert_non_null(p);
-        path = p;
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::string file(const std::string &name) const { return (path / name).string(); }
-};
 
 // What the tool would print for f(): the Error's subject and text; empty when nothing is thrown.
 struct Failure {
@@ -183,7 +168,7 @@ void teem_write(const std::string &path, const Volume &v, int nrrd_type, int end
 
 void test_nrrd_round_trip(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     struct Case {
         vsh_scalar type;
         int nrrd_type;
@@ -242,7 +227,7 @@ void test_nrrd_round_trip(void **)
 
 void test_nrrd_bad_inputs(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     const Volume v = random_volume("v", 8, 8, 8, VSH_SCALAR_U16, {1, 1, 1});
     const std::string truncated = dir.file("truncated.nrrd");
     teem_write(truncated, v, nrrdTypeUShort, airEndianLittle, nrrdEncodingRaw);
@@ -274,7 +259,7 @@ void test_nrrd_bad_inputs(void **)
 
 void test_raw_round_trip_and_size(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     for (ByteOrder order : {ByteOrder::big, ByteOrder::little}) {
         const Volume v = random_volume("r", 9, 4, 3, VSH_SCALAR_S16, {1, 1, 2});
         const std::string path = dir.file(std::string("r_") + byte_order_name(order) + ".raw");
@@ -299,7 +284,7 @@ void test_raw_round_trip_and_size(void **)
 
 void test_nvol_round_trip_and_damage(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     NormalizedVolume n;
     n.nx = 5;
     n.ny = 3;
@@ -367,7 +352,7 @@ void oiio_write(const std::string &path, uint32_t w, uint32_t h, int channels, O
 
 void test_stack_png_order_by_name(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     // Written in a scrambled order; names sort naturally: slice_2 before slice_10.
     const uint32_t z_of_name[] = {2, 10, 1, 3};
     for (uint32_t n : z_of_name) {
@@ -402,7 +387,7 @@ void test_stack_png_order_by_name(void **)
 
 void test_stack_tiff_u16_and_subimages(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     for (uint32_t z = 0; z < 3; ++z) {
         const auto px = slice_pixels<uint16_t>(5, 3, z);
         oiio_write(dir.file("s" + std::to_string(z) + ".tif"), 5, 3, 1, OIIO::TypeDesc::UINT16, px.data());
@@ -447,7 +432,7 @@ void test_stack_tiff_u16_and_subimages(void **)
 
 void test_stack_bad_inputs(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     std::vector<std::string> files;
     for (uint32_t z = 0; z < 3; ++z) {
         const uint32_t w = z == 2 ? 7 : 6; // the third is wider
@@ -477,7 +462,7 @@ void test_stack_bad_inputs(void **)
     oiio_write(floats, 4, 3, 1, OIIO::TypeDesc::FLOAT, fp.data());
     expect_error_naming([&] { read_slice_stack({floats}, "f", {1, 1, 1}); }, floats, "pixel type");
 
-    TempDir empty;
+    TempDir empty("volume_io");
     VolumeArgs args;
     args.inputs = {empty.path.string()};
     expect_error_naming([&] { load_volume(args); }, empty.path.string(), "no DICOM files and no image files");
@@ -543,7 +528,7 @@ void write_dicom(const std::string &path, const DicomSlice &s)
 
 void test_dicom_order_by_position(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     // File names in the opposite order of the slice positions; positions 3 mm apart.
     const double z[4] = {9.0, 6.0, 3.0, 0.0};
     for (int i = 0; i < 4; ++i) {
@@ -584,7 +569,7 @@ void test_dicom_order_by_position(void **)
 
 void test_dicom_order_by_name_and_unsigned(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     const char *names[3] = {"slice10.dcm", "slice2.dcm", "slice1.dcm"};
     const int number[3] = {10, 2, 1};
     for (int i = 0; i < 3; ++i) {
@@ -603,7 +588,7 @@ void test_dicom_order_by_name_and_unsigned(void **)
 
 void test_dicom_bad_inputs(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     std::vector<std::string> files;
     for (int i = 0; i < 3; ++i) {
         DicomSlice s;
@@ -642,7 +627,7 @@ void test_dicom_bad_inputs(void **)
 
 void test_load_volume_dispatch(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     VolumeArgs a;
     a.inputs = {"checkerboard"};
     const LoadedVolume b = load_volume(a);
@@ -680,7 +665,7 @@ void test_load_volume_dispatch(void **)
 
 void test_limits_and_lying_sizes(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     const std::string empty = dir.file("empty.raw");
     write_bytes(empty, {});
     // a byte count that wraps 64 bits would once have allocated 0 bytes for 2^64 voxels
@@ -730,7 +715,7 @@ void test_limits_and_lying_sizes(void **)
 
 void test_missing_slices(void **)
 {
-    TempDir dir;
+    TempDir dir("volume_io");
     // a zero-padded sequence with a gap: the slice after it is named
     std::vector<std::string> files;
     for (uint32_t n : {1u, 2u, 4u}) {

@@ -9,6 +9,25 @@ namespace {
 
 constexpr size_t nl_batch = 65536;
 
+// One n.l entry as a double: the float kernel's as it is, a Q1.14 one scaled to 1.0.
+double nl_value(float v) { return v; }
+double nl_value(vsh_q14 v) { return v / double(VSH_Q14_ONE); }
+
+// Every voxel's n.l into out, nl_batch voxels at a time: shade_batch(first, count, batch) fills
+// batch[0, count) with the n.l of voxels [first, first + count).
+template <class Entry, class ShadeBatch>
+void nl_in_batches(size_t voxels, std::vector<double> &out, ShadeBatch shade_batch)
+{
+    out.resize(voxels);
+    std::vector<Entry> batch(nl_batch);
+    for (size_t i = 0; i < voxels; i += nl_batch) {
+        const size_t m = std::min(nl_batch, voxels - i);
+        shade_batch(i, m, batch.data());
+        for (size_t j = 0; j < m; ++j)
+            out[i + j] = nl_value(batch[j]);
+    }
+}
+
 class FloorMethod final : public Method {
 public:
     explicit FloorMethod(const BenchVolume &v)
@@ -51,16 +70,10 @@ public:
     }
     bool nl(std::vector<double> &out) override
     {
-        const size_t n = v_.voxels();
-        out.resize(n);
-        std::vector<float> batch(nl_batch);
-        for (size_t i = 0; i < n; i += nl_batch) {
-            const size_t m = std::min(nl_batch, n - i);
-            check(vsh_shade_nl_trad_float(&shader_, v_.float_voxels.data() + i, batch.data(), m),
+        nl_in_batches<float>(v_.voxels(), out, [&](size_t first, size_t m, float *batch) {
+            check(vsh_shade_nl_trad_float(&shader_, v_.float_voxels.data() + first, batch, m),
                   "vsh_shade_nl_trad_float");
-            for (size_t j = 0; j < m; ++j)
-                out[i + j] = batch[j];
-        }
+        });
         return true;
     }
 
@@ -96,16 +109,9 @@ public:
     }
     bool nl(std::vector<double> &out) override
     {
-        const size_t n = v_.voxels();
-        out.resize(n);
-        std::vector<vsh_q14> batch(nl_batch);
-        for (size_t i = 0; i < n; i += nl_batch) {
-            const size_t m = std::min(nl_batch, n - i);
-            check(vsh_shade_nl_trad_fixed(&shader_, v_.q15_voxels.data() + i, batch.data(), m),
-                  "vsh_shade_nl_trad_fixed");
-            for (size_t j = 0; j < m; ++j)
-                out[i + j] = batch[j] / double(VSH_Q14_ONE);
-        }
+        nl_in_batches<vsh_q14>(v_.voxels(), out, [&](size_t first, size_t m, vsh_q14 *batch) {
+            check(vsh_shade_nl_trad_fixed(&shader_, v_.q15_voxels.data() + first, batch, m), "vsh_shade_nl_trad_fixed");
+        });
         return true;
     }
 
@@ -183,15 +189,9 @@ public:
     void shade(uint32_t *rgba) override { fn_(&shader_, v_.packed.data(), rgba, v_.voxels()); }
     bool nl(std::vector<double> &out) override
     {
-        const size_t n = v_.voxels();
-        out.resize(n);
-        std::vector<vsh_q14> batch(nl_batch);
-        for (size_t i = 0; i < n; i += nl_batch) {
-            const size_t m = std::min(nl_batch, n - i);
-            check(vsh_shade_nl(&shader_, v_.packed.data() + i, batch.data(), m), "vsh_shade_nl", name());
-            for (size_t j = 0; j < m; ++j)
-                out[i + j] = batch[j] / double(VSH_Q14_ONE);
-        }
+        nl_in_batches<vsh_q14>(v_.voxels(), out, [&](size_t first, size_t m, vsh_q14 *batch) {
+            check(vsh_shade_nl(&shader_, v_.packed.data() + first, batch, m), "vsh_shade_nl", name());
+        });
         return true;
     }
 

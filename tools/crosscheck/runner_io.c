@@ -24,6 +24,15 @@ size_t xc_read_file(const char *path, uint8_t *buf, size_t cap)
     return total;
 }
 
+int xc_same(const char *a, const char *b)
+{
+    while (*a != '\0' && *a == *b) {
+        ++a;
+        ++b;
+    }
+    return *a == *b;
+}
+
 uint32_t xc_be32(const uint8_t *p)
 {
     return ((uint32_t)p[0] << 24) | ((uint32_t)p[1] << 16) | ((uint32_t)p[2] << 8) | (uint32_t)p[3];

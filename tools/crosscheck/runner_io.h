@@ -13,6 +13,9 @@
  * stops the runner with a message when it cannot be opened or is larger. */
 size_t xc_read_file(const char *path, uint8_t *buf, size_t cap);
 
+/* 1 when the strings are equal (the runners have no libc strcmp). */
+int xc_same(const char *a, const char *b);
+
 uint32_t xc_be32(const uint8_t *p);
 uint32_t xc_be16(const uint8_t *p);
 uint32_t xc_parse_u32(const char *text);

@@ -45,15 +45,6 @@ static uint32_t plan_workspace[XC_PLAN_WORKSPACE_BYTES / 4u];
 static vsh_scene_light plan_lights[VSH_PLAN_MAX_LIGHTS];
 static vsh_scene_material plan_materials[256];
 
-static int same(const char *a, const char *b)
-{
-    while (*a != '\0' && *a == *b) {
-        ++a;
-        ++b;
-    }
-    return *a == *b;
-}
-
 static void require(vsh_status st, const char *call)
 {
     if (st != VSH_OK)
@@ -62,11 +53,11 @@ static void require(vsh_status st, const char *call)
 
 static vsh_layout layout_named(const char *name)
 {
-    if (same(name, "paper768"))
+    if (xc_same(name, "paper768"))
         return VSH_LAYOUT_PAPER768;
-    if (same(name, "paper128"))
+    if (xc_same(name, "paper128"))
         return VSH_LAYOUT_PAPER128;
-    if (same(name, "quarter"))
+    if (xc_same(name, "quarter"))
         return VSH_LAYOUT_QUARTER;
     return (vsh_layout)0;
 }
@@ -75,7 +66,7 @@ static vsh_layout layout_named(const char *name)
  * lut_levels is the same kernel with its level table attached (see init_table_shader). */
 static int table_kernel_named(const char *name, vsh_kernel *kernel, vsh_layout *layout)
 {
-    if (same(name, "lut") || same(name, "lut_levels")) {
+    if (xc_same(name, "lut") || xc_same(name, "lut_levels")) {
         *kernel = VSH_KERNEL_LUT;
         *layout = VSH_LAYOUT_QUARTER;
         return 1;
@@ -147,7 +138,7 @@ static void init_table_shader(const xc_job *job, const char *name, vsh_kernel ke
     c.n_materials = job->n_materials;
     c.sides = job->sides ? VSH_TWO_SIDED : VSH_ONE_SIDED;
     require(vsh_shader_init(s, &c), "vsh_shader_init");
-    if (same(name, "lut_levels"))
+    if (xc_same(name, "lut_levels"))
         require(vsh_shader_attach_lut_levels(s, lut_levels, sizeof lut_levels), "vsh_shader_attach_lut_levels");
 }
 
@@ -176,7 +167,7 @@ static void run_kernel(const char *name, const xc_job *job)
     vsh_kernel kernel;
     vsh_layout layout;
     const size_t n = job->n_voxels;
-    if (same(name, "trad_fixed")) {
+    if (xc_same(name, "trad_fixed")) {
         vsh_trad_shader t;
         vsh_status st;
         build_trad_materials(job);
@@ -209,7 +200,7 @@ static void run_light(const char *name, const xc_job *job)
 {
     vsh_kernel kernel;
     vsh_layout layout;
-    if (same(name, "trad_fixed")) {
+    if (xc_same(name, "trad_fixed")) {
         vsh_trad_shader t;
         uint32_t l[3];
         build_trad_materials(job);
@@ -240,7 +231,7 @@ static void run_materials(const char *name, const xc_job *job)
 {
     vsh_kernel kernel;
     vsh_layout layout;
-    if (same(name, "trad_fixed")) {
+    if (xc_same(name, "trad_fixed")) {
         xc_mark_begin();
         build_trad_materials(job);
         xc_mark_end();
@@ -382,19 +373,19 @@ int vsh_selftest_main(long *sp)
     long argc = sp[0];
     char **argv = (char **)(sp + 1);
     xc_job job;
-    if (argc == 3 && same(argv[1], "tables")) {
+    if (argc == 3 && xc_same(argv[1], "tables")) {
         run_tables(argv[2]);
         return 0;
     }
-    if (argc == 3 && same(argv[1], "probe")) {
+    if (argc == 3 && xc_same(argv[1], "probe")) {
         run_probe(xc_parse_u32(argv[2]));
         return 0;
     }
-    if (argc == 4 && same(argv[1], "plan")) {
+    if (argc == 4 && xc_same(argv[1], "plan")) {
         run_plan(argv[2], argv[3]);
         return 0;
     }
-    if (argc == 4 && same(argv[1], "plain")) {
+    if (argc == 4 && xc_same(argv[1], "plain")) {
         run_plain(argv[2], argv[3]);
         return 0;
     }
@@ -402,11 +393,11 @@ int vsh_selftest_main(long *sp)
         xc_fail("usage: trace_runner kernel|light|materials NAME SAMPLE.vshn JOB | tables LAYOUT | probe N"
                 " | plan|plain SAMPLE.vshn PLANJOB", "");
     load(argv[3], argv[4], &job);
-    if (same(argv[1], "kernel"))
+    if (xc_same(argv[1], "kernel"))
         run_kernel(argv[2], &job);
-    else if (same(argv[1], "light"))
+    else if (xc_same(argv[1], "light"))
         run_light(argv[2], &job);
-    else if (same(argv[1], "materials"))
+    else if (xc_same(argv[1], "materials"))
         run_materials(argv[2], &job);
     else
         xc_fail("unknown mode:", argv[1]);

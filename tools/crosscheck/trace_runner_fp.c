@@ -24,15 +24,6 @@ static vsh_float_voxel voxels[XC_MAX_VOXELS];
 static uint32_t rgba[XC_MAX_VOXELS];
 static vsh_trad_float_material materials[256];
 
-static int same(const char *a, const char *b)
-{
-    while (*a != '\0' && *a == *b) {
-        ++a;
-        ++b;
-    }
-    return *a == *b;
-}
-
 int vsh_selftest_main(long *sp);
 
 int vsh_selftest_main(long *sp)
@@ -43,7 +34,7 @@ int vsh_selftest_main(long *sp)
     vsh_trad_float_shader shader;
     vsh_status st;
     size_t bytes;
-    if (argc != 5 || !same(argv[1], "kernel") || !same(argv[2], "trad_float"))
+    if (argc != 5 || !xc_same(argv[1], "kernel") || !xc_same(argv[2], "trad_float"))
         xc_fail("usage: trace_runner_fp kernel trad_float SAMPLE.vshn JOB", "");
     bytes = xc_read_file(argv[4], file_buf, sizeof file_buf);
     xc_job_parse(file_buf, bytes, &job);

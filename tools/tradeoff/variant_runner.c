@@ -50,15 +50,6 @@ static int16_t table_buf[TABLE_CAP / 2u];
 static int16_t lut_buf[LUT_CAP / 2u];
 static vsh_q14 quarter_tables[VSH_QUARTER_ENTRIES];
 
-static int same(const char *a, const char *b)
-{
-    while (*a != '\0' && *a == *b) {
-        ++a;
-        ++b;
-    }
-    return *a == *b;
-}
-
 static void require(vsh_status st, const char *call)
 {
     if (st != VSH_OK)
@@ -85,13 +76,13 @@ static uint32_t load(const char *sample, const char *job_path, xc_job *job)
 
 static vshv_layout layout_named(const char *name)
 {
-    if (same(name, "paper768"))
+    if (xc_same(name, "paper768"))
         return VSHV_LAYOUT_PAPER768;
-    if (same(name, "paper128"))
+    if (xc_same(name, "paper128"))
         return VSHV_LAYOUT_PAPER128;
-    if (same(name, "quarter"))
+    if (xc_same(name, "quarter"))
         return VSHV_LAYOUT_QUARTER;
-    if (same(name, "lut"))
+    if (xc_same(name, "lut"))
         return VSHV_LAYOUT_LUT;
     xc_fail("unknown layout:", name);
     return VSHV_LAYOUT_LUT;
@@ -109,7 +100,7 @@ static void run_variant(const char *config, const char *layout_name, const char 
     const void *bound = table_buf;
     uint32_t n;
     for (i = 0; i < sizeof configs / sizeof configs[0]; ++i)
-        if (same(config, configs[i]->name))
+        if (xc_same(config, configs[i]->name))
             ops = configs[i];
     if (ops == 0)
         xc_fail("unknown configuration:", config);
@@ -164,11 +155,11 @@ int vsh_selftest_main(long *sp)
 {
     long argc = sp[0];
     char **argv = (char **)(sp + 1);
-    if (argc == 8 && same(argv[1], "kernel")) {
+    if (argc == 8 && xc_same(argv[1], "kernel")) {
         run_variant(argv[2], argv[3], argv[4], argv[5], xc_parse_u32(argv[6]), xc_parse_u32(argv[7]));
         return 0;
     }
-    if (argc == 4 && same(argv[1], "octa")) {
+    if (argc == 4 && xc_same(argv[1], "octa")) {
         run_octa(argv[2], argv[3]);
         return 0;
     }

@@ -2,20 +2,17 @@
 #include "crosscheck_target.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <system_error>
-#include <thread>
 
 #include "crosscheck_process.hpp"
 #include "error.hpp"
 #include "progress.hpp"
+#include "qemu_run.hpp"
 #include "text_table.hpp"
 #include "vsh_api.hpp"
 
@@ -69,41 +66,14 @@ std::vector<std::string> words(const char *list)
     return out;
 }
 
-// " .text          0x00402390      0x230 build/r3000-be/libvolshade.a(kernel_quarter.o)"
-std::map<std::string, std::pair<uint64_t, uint64_t>> parse_map(const std::filesystem::path &path)
+// The runner's link map, which must place some .text.
+TextRanges runner_ranges(const std::filesystem::path &runner)
 {
-    std::ifstream in(path);
-    if (!in)
-        throw Error(path.string(), "cannot read the runner's link map (run `make crosscheck`)");
-    std::map<std::string, std::pair<uint64_t, uint64_t>> out;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.rfind(" .text", 0) != 0 || (line.size() > 6 && line[6] != ' '))
-            continue;
-        std::istringstream f(line);
-        std::string section, addr, size, object;
-        if (!(f >> section >> addr >> size >> object) || addr.rfind("0x", 0) != 0)
-            continue;
-        const uint64_t a = std::stoull(addr, nullptr, 16), s = std::stoull(size, nullptr, 16);
-        if (s == 0)
-            continue;
-        std::string base = object;
-        if (const size_t open = base.find('('); open != std::string::npos && base.back() == ')')
-            base = base.substr(open + 1, base.size() - open - 2);
-        else
-            base = std::filesystem::path(base).filename().string();
-        out[base] = {a, s};
-    }
-    if (out.empty())
-        throw Error(path.string(), "no .text input sections in the link map");
-    return out;
-}
-
-std::string hex(uint64_t v)
-{
-    char b[24];
-    std::snprintf(b, sizeof b, "0x%llx", static_cast<unsigned long long>(v));
-    return b;
+    const std::filesystem::path map = runner.string() + ".map";
+    TextRanges ranges = read_text_ranges(map, "make crosscheck");
+    if (ranges.empty())
+        throw Error(map.string(), "no .text input sections in the link map");
+    return ranges;
 }
 
 uint32_t fnv_q14(const vsh_q14 *v, size_t n)
@@ -143,10 +113,8 @@ Target::Target(const TargetConfig &config) : cfg_(config)
         if (!std::filesystem::is_regular_file(obj, ec))
             throw Error(obj.string(), "MIPS object missing: run `make crosscheck`");
     }
-    for (const auto &[name, r] : parse_map(runner_.string() + ".map"))
-        ranges_[name] = {r.first, r.second};
-    for (const auto &[name, r] : parse_map(runner_fp_.string() + ".map"))
-        ranges_fp_[name] = {r.first, r.second};
+    ranges_ = runner_ranges(runner_);
+    ranges_fp_ = runner_ranges(runner_fp_);
     std::filesystem::create_directories(work_, ec);
     if (ec)
         throw Error(work_.string(), "cannot create the work folder: " + ec.message());
@@ -174,16 +142,8 @@ void Target::add_job(TargetRun &run, std::vector<std::string> runner_args, bool 
 {
     std::vector<std::string> argv = {cfg_.qemu, "-cpu", fp ? cpu_fp : cpu_integer, "-d", "in_asm,exec,nochain"};
     if (!filter.empty()) {
-        const auto &ranges = fp ? ranges_fp_ : ranges_;
-        std::string list;
-        for (const std::string &o : filter) {
-            const auto it = ranges.find(o);
-            if (it == ranges.end())
-                throw Error(o, "not in the runner's link map (" + (fp ? runner_fp_ : runner_).string() + ".map)");
-            list += (list.empty() ? "" : ",") + hex(it->second.start) + "+" + hex(it->second.size);
-        }
         argv.push_back("-dfilter");
-        argv.push_back(list);
+        argv.push_back(dfilter_of(fp ? ranges_fp_ : ranges_, filter, fp ? runner_fp_ : runner_));
     }
     argv.push_back((fp ? runner_fp_ : runner_).string());
     argv.insert(argv.end(), runner_args.begin(), runner_args.end());
@@ -354,20 +314,10 @@ void Target::execute(Job &job)
     try {
         TraceAnalyzer analyzer(cfg_.model);
         const int status = run_streaming_stderr(job.argv, out, [&](std::string_view c) { analyzer.feed(c); });
-        std::ifstream in(out);
-        std::string line, xc_error;
-        while (std::getline(in, line)) {
-            std::istringstream f(line);
-            std::string tag, key, value;
-            if (!(f >> tag >> key) || tag != "xc")
-                continue;
-            std::getline(f, value);
-            value.erase(0, value.find_first_not_of(' '));
-            if (key == "error")
-                xc_error = value;
-            else
-                r.report[key] = value;
-        }
+        const RunnerReport report = read_runner_report(out);
+        for (const auto &[key, value] : report.values)
+            r.report[key] = value;
+        const std::string &xc_error = report.error;
         if (status != 0 || !xc_error.empty())
             throw Error(r.label, "runner failed (exit status " + std::to_string(status) + ")"
                                      + (xc_error.empty() ? std::string() : ": " + xc_error) + "; command: "
@@ -387,16 +337,7 @@ void Target::execute(Job &job)
 void Target::run()
 {
     std::stable_sort(jobs_.begin(), jobs_.end(), [](const Job &a, const Job &b) { return a.weight > b.weight; });
-    std::atomic<size_t> next{0};
-    const int n = std::max(1, std::min<int>(cfg_.jobs, int(jobs_.size())));
-    std::vector<std::thread> pool;
-    for (int t = 0; t < n; ++t)
-        pool.emplace_back([&] {
-            for (size_t j; (j = next.fetch_add(1)) < jobs_.size();)
-                execute(jobs_[j]);
-        });
-    for (std::thread &t : pool)
-        t.join();
+    run_in_parallel(jobs_.size(), cfg_.jobs, [&](size_t j) { execute(jobs_[j]); });
     jobs_.clear();
 }
 

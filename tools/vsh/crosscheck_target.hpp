@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "crosscheck.hpp"
+#include "qemu_run.hpp"
 
 namespace vsh {
 
@@ -44,9 +45,6 @@ public:
     const std::filesystem::path &work_dir() const { return work_; }
 
 private:
-    struct Range {
-        uint64_t start = 0, size = 0;
-    };
     struct Job {
         TargetRun *run;
         std::vector<std::string> argv;
@@ -61,7 +59,7 @@ private:
     TargetConfig cfg_;
     std::filesystem::path obj_dir_, xc_dir_, work_;
     std::filesystem::path runner_, runner_fp_;
-    std::map<std::string, Range> ranges_, ranges_fp_; // object basename -> .text in the linked runner
+    TextRanges ranges_, ranges_fp_; // object basename -> .text in the linked runner
     std::vector<Job> jobs_;
 };
 

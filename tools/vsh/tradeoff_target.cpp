@@ -4,59 +4,23 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <mutex>
-#include <sstream>
-#include <thread>
 
 #include "crosscheck_process.hpp"
 #include "error.hpp"
 #include "mips_trace.hpp"
 #include "progress.hpp"
+#include "qemu_run.hpp"
 
 namespace vsh {
 namespace {
 
-// ".text 0x00402390 0x230 path/lib.a(object.o)" lines of a GNU ld map: object basename -> range.
-std::map<std::string, std::pair<uint64_t, uint64_t>> text_ranges(const std::filesystem::path &map)
-{
-    std::ifstream in(map);
-    if (!in)
-        throw Error(map.string(), "cannot read the runner's link map (run `make tradeoff`)");
-    std::map<std::string, std::pair<uint64_t, uint64_t>> out;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.rfind(" .text", 0) != 0 || (line.size() > 6 && line[6] != ' '))
-            continue;
-        std::istringstream f(line);
-        std::string section, addr, size, object;
-        if (!(f >> section >> addr >> size >> object) || addr.rfind("0x", 0) != 0)
-            continue;
-        const uint64_t a = std::stoull(addr, nullptr, 16), s = std::stoull(size, nullptr, 16);
-        if (s == 0)
-            continue;
-        if (const size_t open = object.find('('); open != std::string::npos && object.back() == ')')
-            object = object.substr(open + 1, object.size() - open - 2);
-        else
-            object = std::filesystem::path(object).filename().string();
-        out[object] = {a, s};
-    }
-    return out;
-}
-
 struct Runner {
     std::filesystem::path path;
-    std::map<std::string, std::pair<uint64_t, uint64_t>> ranges;
+    TextRanges ranges;
     const char *cpu;
 };
-
-std::string hex(uint64_t v)
-{
-    char b[24];
-    std::snprintf(b, sizeof b, "0x%llx", static_cast<unsigned long long>(v));
-    return b;
-}
 
 std::string fnv_text(uint32_t v)
 {
@@ -87,7 +51,7 @@ void run_tradeoff_target(const TradeoffTarget &t, const std::vector<TargetJob> &
         std::error_code ec;
         if (!std::filesystem::is_regular_file(p, ec))
             throw Error(p.string(), "MIPS runner not built: run `make tradeoff` (or pass --no-target)");
-        return runners[key] = Runner{p, text_ranges(p.string() + ".map"), cpu};
+        return runners[key] = Runner{p, read_text_ranges(p.string() + ".map", "make tradeoff"), cpu};
     };
     std::vector<Run> runs;
     for (const TargetJob &j : jobs) {
@@ -121,13 +85,7 @@ void run_tradeoff_target(const TradeoffTarget &t, const std::vector<TargetJob> &
             objects = {"kernel_trad_float.o"};
         }
         objects.push_back("runner_mark.o");
-        std::string filter;
-        for (const std::string &o : objects) {
-            const auto it = rn->ranges.find(o);
-            if (it == rn->ranges.end())
-                throw Error(o, "not in the runner's link map (" + rn->path.string() + ".map)");
-            filter += (filter.empty() ? "" : ",") + hex(it->second.first) + "+" + hex(it->second.second);
-        }
+        const std::string filter = dfilter_of(rn->ranges, objects, rn->path);
         r.argv = {t.qemu, "-cpu", rn->cpu, "-d", "in_asm,exec,nochain", "-dfilter", filter, rn->path.string()};
         r.argv.insert(r.argv.end(), args.begin(), args.end());
         runs.push_back(std::move(r));
@@ -136,27 +94,17 @@ void run_tradeoff_target(const TradeoffTarget &t, const std::vector<TargetJob> &
     const std::filesystem::path work = t.build / "tradeoff" / "work";
     std::error_code ec;
     std::filesystem::create_directories(work, ec);
-    std::atomic<size_t> next{0}, done{0};
+    std::atomic<size_t> done{0};
     std::mutex mutex;
     auto execute = [&](Run &r) {
         const std::filesystem::path out = work / (r.job->volume + "_" + r.job->config + ".out");
         try {
             TraceAnalyzer analyzer(t.model);
             const int status = run_streaming_stderr(r.argv, out, [&](std::string_view c) { analyzer.feed(c); });
-            std::ifstream in(out);
-            std::string line, error;
-            while (std::getline(in, line)) {
-                std::istringstream f(line);
-                std::string tag, key, value;
-                if (!(f >> tag >> key) || tag != "xc")
-                    continue;
-                std::getline(f, value);
-                value.erase(0, value.find_first_not_of(' '));
-                if (key == "error")
-                    error = value;
-                else if (key == "rgba_fnv")
-                    r.fnv = value;
-            }
+            const RunnerReport report = read_runner_report(out);
+            if (const auto it = report.values.find("rgba_fnv"); it != report.values.end())
+                r.fnv = it->second;
+            const std::string &error = report.error;
             if (status != 0 || !error.empty())
                 throw Error(r.job->config, "runner failed (exit status " + std::to_string(status) + ") " + error
                                                + "; command: " + command_line(r.argv));
@@ -168,14 +116,7 @@ void run_tradeoff_target(const TradeoffTarget &t, const std::vector<TargetJob> &
         progress("qemu trace " + std::to_string(++done) + "/" + std::to_string(runs.size()) + ": " + r.job->volume + " "
                  + r.job->config + (r.error.empty() ? "" : " FAILED"));
     };
-    std::vector<std::thread> pool;
-    for (int k = 0; k < std::max(1, std::min<int>(t.jobs, int(runs.size()))); ++k)
-        pool.emplace_back([&] {
-            for (size_t i; (i = next.fetch_add(1)) < runs.size();)
-                execute(runs[i]);
-        });
-    for (std::thread &th : pool)
-        th.join();
+    run_in_parallel(runs.size(), t.jobs, [&](size_t i) { execute(runs[i]); });
 
     for (const Run &r : runs) {
         for (ConfigResult &cr : results) {
