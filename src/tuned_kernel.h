@@ -57,11 +57,6 @@ static inline uint32_t vshi_tuned_word(uint32_t level, uint32_t w, const uint32_
     return VSH_LD(&materials[(row << VSH_OPT_NL_BITS) + row + level]);
 }
 
-/* Defines the static always-inline loop NAME(shader, in, out, n, two_sided):
- * SETUP declares what LEVEL(w) needs (from `s` and `two_sided`), LEVEL(w) is
- * the voxel's material level and WORD(level, w, materials, mask) its RGBA8
- * word.  UNROLL (1, 2 or 4, a constant) voxels per iteration, their words
- * loaded first, then the rest one by one; the loop ends on a pointer compare. */
 /* The same word from the level's byte offset in the row (4 * level, as the
  * LUT's level table holds it): row * 4 * (2^B + 1) as (4 row << B) + 4 row. */
 static inline uint32_t vshi_tuned_word_at(uint32_t level_bytes, uint32_t w, const uint32_t *materials, uint32_t mask)
@@ -81,6 +76,11 @@ static inline uint32_t vshi_tuned_word_at(uint32_t level_bytes, uint32_t w, cons
 #define VSHI_TUNED_UNROLL(u) (u)
 #endif
 
+/* Defines the static always-inline loop NAME(shader, in, out, n, two_sided):
+ * SETUP declares what LEVEL(w) needs (from `s` and `two_sided`), LEVEL(w) is
+ * the voxel's material level and WORD(level, w, materials, mask) its RGBA8
+ * word.  UNROLL (1, 2 or 4, a constant) voxels per iteration, their words
+ * loaded first, then the rest one by one; the loop ends on a pointer compare. */
 #define VSHI_DEFINE_TUNED_LOOP(NAME, UNROLL, SETUP, LEVEL, WORD)                                      \
     static VSH_ALWAYS_INLINE void NAME(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n, \
                                        int two_sided)                                                 \
