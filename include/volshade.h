@@ -18,6 +18,7 @@
 #include "volshade/plan.h"
 #include "volshade/budget.h"
 #include "volshade/render.h"
+#include "volshade/rle.h"
 #include "volshade/octa.h"
 
 #define VSH_VERSION_MAJOR 0

@@ -80,6 +80,13 @@ static inline int32_t vshi_mul_q30(int32_t a, int32_t b)
     return (int32_t)(((int64_t)a * (int64_t)b + ((int64_t)1 << 29)) >> 30);
 }
 
+/* 1 when the byte ranges [a, a + a_bytes) and [b, b + b_bytes) share a byte. */
+static inline int vshi_bytes_overlap(const void *a, size_t a_bytes, const void *b, size_t b_bytes)
+{
+    const uintptr_t a0 = (uintptr_t)a, b0 = (uintptr_t)b;
+    return a0 < b0 + b_bytes && b0 < a0 + a_bytes;
+}
+
 /* Checks a material array as every material-table builder must: pointers,
  * 1..256 materials, Ka and Kd at most 1.  Sets *rows (material.h). */
 vsh_status vshi_check_materials(const vsh_material *materials, uint32_t n_materials, const void *out,

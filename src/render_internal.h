@@ -20,4 +20,8 @@ size_t vshi_render_bytes(uint32_t w, uint32_t h, uint32_t ni, uint32_t nj, size_
  * workspace.  1 if it passes. */
 int vshi_render_view_ok(const vsh_render_view *v);
 
+/* The warp's work, after every check: the intermediate image (inter_w x
+ * inter_h pixels, render.h's layout) into the width x height RGB8 image. */
+void vshi_render_warp_image(const vsh_render_view *v, const uint16_t *inter, uint8_t *image);
+
 #endif /* VSH_RENDER_INTERNAL_H */

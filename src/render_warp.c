@@ -30,12 +30,6 @@ static VSH_ALWAYS_INLINE uint32_t inter_at(const uint16_t *inter, uint32_t w, ui
     return VSH_LD(&inter[((size_t)(uint32_t)y * w + (uint32_t)x) * VSHI_INTER_CHANNELS + ch]);
 }
 
-/* 1 when the image shares a byte with the workspace (the warp reads one while writing the other). */
-static int image_overlaps(const void *workspace, size_t workspace_bytes, const uint8_t *image, size_t image_bytes)
-{
-    const uintptr_t w0 = (uintptr_t)workspace, i0 = (uintptr_t)image;
-    return i0 < w0 + workspace_bytes && w0 < i0 + image_bytes;
-}
 
 static void warp_pixel(const vsh_render_view *v, const uint16_t *inter, int64_t u, int64_t w, uint8_t *out)
 {
@@ -61,26 +55,9 @@ static void warp_pixel(const vsh_render_view *v, const uint16_t *inter, int64_t 
     }
 }
 
-vsh_status vsh_render_warp(const vsh_render_view *view, const void *workspace, size_t workspace_bytes,
-                           uint8_t *image, size_t image_bytes)
+void vshi_render_warp_image(const vsh_render_view *view, const uint16_t *inter, uint8_t *image)
 {
-    size_t need;
     uint32_t px, py;
-    const uint16_t *inter;
-    if (view == NULL || workspace == NULL || image == NULL)
-        return VSH_ERR_NULL;
-    if (!vshi_render_view_ok(view))
-        return VSH_ERR_RANGE;
-    need = vshi_render_bytes(view->inter_w, view->inter_h, view->ni, view->nj, NULL);
-    if (need == 0u)
-        return VSH_ERR_OVERFLOW;
-    if (workspace_bytes < need || image_bytes / 3u / view->width < view->height)
-        return VSH_ERR_SIZE;
-    if (!VSH_IS_ALIGNED(workspace, 4))
-        return VSH_ERR_ALIGN;
-    if (image_overlaps(workspace, workspace_bytes, image, image_bytes))
-        return VSH_ERR_RANGE;
-    inter = (const uint16_t *)workspace;
     for (py = 0; py < view->height; ++py) {
         int64_t u = view->warp_u0 + (int64_t)py * view->warp_du_dy;
         int64_t w = view->warp_v0 + (int64_t)py * view->warp_dv_dy;
@@ -92,6 +69,26 @@ vsh_status vsh_render_warp(const vsh_render_view *view, const void *workspace, s
             out += 3;
         }
     }
+}
+
+vsh_status vsh_render_warp(const vsh_render_view *view, const void *workspace, size_t workspace_bytes,
+                           uint8_t *image, size_t image_bytes)
+{
+    size_t need;
+    if (view == NULL || workspace == NULL || image == NULL)
+        return VSH_ERR_NULL;
+    if (!vshi_render_view_ok(view))
+        return VSH_ERR_RANGE;
+    need = vshi_render_bytes(view->inter_w, view->inter_h, view->ni, view->nj, NULL);
+    if (need == 0u)
+        return VSH_ERR_OVERFLOW;
+    if (workspace_bytes < need || image_bytes / 3u / view->width < view->height)
+        return VSH_ERR_SIZE;
+    if (!VSH_IS_ALIGNED(workspace, 4))
+        return VSH_ERR_ALIGN;
+    if (vshi_bytes_overlap(workspace, workspace_bytes, image, image_bytes))
+        return VSH_ERR_RANGE;
+    vshi_render_warp_image(view, (const uint16_t *)workspace, image);
     return VSH_OK;
 }
 
@@ -106,7 +103,7 @@ vsh_status vsh_render(const vsh_render_view *view, vsh_render_slice_fn shade_sli
         return VSH_ERR_RANGE;
     if (image_bytes / 3u / view->width < view->height) /* before the work, not after */
         return VSH_ERR_SIZE;
-    if (workspace != NULL && image_overlaps(workspace, workspace_bytes, image, image_bytes))
+    if (workspace != NULL && vshi_bytes_overlap(workspace, workspace_bytes, image, image_bytes))
         return VSH_ERR_RANGE;
     s = vsh_render_composite(view, shade_slice, ctx, workspace, workspace_bytes, stats);
     if (s != VSH_OK)

@@ -416,6 +416,69 @@ static uint32_t render_mtab[4 * VSH_NL_LEVELS];
 static uint32_t render_ws[GOLDEN_RENDER_WORKSPACE / 4], render_plan_ws[GOLDEN_PLAN_WORKSPACE / 4];
 static uint8_t render_img[GOLDEN_RENDER_IMAGE_BYTES];
 static uint8_t render_cls[256];
+/* The run-length path (rle.h): runs of both copies, its workspace (10 bytes per
+ * intermediate pixel of at most 2N x 2N, two scanlines), its image. */
+#define RLE_WORKSPACE_BYTES (10u * 4u * GOLDEN_RENDER_N * GOLDEN_RENDER_N + 8u * (GOLDEN_RENDER_N + 2u) + 4u)
+static uint32_t rle_mem[2u * (2u * (GOLDEN_RENDER_N * GOLDEN_RENDER_N + 1u) + GOLDEN_RENDER_N * GOLDEN_RENDER_N
+                              * ((GOLDEN_RENDER_N + 1u) / 2u) + GOLDEN_RENDER_VOXELS)];
+static uint32_t rle_ws[RLE_WORKSPACE_BYTES / 4u];
+static uint8_t rle_img[GOLDEN_RENDER_IMAGE_BYTES];
+static uint8_t rle_opacity[GOLDEN_RENDER_MATERIALS * 256u];
+
+static vsh_status rle_plan_span(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *out, size_t n)
+{
+    (void)k;
+    return golden_plan_span(ctx, voxels, out, n);
+}
+
+/* The same view through the run-length renderer: every pixel and the sample
+ * count must equal the full-slice render's (which the golden vectors pin to
+ * the host's bits). */
+static void check_rle_render(int k, const vsh_render_view *view, const vsh_render_source *src, size_t ib,
+                             uint64_t samples, int use_plan)
+{
+    vsh_rle_volume rle;
+    vsh_rle_stats rs;
+    size_t need = 0, wsb = 0, b;
+    uint32_t mat, g;
+    int ok;
+    for (mat = 0; mat < GOLDEN_RENDER_MATERIALS; ++mat)
+        for (g = 0; g < 256u; ++g) { /* plan.h's opacity rule (no ramp: the material's alpha) */
+            const vsh_scene_material *sm = &golden_render_materials[mat];
+            uint32_t a = sm->a;
+            if (use_plan && sm->mag_hi != 0u && g < sm->mag_hi)
+                a = g <= sm->mag_lo ? 0u : (a * (g - sm->mag_lo) + (uint32_t)(sm->mag_hi - sm->mag_lo) / 2u)
+                                               / (uint32_t)(sm->mag_hi - sm->mag_lo);
+            rle_opacity[mat * 256u + g] = (uint8_t)a;
+        }
+    ok = vsh_rle_measure(render_words, GOLDEN_RENDER_VOXELS, GOLDEN_RENDER_N, GOLDEN_RENDER_N, GOLDEN_RENDER_N,
+                         rle_opacity, GOLDEN_RENDER_MATERIALS, VSH_RLE_BOTH, &need) == VSH_OK
+      && need <= sizeof rle_mem
+      && vsh_rle_build(&rle, render_words, GOLDEN_RENDER_VOXELS, GOLDEN_RENDER_N, GOLDEN_RENDER_N, GOLDEN_RENDER_N,
+                       rle_opacity, GOLDEN_RENDER_MATERIALS, VSH_RLE_BOTH, rle_mem, sizeof rle_mem) == VSH_OK
+      && vsh_render_rle_workspace_size(view, &wsb) == VSH_OK && wsb <= sizeof rle_ws;
+    check(ok, "rle build", (uint32_t)k, (uint32_t)need, (uint32_t)wsb);
+    if (!ok)
+        return;
+    for (b = 0; b < sizeof rle_img; ++b)
+        rle_img[b] = 0;
+    if (use_plan)
+        ok = vsh_render_rle(view, &rle, rle_plan_span, (void *)(uintptr_t)src->span_ctx, rle_ws, sizeof rle_ws, rle_img,
+                            ib, &rs) == VSH_OK;
+    else
+        ok = vsh_render_rle(view, &rle, vsh_rle_span_shader, (void *)(uintptr_t)src->shader, rle_ws, sizeof rle_ws,
+                            rle_img, ib, &rs) == VSH_OK;
+    check(ok, "rle render status", (uint32_t)k, 0, 0);
+    if (!ok)
+        return;
+    check(rs.samples == samples, "rle samples", (uint32_t)k, (uint32_t)rs.samples, (uint32_t)samples);
+    for (b = 0; b < ib; b += 3) {
+        const uint8_t *got = rle_img + b, *want = golden_render_rgb[k] + b;
+        const uint32_t gw = (uint32_t)got[0] << 16 | (uint32_t)got[1] << 8 | got[2];
+        const uint32_t ww = (uint32_t)want[0] << 16 | (uint32_t)want[1] << 8 | want[2];
+        check(gw == ww, "rle render pixel", (uint32_t)k * 100000u + (uint32_t)(b / 3u), gw, ww);
+    }
+}
 
 static void check_renders(void)
 {
@@ -549,6 +612,7 @@ static void check_renders(void)
             const uint32_t ww = (uint32_t)want[0] << 16 | (uint32_t)want[1] << 8 | want[2];
             check(gw == ww, "render pixel", (uint32_t)k * 100000u + (uint32_t)(b / 3u), gw, ww);
         }
+        check_rle_render(k, &view, &src, ib, st.samples, g->use_plan);
     }
     out_str("renders: ");
     out_u32(passed - passed0);

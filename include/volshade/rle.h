@@ -1,0 +1,150 @@
+/* rle.h - the classified run-length volume, and shear-warp that pays only for what a frame shows.
+ *
+ * render.h's compositor asks for every voxel of every slice: a transparent
+ * voxel is still shaded and every sample position still visited.  This path
+ * does what Lacroute and Levoy's VolPack does and the same arithmetic as
+ * render.h, so it gives the same image bits:
+ *
+ *   classify once  vsh_rle_build keeps, per scanline, only the voxels the
+ *                  opacity table makes visible - their packed words (voxel.h),
+ *                  not colours - as (skip, count) runs.  A light move
+ *                  rebuilds nothing; a view move rebuilds nothing; only a new
+ *                  classification does.
+ *   skip empty     a frame walks the runs: transparent runs cost nothing, and
+ *                  sample positions with four transparent corners are never
+ *                  visited.
+ *   skip opaque    each intermediate pixel whose opacity reached the view's
+ *                  termination threshold gets a link past it (path-compressed,
+ *                  Lacroute's run-length intermediate image), so terminated
+ *                  rays cost one jump per run of them.
+ *   shade late     a voxel is shaded, through the caller's span function (any
+ *                  kernel of shade.h, or a plan), only when one of the four
+ *                  intermediate pixels it contributes to is still open.
+ *
+ * Copies.  A scanline runs along the slice's fastest axis i.  For principal
+ * axes z and y that axis is x in both (render.h: k = z -> (x, y), k = y ->
+ * (x, z)), and the scanline (y, z) is the same voxels in both; only k = x
+ * needs scanlines along y.  So the volume holds two copies, "x runs" (lines
+ * (y, z), index y + ny z) and "y runs" (lines (x, z), index x + nx z), where
+ * VolPack keeps three: 2/3 of its voxel storage for the same classification.
+ * vsh_rle_build builds both; a volume whose x-run copy alone is built (flags)
+ * renders views whose principal axis is y or z and refuses x (VSH_ERR_RANGE).
+ *
+ * Formats.  Classification: `opacity`, rows x 256 bytes, alpha of material
+ * row m (voxel bits 24..31) and magnitude code g (bits 16..23) at
+ * opacity[m * 256 + g]; a voxel is kept when it is non-zero; a material m >=
+ * rows is transparent.  The image is bit for bit render.h's when the span
+ * function gives alpha 0 to every voxel the table gives 0 (true of the plan's
+ * opacity rule, plan.h, and of a material table's per-material alpha): a
+ * dropped voxel's alpha would have been 0, so it contributes nothing to any
+ * sample, and both compositors share render.h's sample arithmetic
+ * (src/render_sample.h).  Runs: uint16 skip and count (a line is at most 4096
+ * voxels), pairs in line order; a line's words are contiguous.  Line tables:
+ * uint32 index of each line's first pair and first word (n_lines + 1 each).
+ *
+ * Memory.  vsh_rle_measure gives the exact bytes of one classification (one
+ * pass over the voxels), vsh_rle_bound the most any classification needs.
+ * Per copy: 4 bytes per kept voxel, 4 per run pair (two uint16) and 8 per
+ * scanline, + 8; 4-byte aligned.  The render workspace
+ * (vsh_render_rle_workspace_size) holds render.h's intermediate image, a
+ * uint16 link per intermediate pixel and two scanline buffers of ni + 2
+ * RGBA words: 10 inter_w inter_h + 8 (ni + 2) bytes, rounded up to 4.
+ *
+ * Counts (vsh_rle_stats).  Visited: kept voxels of the runs a frame walks
+ * (every slice, both scanlines of a sample row).  Shaded: voxels given to the
+ * span function.  Samples: samples composited - equal to render.h's
+ * vsh_render_stats.samples for the same view and classification, a check the
+ * tests make.  Skipped: open-pixel searches that jumped at least one
+ * terminated pixel.
+ *
+ * Multiplications: render.h's 20 per composited sample, its 12 per output
+ * pixel; none per visited or shaded voxel beyond the kernel's (0 for table
+ * kernels); building the runs has none.
+ */
+#ifndef VSH_RLE_H
+#define VSH_RLE_H
+
+#include "volshade/render.h"
+
+#define VSH_RLE_X_RUNS 0x1u /* lines along x: principal axes y and z */
+#define VSH_RLE_Y_RUNS 0x2u /* lines along y: principal axis x */
+#define VSH_RLE_BOTH (VSH_RLE_X_RUNS | VSH_RLE_Y_RUNS)
+
+/* One copy: the runs of every scanline along one axis. */
+typedef struct vsh_rle_lines {
+    uint32_t n_lines;          /* ny nz (x runs) or nx nz (y runs); 0 when not built */
+    uint32_t length;           /* voxels per line: nx (x runs) or ny (y runs) */
+    const uint32_t *line_pair; /* n_lines + 1: index of each line's first (skip, count) pair */
+    const uint32_t *line_word; /* n_lines + 1: index of each line's first kept word */
+    const uint16_t *pairs;     /* 2 per run: transparent voxels skipped, then kept voxels */
+    const uint32_t *words;     /* kept packed voxels, line after line */
+} vsh_rle_lines;
+
+/* Treat as read-only; filled by vsh_rle_build.  Points into the caller's memory. */
+typedef struct vsh_rle_volume {
+    uint32_t nx, ny, nz;
+    uint32_t flags;            /* VSH_RLE_X_RUNS | VSH_RLE_Y_RUNS built */
+    uint32_t kept;             /* voxels the classification keeps (at most 2^32 - 1) */
+    vsh_rle_lines x_runs, y_runs;
+    size_t bytes;              /* memory in use */
+} vsh_rle_volume;
+
+/* Exact bytes vsh_rle_build needs for this classification.  Errors: NULL,
+ * RANGE (a dimension 0 or above VSH_RENDER_DIM_MAX, rows 0 or above 256,
+ * flags 0 or unknown), SIZE (voxel_count below nx ny nz), OVERFLOW (more
+ * than 2^32 - 1 kept voxels, or bytes beyond size_t). */
+vsh_status vsh_rle_measure(const uint32_t *voxels, size_t voxel_count, uint32_t nx, uint32_t ny, uint32_t nz,
+                           const uint8_t *opacity, uint32_t rows, uint32_t flags, size_t *bytes);
+
+/* Bytes enough for any classification of an nx x ny x nz volume (every
+ * voxel kept, and a line's most runs, ceil(length / 2)), for static
+ * allocation.  Errors: NULL, RANGE, OVERFLOW. */
+vsh_status vsh_rle_bound(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t flags, size_t *bytes);
+
+/* Classifies the x-fastest packed volume into runs in `memory` (4-byte
+ * aligned, `bytes` from vsh_rle_measure or more).  Errors: those of
+ * vsh_rle_measure, ALIGN, SIZE (memory), RANGE (memory overlaps the voxels
+ * or the opacity table).  Nothing is written to *rle on an error. */
+vsh_status vsh_rle_build(vsh_rle_volume *rle, const uint32_t *voxels, size_t voxel_count, uint32_t nx, uint32_t ny,
+                         uint32_t nz, const uint8_t *opacity, uint32_t rows, uint32_t flags, void *memory,
+                         size_t bytes);
+
+/* Shades n kept voxels of slice k (along the view's principal axis, k in
+ * 0 .. nk - 1: for a depth cue) into n RGBA8 words.  A status other than
+ * VSH_OK stops the render and is returned by it. */
+typedef vsh_status (*vsh_rle_span_fn)(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n);
+
+/* Span functions for the two shaders of the library: ctx is a const
+ * vsh_shader * (vsh_shade) or a const vsh_plan * (vsh_plan_shade). */
+vsh_status vsh_rle_span_shader(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n);
+vsh_status vsh_rle_span_plan(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n);
+
+typedef struct vsh_rle_stats {
+    uint32_t slices;          /* slices composited */
+    uint64_t visited;         /* kept voxels walked */
+    uint64_t shaded;          /* voxels shaded */
+    uint64_t samples;         /* samples composited */
+    uint64_t skipped;         /* jumps over terminated pixels */
+} vsh_rle_stats;
+
+/* Workspace bytes for this view (4-byte aligned).  Errors: NULL, RANGE (a
+ * view not from vsh_render_view_init), OVERFLOW. */
+vsh_status vsh_render_rle_workspace_size(const vsh_render_view *view, size_t *bytes);
+
+/* Composites the runs front to back into the workspace's intermediate image
+ * (render.h's layout and bits).  Errors: NULL (view, rle, span, workspace),
+ * RANGE (a view not from vsh_render_view_init, a volume of other dimensions
+ * than the view's, or without the copy the view's axis needs), OVERFLOW,
+ * SIZE, ALIGN, or the span function's status (the workspace is then partly
+ * composited; stats are written only on success). */
+vsh_status vsh_render_rle_composite(const vsh_render_view *view, const vsh_rle_volume *rle, vsh_rle_span_fn span,
+                                    void *ctx, void *workspace, size_t workspace_bytes, vsh_rle_stats *stats);
+
+/* vsh_render_rle_composite, then render.h's warp into the RGB8 image
+ * (width x height x 3 bytes).  The image's SIZE and its overlap with the
+ * workspace (RANGE) are checked before any work. */
+vsh_status vsh_render_rle(const vsh_render_view *view, const vsh_rle_volume *rle, vsh_rle_span_fn span, void *ctx,
+                          void *workspace, size_t workspace_bytes, uint8_t *image, size_t image_bytes,
+                          vsh_rle_stats *stats);
+
+#endif /* VSH_RLE_H */
