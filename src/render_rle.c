@@ -38,7 +38,7 @@ typedef struct rle_frame {
 } rle_frame;
 
 /* The first open pixel at or after u in a row of w links (w when none). */
-static uint32_t next_open(uint16_t *links, uint32_t u, uint32_t w, uint64_t *skipped)
+static uint32_t next_open_slow(uint16_t *links, uint32_t u, uint32_t w, uint64_t *skipped)
 {
     uint32_t t = u, n;
     uint16_t d;
@@ -53,6 +53,14 @@ static uint32_t next_open(uint16_t *links, uint32_t u, uint32_t w, uint64_t *ski
         }
     }
     return t;
+}
+
+/* The common case inline: u itself open (or past the row). */
+static VSH_ALWAYS_INLINE uint32_t next_open(uint16_t *links, uint32_t u, uint32_t w, uint64_t *skipped)
+{
+    if (u >= w || VSH_LD(&links[u]) == 0u)
+        return u;
+    return next_open_slow(links, u, w, skipped);
 }
 
 static VSH_ALWAYS_INLINE int open_at(const uint16_t *links, uint32_t u)

@@ -31,6 +31,15 @@ static VSH_ALWAYS_INLINE uint32_t inter_at(const uint16_t *inter, uint32_t w, ui
 }
 
 
+/* Channel ch of the four neighbours (x, y) .. (x + 1, y + 1), all inside the image. */
+static VSH_ALWAYS_INLINE uint32_t warp_inside(const uint16_t *p, uint32_t w, uint32_t fx, uint32_t fy, uint32_t ch)
+{
+    const uint16_t *q = p + (size_t)w * VSHI_INTER_CHANNELS;
+    uint32_t top = lerp_q15(VSH_LD(&p[ch]), VSH_LD(&p[VSHI_INTER_CHANNELS + ch]), fx);
+    uint32_t bot = lerp_q15(VSH_LD(&q[ch]), VSH_LD(&q[VSHI_INTER_CHANNELS + ch]), fx);
+    return (lerp_q15(top, bot, fy) + 128u) >> 8;
+}
+
 static void warp_pixel(const vsh_render_view *v, const uint16_t *inter, int64_t u, int64_t w, uint8_t *out)
 {
     const int64_t q15_u = (u + 256) >> 9, q15_v = (w + 256) >> 9;
@@ -44,6 +53,15 @@ static void warp_pixel(const vsh_render_view *v, const uint16_t *inter, int64_t 
     }
     fx = (uint32_t)(q15_u & 32767);
     fy = (uint32_t)(q15_v & 32767);
+    if (x0 >= 0 && y0 >= 0 && x0 + 1 < (int64_t)v->inter_w && y0 + 1 < (int64_t)v->inter_h) {
+        /* all four neighbours inside: the same arithmetic without the edge tests */
+        const uint16_t *p = inter + ((size_t)y0 * v->inter_w + (size_t)x0) * VSHI_INTER_CHANNELS;
+        for (ch = 0; ch < 3u; ++ch) {
+            uint32_t c = warp_inside(p, v->inter_w, fx, fy, ch);
+            VSH_ST(&out[ch], (uint8_t)(c > 255u ? 255u : c));
+        }
+        return;
+    }
     for (ch = 0; ch < 3u; ++ch) {
         const int32_t x = (int32_t)x0, y = (int32_t)y0;
         uint32_t top = lerp_q15(inter_at(inter, v->inter_w, v->inter_h, x, y, ch),

@@ -898,6 +898,82 @@ static void test_render_shade_voxels(void **state)
     free(materials);
 }
 
+/* ---- rle.h: the run-length volume and its renderer ------------------------------------- */
+
+static void test_rle(void **state)
+{
+    size_t tb, mb, bytes = 0, bound = 0, ws = 0, ib = 0;
+    vsh_q14 *tables = fx_tables(VSH_LAYOUT_QUARTER, &tb);
+    const vsh_material mat[1] = {{3277, 29491, 240, 230, 210, 255}};
+    uint32_t *materials = fx_material_table(mat, 1, &mb);
+    vsh_shader sh;
+    uint32_t vox[NV], rgba[NV], mem[512], work[2048];
+    uint8_t opacity[256], image[8 * 8 * 3];
+    vsh_rle_volume rle, out;
+    vsh_rle_stats st;
+    vsh_render_params p;
+    vsh_render_view view;
+    size_t i;
+    (void)state;
+    fx_shader(&sh, VSH_KERNEL_QUARTER, VSH_LAYOUT_QUARTER, tables, tb, NULL, materials, mb, 1, VSH_ONE_SIDED);
+    assert_int_equal(vsh_shader_set_light(&sh, fx_light(30, 40)), VSH_OK);
+    for (i = 0; i < NV; ++i)
+        vox[i] = (uint32_t)(i * 2654435761u) & 0x00FFFFFFu;
+    for (i = 0; i < 256u; ++i)
+        opacity[i] = (uint8_t)(i & 1u ? 200u : 0u);
+    assert_int_equal(vsh_rle_measure(vox, NV, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, &bytes), VSH_OK);
+    assert_int_equal(vsh_rle_bound(NX, NY, NZ, VSH_RLE_BOTH, &bound), VSH_OK);
+    assert_true(bytes <= bound && bound <= sizeof mem);
+    BAD(VSH_ERR_NULL, &bytes, sizeof bytes, vsh_rle_measure(NULL, NV, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, &bytes));
+    BAD(VSH_ERR_RANGE, &bytes, sizeof bytes, vsh_rle_measure(vox, NV, NX, NY, NZ, opacity, 0, VSH_RLE_BOTH, &bytes));
+    BAD(VSH_ERR_RANGE, &bytes, sizeof bytes, vsh_rle_measure(vox, NV, NX, 0, NZ, opacity, 1, VSH_RLE_BOTH, &bytes));
+    BAD(VSH_ERR_SIZE, &bytes, sizeof bytes, vsh_rle_measure(vox, NV - 1u, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, &bytes));
+    BAD(VSH_ERR_RANGE, &bound, sizeof bound, vsh_rle_bound(NX, NY, NZ, 8u, &bound));
+    BAD(VSH_ERR_OVERFLOW, &bound, sizeof bound, vsh_rle_bound(4096, 4096, 4096, VSH_RLE_BOTH, &bound));
+    bytes = 0;
+    assert_int_equal(vsh_rle_measure(vox, NV, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, &bytes), VSH_OK);
+    BAD(VSH_ERR_SIZE, &out, sizeof out, vsh_rle_build(&out, vox, NV, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, mem, bytes - 1u));
+    BAD(VSH_ERR_ALIGN, &out, sizeof out,
+        vsh_rle_build(&out, vox, NV, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, tu_offset(mem, 2), bytes));
+    BAD(VSH_ERR_RANGE, &out, sizeof out, vsh_rle_build(&out, vox, NV, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, vox, bytes));
+    BAD(VSH_ERR_NULL, &out, sizeof out, vsh_rle_build(&out, vox, NV, NX, NY, NZ, NULL, 1, VSH_RLE_BOTH, mem, bytes));
+    assert_int_equal(vsh_rle_build(&rle, vox, NV, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, mem, sizeof mem), VSH_OK);
+
+    memset(&p, 0, sizeof p);
+    p.nx = NX; p.ny = NY; p.nz = NZ;
+    p.spacing[0] = p.spacing[1] = p.spacing[2] = 1;
+    p.dir[0] = 1; p.dir[1] = 2; p.dir[2] = 3;
+    p.up[1] = 1;
+    p.width = p.height = 8;
+    p.ert_threshold = VSH_RENDER_ERT_DEFAULT;
+    assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
+    assert_int_equal(vsh_render_rle_workspace_size(&view, &ws), VSH_OK);
+    assert_int_equal(vsh_render_image_size(&view, &ib), VSH_OK);
+    assert_true(ws <= sizeof work && ib == sizeof image);
+    BAD(VSH_ERR_NULL, &bound, sizeof bound, vsh_render_rle_workspace_size(NULL, &bound));
+    BAD(VSH_ERR_SIZE, image, sizeof image,
+        vsh_render_rle(&view, &rle, vsh_rle_span_shader, &sh, work, ws, image, sizeof image - 1u, &st));
+    BAD(VSH_ERR_SIZE, image, sizeof image,
+        vsh_render_rle(&view, &rle, vsh_rle_span_shader, &sh, work, ws - 1u, image, sizeof image, &st));
+    BAD(VSH_ERR_ALIGN, image, sizeof image,
+        vsh_render_rle(&view, &rle, vsh_rle_span_shader, &sh, tu_offset(work, 2), ws, image, sizeof image, &st));
+    BAD(VSH_ERR_NULL, image, sizeof image,
+        vsh_render_rle(&view, NULL, vsh_rle_span_shader, &sh, work, ws, image, sizeof image, &st));
+    BAD(VSH_ERR_RANGE, image, sizeof image,
+        vsh_render_rle(&view, &rle, vsh_rle_span_shader, &sh, work, ws, (uint8_t *)work, sizeof image, &st));
+    out = rle;
+    out.nx = NX + 1u;
+    BAD(VSH_ERR_RANGE, &st, sizeof st, vsh_render_rle_composite(&view, &out, vsh_rle_span_shader, &sh, work, ws, &st));
+    assert_int_equal(vsh_render_rle(&view, &rle, vsh_rle_span_shader, &sh, work, ws, image, sizeof image, &st), VSH_OK);
+    assert_true(st.shaded > 0u);
+    /* the span functions: vsh_shade's and vsh_plan_shade's statuses */
+    assert_int_equal(vsh_rle_span_shader(&sh, 0, vox, rgba, NV), VSH_OK);
+    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_rle_span_shader(NULL, 0, vox, rgba, NV));
+    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_rle_span_plan(NULL, 0, vox, rgba, NV));
+    free(tables);
+    free(materials);
+}
+
 /* ---- voxel.h: total functions (shifts and masks; every input valid) ---------------------- */
 
 static void test_voxel_words(void **state)
@@ -932,6 +1008,7 @@ int main(void)
         cmocka_unit_test(test_plan),
         cmocka_unit_test(test_render),
         cmocka_unit_test(test_render_shade_voxels),
+        cmocka_unit_test(test_rle),
         cmocka_unit_test(test_voxel_words),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -13,7 +13,7 @@
 #include "heatmap.hpp"
 #include "nvol_io.hpp"
 #include "parse.hpp"
-#include "parse.hpp"
+#include "render_frames.hpp"
 #include "render_run.hpp"
 #include "render_scenefile.hpp"
 #include "scene_json.hpp"
@@ -87,6 +87,16 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
                   "the output); the image is bit-identical to the whole-volume render")
         ->check(CLI::Range(1u, VSH_RENDER_DIM_MAX));
     r->add_flag("--no-progress", o.no_progress, "no progress bar");
+    r->add_option("--renderer", o.renderer,
+                  "runs: the table methods composite a run-length volume classified once, skipping transparent runs "
+                  "and terminated pixels (rle.h); slices: every voxel of every slice (render.h); same image bits")
+        ->capture_default_str();
+    r->add_option("--frames", o.frames,
+                  "N: render N frames with the light (or, --orbit view, the eye) going once round the view's up axis; "
+                  "prints ms per frame (median, min, max) and the voxels visited, shaded and samples composited; "
+                  "frame 0 is written")
+        ->check(CLI::Range(1u, 3600u));
+    r->add_option("--orbit", o.orbit, "with --frames: light or view")->capture_default_str();
     r->add_option_function<std::string>(
         "--max-voxels", [](const std::string &t) { set_max_voxels(parse_max_voxels(t, "--max-voxels")); },
         "most voxels an input volume may have (default: $VSH_MAX_VOXELS, else 1073741824 = 1024^3)");
@@ -155,6 +165,13 @@ void run_render(const RenderOptions &o)
         throw Error("--ert", "must be within (0, 1], got " + std::to_string(o.ert));
     if (o.gain < 1 || o.gain > 255)
         throw Error("--gain", "must be 1 .. 255");
+    if (o.renderer != "runs" && o.renderer != "slices")
+        throw Error("--renderer", "expected runs or slices, got '" + o.renderer + "'");
+    const Orbit orbit = parse_orbit(o.orbit, "--orbit");
+    if (o.frames > 0 && pair)
+        throw Error("--frames", "renders one method; --compare renders two");
+    if (given("--orbit") && o.frames == 0)
+        throw Error("--orbit", "needs --frames N");
 
     // SCENE: a scene file (scene_json.hpp) gives the volume, materials, lights and view.
     std::optional<SceneFile> file;
@@ -218,6 +235,7 @@ void run_render(const RenderOptions &o)
     s.height = size[1];
     s.ert_threshold = static_cast<uint32_t>(std::clamp(std::lround(o.ert * 65536.0), 1L, long(VSH_RENDER_ERT_MAX)));
     s.progress = !o.no_progress;
+    s.runs = o.renderer == "runs";
 
     if (s.lights.empty())
         std::cout << "   light: towards " << vector_string({s.light.requested.x, s.light.requested.y, s.light.requested.z})
@@ -229,9 +247,27 @@ void run_render(const RenderOptions &o)
     std::cout << (s.sides == VSH_TWO_SIDED ? "two-sided" : "one-sided") << "\n";
 
     auto report = [&](const RenderResult &r) {
+        if (r.runs) {
+            std::cout << "   " << r.shading << ": " << r.rle_kept << " voxels kept in " << fixed(r.rle_bytes / 1048576.0, 2)
+                      << " MiB of runs";
+            if (r.rle_build_seconds > 0)
+                std::cout << " (classified in " << fixed(r.rle_build_seconds * 1e3, 1) << " ms)";
+            std::cout << "; " << r.rle_stats.slices << " slices, " << r.rle_stats.visited << " voxels visited, "
+                      << r.rle_stats.shaded << " shaded, " << r.rle_stats.samples << " samples, "
+                      << fixed(r.seconds * 1e3, 2) << " ms\n";
+            if (r.rle_kept == 0)
+                std::cout << "vsh render: warning: the classification (" << scene.preset
+                          << ") leaves nothing visible: the image is black; try another --preset, or a scene file's "
+                             "materials\n";
+            return;
+        }
         std::cout << "   " << r.shading << ": " << r.stats.slices << " slices, " << r.stats.samples << " samples ("
                   << r.stats.transparent << " skipped transparent, " << r.stats.terminated << " terminated), "
                   << fixed(r.seconds, 3) << " s\n";
+        if (r.stats.samples == 0)
+            std::cout << "vsh render: warning: the classification (" << scene.preset
+                      << ") leaves nothing visible: the image is black; try another --preset, or a scene file's "
+                         "materials\n";
     };
     auto report_view = [&](const RenderResult &r) {
         const vsh_render_view &v = r.view;
@@ -260,6 +296,24 @@ void run_render(const RenderOptions &o)
                   << d.psnr_string() << ", max difference " << d.max_diff << " levels, within 2 levels: "
                   << fixed(d.within2_percent(), 3) << "% of " << d.pixels << " pixels ("
                   << fixed(d.foreground_within2_percent(), 3) << "% of the " << d.foreground << " not black)\n";
+    } else if (o.frames > 0) {
+        const FrameSeries f = render_frames(input, s, o.frames, orbit);
+        report_view(f.first);
+        report(f.first);
+        auto stats = [](std::vector<double> v) {
+            std::sort(v.begin(), v.end());
+            const double median = v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
+            return "median " + fixed(median, 2) + ", min " + fixed(v.front(), 2) + ", max " + fixed(v.back(), 2);
+        };
+        std::cout << "   frames: " << o.frames << ", " << (orbit == Orbit::light ? "light" : "view")
+                  << " orbit; ms/frame " << stats(f.frame_ms) << " (render call alone: " << stats(f.render_ms) << ")\n";
+        if (f.first.runs)
+            std::cout << "   per frame: " << f.visited / o.frames << " voxels visited, " << f.shaded / o.frames
+                      << " shaded, " << f.samples / o.frames << " samples composited (means); runs built once in "
+                      << fixed(f.build_ms, 1) << " ms\n";
+        else
+            std::cout << "   per frame: " << f.samples / o.frames << " samples composited (mean)\n";
+        write_png(f.first.image, o.output);
     } else {
         const RenderResult r = render_volume(input, s);
         report_view(r);

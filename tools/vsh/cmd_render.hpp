@@ -24,6 +24,9 @@ struct RenderOptions {
     std::string write_vshn;
     uint32_t slab = 0;               // --slab N: stream a raw volume N slices at a time (0: whole volume)
     bool no_progress = false;
+    std::string renderer = "runs";   // runs (rle.h) or slices (render.h's every-voxel path)
+    uint32_t frames = 0;             // --frames N: N frames of an orbit (0: one render)
+    std::string orbit = "light";     // what goes round: light or view
     // The subcommand, to tell an option given on the command line (it overrides a scene file's
     // value) from its default; null: none counts as given.
     CLI::App *app = nullptr;

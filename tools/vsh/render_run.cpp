@@ -207,30 +207,66 @@ struct Wrapped {
     int32_t k_step = 1;
 };
 
+// The depth cue of plan.h on n shaded words of slice k: the plan's factor (table methods) or the
+// double one (trad), applied to R, G and B.
+void apply_depth(const Wrapped &w, uint32_t k, uint32_t *rgba, size_t n)
+{
+    const uint32_t index = static_cast<uint32_t>((static_cast<int64_t>(k) - w.k_first) * w.k_step);
+    for (size_t i = 0; i < n; ++i) {
+        uint32_t c[3] = {vsh_rgba_r(rgba[i]), vsh_rgba_g(rgba[i]), vsh_rgba_b(rgba[i])};
+        if (w.depth_plan) {
+            const uint32_t f = vsh_plan_depth_factor(w.depth_plan, index, w.nk);
+            for (uint32_t &x : c)
+                x = (x * f + (1u << 14)) >> 15;
+        } else {
+            const double t = w.nk > 1 ? double(index) / double(w.nk - 1) : 0.0;
+            const double f = w.depth_front + (w.depth_back - w.depth_front) * t;
+            for (uint32_t &x : c)
+                x = static_cast<uint32_t>(std::lround(x * f));
+        }
+        rgba[i] = vsh_rgba_pack(c[0], c[1], c[2], vsh_rgba_a(rgba[i]));
+    }
+}
+
 vsh_status wrapped_slice(void *ctx, vsh_axis axis, uint32_t k, uint32_t *rgba)
 {
     Wrapped &w = *static_cast<Wrapped *>(ctx);
     const vsh_status st = w.inner(w.ctx, axis, k, rgba);
-    if (st == VSH_OK && w.depth) {
-        const uint32_t index = static_cast<uint32_t>((static_cast<int64_t>(k) - w.k_first) * w.k_step);
-        for (uint32_t i = 0; i < w.slice_words; ++i) {
-            uint32_t c[3] = {vsh_rgba_r(rgba[i]), vsh_rgba_g(rgba[i]), vsh_rgba_b(rgba[i])};
-            if (w.depth_plan) {
-                const uint32_t f = vsh_plan_depth_factor(w.depth_plan, index, w.nk);
-                for (uint32_t &x : c)
-                    x = (x * f + (1u << 14)) >> 15;
-            } else {
-                const double t = w.nk > 1 ? double(index) / double(w.nk - 1) : 0.0;
-                const double f = w.depth_front + (w.depth_back - w.depth_front) * t;
-                for (uint32_t &x : c)
-                    x = static_cast<uint32_t>(std::lround(x * f));
-            }
-            rgba[i] = vsh_rgba_pack(c[0], c[1], c[2], vsh_rgba_a(rgba[i]));
-        }
-    }
+    if (st == VSH_OK && w.depth)
+        apply_depth(w, k, rgba, w.slice_words);
     if (w.bar)
         w.bar->step();
     return st;
+}
+
+// The run-length path's span function (rle.h): the table kernel or the plan of a render_source,
+// then the depth cue of slice k, as the slice path applies it.
+struct RunSpan {
+    const vsh_render_source *source = nullptr;
+    const Wrapped *wrapped = nullptr;
+};
+
+vsh_status run_span(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n)
+{
+    const RunSpan &r = *static_cast<const RunSpan *>(ctx);
+    const vsh_status st = r.source->span ? r.source->span(r.source->span_ctx, voxels, rgba, n)
+                                         : vsh_shade(r.source->shader, voxels, rgba, n);
+    if (st == VSH_OK && r.wrapped->depth)
+        apply_depth(*r.wrapped, k, rgba, n);
+    return st;
+}
+
+// The classification as rle.h takes it: alpha by material row and magnitude code, by the scene's
+// own opacity rule (the one the shading gives every voxel, so the runs drop exactly the voxels
+// shaded with alpha 0).
+std::vector<uint8_t> opacity_table(const RenderScene &scene)
+{
+    const uint32_t rows = static_cast<uint32_t>(scene.materials.size());
+    std::vector<uint8_t> t(static_cast<size_t>(rows) * 256u);
+    for (uint32_t m = 0; m < rows; ++m)
+        for (uint32_t g = 0; g < 256u; ++g)
+            t[static_cast<size_t>(m) * 256u + g] = scene.alpha(m, g);
+    return t;
 }
 
 // ---- streaming slabs (--slab) ---------------------------------------------------------------
@@ -551,6 +587,24 @@ const std::vector<uint32_t> &RenderInput::packed()
     return packed_;
 }
 
+const vsh_rle_volume &RenderInput::runs(const std::vector<uint8_t> &opacity, uint32_t rows, double &seconds)
+{
+    seconds = 0.0;
+    if (rle_.flags != 0 && opacity == rle_opacity_)
+        return rle_;
+    const std::vector<uint32_t> &words = packed();
+    const auto start = std::chrono::steady_clock::now();
+    size_t bytes = 0;
+    check(vsh_rle_measure(words.data(), words.size(), dims_[0], dims_[1], dims_[2], opacity.data(), rows, VSH_RLE_BOTH,
+                          &bytes), "vsh_rle_measure", name_);
+    rle_memory_.assign(bytes / 4 + 1, 0u);
+    check(vsh_rle_build(&rle_, words.data(), words.size(), dims_[0], dims_[1], dims_[2], opacity.data(), rows,
+                        VSH_RLE_BOTH, rle_memory_.data(), rle_memory_.size() * 4), "vsh_rle_build", name_);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    rle_opacity_ = opacity;
+    return rle_;
+}
+
 const std::vector<vsh_float_voxel> &RenderInput::float_voxels()
 {
     if (float_.empty()) {
@@ -772,8 +826,9 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
         }
     }
 
+    const bool use_runs = s.runs && !is_trad_method(s.method) && !input.streamed();
     std::unique_ptr<ProgressBar> bar;
-    if (s.progress)
+    if (s.progress && !use_runs) // a run-length frame takes milliseconds
         bar = std::make_unique<ProgressBar>("render " + label, result.view.nk);
     Wrapped w;
     w.inner = fn;
@@ -789,15 +844,37 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
     w.slice_words = result.view.ni * result.view.nj;
     if (depth && !is_trad_method(s.method) && !have_plan)
         throw Error(label, "internal: a depth cue without a plan");
-    const auto start = std::chrono::steady_clock::now();
-    const vsh_status rendered = vsh_render(&result.view, wrapped_slice, &w, workspace.data(), ws_bytes,
-                                           result.image.rgb.data(), image_bytes, &result.stats);
-    if (rendered != VSH_OK && stream && !stream->error.empty())
-        throw Error(label, stream->error);
-    check(rendered, "vsh_render", label);
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (bar)
-        bar->done();
+    if (use_runs) {
+        const std::vector<uint8_t> opacity = opacity_table(scene);
+        const vsh_rle_volume &rle = input.runs(opacity, nm, result.rle_build_seconds);
+        size_t rle_ws = 0;
+        check(vsh_render_rle_workspace_size(&result.view, &rle_ws), "vsh_render_rle_workspace_size", label);
+        workspace.assign(rle_ws / 4 + 1, 0u);
+        RunSpan span;
+        span.source = &source;
+        span.wrapped = &w;
+        const auto start = std::chrono::steady_clock::now();
+        check(vsh_render_rle(&result.view, &rle, run_span, &span, workspace.data(), rle_ws, result.image.rgb.data(),
+                             image_bytes, &result.rle_stats),
+              "vsh_render_rle", label);
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        result.runs = true;
+        result.rle_bytes = rle.bytes;
+        result.rle_kept = rle.kept;
+        result.stats.slices = result.rle_stats.slices;
+        result.stats.samples = result.rle_stats.samples;
+        result.shading += ", run-length volume (rle.h)";
+    } else {
+        const auto start = std::chrono::steady_clock::now();
+        const vsh_status rendered = vsh_render(&result.view, wrapped_slice, &w, workspace.data(), ws_bytes,
+                                               result.image.rgb.data(), image_bytes, &result.stats);
+        if (rendered != VSH_OK && stream && !stream->error.empty())
+            throw Error(label, stream->error);
+        check(rendered, "vsh_render", label);
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (bar)
+            bar->done();
+    }
     if (depth)
         result.shading += ", depth cue applied per slice (tool)";
     return result;

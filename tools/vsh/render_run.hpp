@@ -59,6 +59,10 @@ struct RenderSettings {
     uint32_t width = 512, height = 512;
     uint32_t ert_threshold = VSH_RENDER_ERT_DEFAULT;
     bool progress = true; // a progress bar on stderr
+    // The table methods composite the classified run-length volume (rle.h: transparent runs and
+    // terminated pixels skipped, the same image bits); false: every voxel of every slice
+    // (render.h's slice path).  The traditional methods and --slab always take the slice path.
+    bool runs = true;
 };
 
 // A raw volume rendered slab by slab (vsh render --slab N), never held whole: slices are read
@@ -93,6 +97,10 @@ public:
     const Volume &volume() const; // throws when only words are known
 
     const std::vector<uint32_t> &packed();                 // vsh_normalize (integer encoder)
+    // The run-length volume of this classification (opacity: rows x 256 alphas, rle.h), built on
+    // first use and again only when the classification changes; seconds: the build's time, 0
+    // when the runs were kept.
+    const vsh_rle_volume &runs(const std::vector<uint8_t> &opacity, uint32_t rows, double &seconds);
     const std::vector<vsh_float_voxel> &float_voxels();    // vsh_trad_voxels_float
     const std::vector<vsh_trad_voxel> &q15_voxels();       // vsh_trad_voxels_q15
 
@@ -103,6 +111,9 @@ private:
     std::optional<Volume> volume_;
     std::optional<SlabInput> slab_;
     std::vector<uint32_t> packed_;
+    std::vector<uint8_t> rle_opacity_;
+    std::vector<uint32_t> rle_memory_;
+    vsh_rle_volume rle_{};
     std::vector<vsh_float_voxel> float_;
     std::vector<vsh_trad_voxel> q15_;
 };
@@ -110,7 +121,12 @@ private:
 struct RenderResult {
     RgbImage image;
     vsh_render_view view{};
-    vsh_render_stats stats{};
+    vsh_render_stats stats{};    // the slice path
+    bool runs = false;           // composited from the run-length volume:
+    vsh_rle_stats rle_stats{};   //   its counts,
+    size_t rle_bytes = 0;        //   its memory,
+    uint32_t rle_kept = 0;       //   the voxels the classification keeps,
+    double rle_build_seconds = 0; //  and its build time when built for this render (0: kept)
     double seconds = 0.0; // shading and compositing and warp
     std::string shading;  // what shaded the slices, for the report
 };

@@ -1,0 +1,28 @@
+// render_frames.hpp - `vsh render --frames N --orbit light|view`: N renders with the light or the eye going round, and their timing.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render_run.hpp"
+
+namespace vsh {
+
+enum class Orbit { light, view };
+
+// "light" or "view"; throws Error(option, ...) for anything else.
+Orbit parse_orbit(const std::string &text, const std::string &option);
+
+struct FrameSeries {
+    RenderResult first;                 // frame 0 (the settings as given)
+    std::vector<double> frame_ms;       // each frame, wall clock of the whole frame (shading set-up included)
+    std::vector<double> render_ms;      // each frame, the library's render call alone
+    double build_ms = 0.0;              // the run-length volume's build (once, before frame 0)
+    uint64_t visited = 0, shaded = 0, samples = 0; // summed over the frames (run-length path)
+};
+
+// Frame i turns the light (every light of a scene) or the view direction by 360 i / n degrees
+// about the view's up vector; the run-length volume is built once and kept.  n >= 1.
+FrameSeries render_frames(RenderInput &input, const RenderSettings &settings, uint32_t n, Orbit orbit);
+
+} // namespace vsh
