@@ -7,6 +7,12 @@
 #   make bench-build    only builds build/bench/bench
 #   BENCH_ARGS=...      more options for the run (build/bench/bench --help), e.g. BENCH_ARGS=--quick
 #                       or BENCH_ARGS=--benchmark_filter=cthead/shade
+#   make bench-frames   only the frames (issue 15): build/bench/frames renders the light and the view
+#                       orbit of the CT head, the sphere and VolPack's brainsmall.den with volshade's
+#                       run-length renderer and with VolPack, interleaved; prints the table, writes
+#                       build/bench/frames_<volume>.png and merges frames[] into results.json.
+#                       `make bench` runs it after the per-voxel part.  FRAMES_ARGS=... for its options
+#                       (build/bench/frames --help), e.g. FRAMES_ARGS="--volumes sphere --rounds 1"
 #
 # Flags: plain -O2 (BENCH_OPT), no -march.  The library under test is the Makefile's
 # build/host/libvolshade.a, built -O2 for generic x86-64; the benchmark's own timed loops (the floor,
@@ -21,9 +27,15 @@
 
 BENCH_DIR      := $(BUILD)/bench
 BENCH_OPT      ?= -O2
-BENCH_SRC      := $(wildcard tools/bench/*.cpp)
+FRAMES_SRC     := $(wildcard tools/bench/frames_*.cpp)
+BENCH_SRC      := $(filter-out $(FRAMES_SRC),$(wildcard tools/bench/*.cpp))
 BENCH_OBJ      := $(patsubst tools/bench/%.cpp,$(BENCH_DIR)/obj/%.o,$(BENCH_SRC))
 BENCH_BIN      := $(BENCH_DIR)/bench
+# The frames binary: its own sources, the bench's machine description and CT head path, the same tool parts + PNG output.
+FRAMES_OBJ     := $(patsubst tools/bench/%.cpp,$(BENCH_DIR)/obj/%.o,$(FRAMES_SRC)) \
+                  $(patsubst %,$(BENCH_DIR)/obj/%.o,machine bench_volume json_file)
+FRAMES_BIN     := $(BENCH_DIR)/frames
+FRAMES_ARGS    ?=
 BENCH_VSH_PARTS := $(patsubst %,$(HOST)/obj/vsh/%.o,reference scene volume generate raw_io atomic_file stats \
                    layout_tables light_setup text_table parse)
 BENCH_SIMD     := $(BENCH_DIR)/trad_float_simd.txt
@@ -33,9 +45,9 @@ BENCH_LIBS     := -lvolpack -lbenchmark -lpthread -lm
 BENCH_ARGS     ?=
 BENCH_BUILD_TEXT = bench: $(CXX) -std=c++17 $(BENCH_OPT) (no -march); library under test: $(HOST_LIB), $(CC) $(OPT) (no -march); VolPack: the distribution's libvolpack (vpNormalIndex, vpShadeTable), its lookup loop compiled with the bench
 
-.PHONY: bench bench-build bench-check
+.PHONY: bench bench-build bench-check bench-frames
 
-bench-build: $(BENCH_BIN)
+bench-build: $(BENCH_BIN) $(FRAMES_BIN)
 
 # The headers and libraries bench needs beyond the library's, each named with its Debian package.
 bench-check:
@@ -51,10 +63,17 @@ bench-check:
 	    exit 1; \
 	fi
 
-bench: deps bench-check $(BENCH_BIN) $(BENCH_SIMD)
+bench: deps bench-check $(BENCH_BIN) $(BENCH_SIMD) $(FRAMES_BIN)
 	@mkdir -p $(BENCH_DIR)
 	VSH_SHARED_DIR=$${VSH_SHARED_DIR:-$(CURDIR)/../shared} $(BENCH_BIN) --json $(BENCH_JSON) \
 	    --simd-report $(BENCH_SIMD) --build "$(BENCH_BUILD_TEXT)" $(BENCH_ARGS)
+	VSH_SHARED_DIR=$${VSH_SHARED_DIR:-$(CURDIR)/../shared} $(FRAMES_BIN) --json $(BENCH_JSON) \
+	    --png-dir $(BENCH_DIR) $(FRAMES_ARGS)
+
+bench-frames: deps bench-check $(FRAMES_BIN)
+	@mkdir -p $(BENCH_DIR)
+	VSH_SHARED_DIR=$${VSH_SHARED_DIR:-$(CURDIR)/../shared} $(FRAMES_BIN) --json $(BENCH_JSON) \
+	    --png-dir $(BENCH_DIR) $(FRAMES_ARGS)
 
 $(BENCH_DIR)/obj/%.o: tools/bench/%.cpp $(wildcard tools/bench/*.hpp) $(wildcard tools/vsh/*.hpp) $(wildcard include/volshade/*.h include/*.h) | bench-check
 	@mkdir -p $(@D)
@@ -62,6 +81,9 @@ $(BENCH_DIR)/obj/%.o: tools/bench/%.cpp $(wildcard tools/bench/*.hpp) $(wildcard
 
 $(BENCH_BIN): $(BENCH_OBJ) $(BENCH_VSH_PARTS) $(HOST_LIB)
 	$(CXX) $(BENCH_OBJ) $(BENCH_VSH_PARTS) $(HOST_LIB) $(BENCH_LIBS) -o $@
+
+$(FRAMES_BIN): $(FRAMES_OBJ) $(BENCH_VSH_PARTS) $(HOST)/obj/vsh/render_png.o $(HOST_LIB)
+	$(CXX) $(FRAMES_OBJ) $(BENCH_VSH_PARTS) $(HOST)/obj/vsh/render_png.o $(HOST_LIB) -lvolpack $(OIIO_LIBS) -lm -o $@
 
 $(BENCH_SIMD): $(HOST)/obj/host/kernel_trad_float.o src/host/kernel_trad_float.c tools/bench/simd-report.sh
 	@mkdir -p $(@D)

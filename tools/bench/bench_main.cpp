@@ -13,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include "accuracy.hpp"
+#include "cli_main.hpp"
 #include "analysis.hpp"
 #include "collector.hpp"
 #include "error.hpp"
@@ -37,15 +38,6 @@ struct Options {
     Plan plan;
     bool quick = false;
 };
-
-std::string shared_folder(const std::string &given)
-{
-    if (!given.empty())
-        return given;
-    if (const char *env = std::getenv("VSH_SHARED_DIR"); env && *env)
-        return env;
-    return "../shared";
-}
 
 std::string read_text(const std::string &path)
 {
@@ -154,7 +146,7 @@ int run(const Options &o)
 
 int main(int argc, char **argv)
 {
-    try {
+    return vsh::bench::run_guarded("bench", [&] {
         // Google Benchmark gets its own --benchmark_* flags (interleaving on unless overridden), the
         // command-line parser below everything else, --help included.
         static char interleave[] = "--benchmark_enable_random_interleaving=true";
@@ -186,21 +178,8 @@ int main(int argc, char **argv)
         app.add_option("--simd-report", o.simd_report, "text file from tools/bench/simd-report.sh to print and keep");
         app.add_option("--build", o.build, "how the binary and the library were compiled (for the report)")
             ->capture_default_str();
-        try {
-            app.parse(static_cast<int>(own_args.size()), own_args.data());
-        } catch (const CLI::ParseError &e) {
-            if (e.get_exit_code() == 0)
-                return app.exit(e);
-            std::cerr << "bench: command line: " << e.what() << "\n";
-            return 1;
-        }
-        return vsh::bench::run(o);
-    } catch (const vsh::Error &e) {
-        std::cerr << "bench: " << e.subject() << ": " << e.what() << "\n";
-    } catch (const std::bad_alloc &) {
-        std::cerr << "bench: memory: out of memory\n";
-    } catch (const std::exception &e) {
-        std::cerr << "bench: internal error: " << e.what() << "\n";
-    }
-    return 1;
+        const int parsed =
+            vsh::bench::parse_command_line(app, static_cast<int>(own_args.size()), own_args.data(), "bench");
+        return parsed >= 0 ? parsed : vsh::bench::run(o);
+    });
 }

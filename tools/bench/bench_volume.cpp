@@ -1,6 +1,7 @@
 // bench_volume.cpp - building a benchmark volume: read or generate, classify, normalize, exact normals, reference.
 #include "bench_volume.hpp"
 
+#include <cstdlib>
 #include <system_error>
 #include <utility>
 
@@ -47,6 +48,15 @@ BenchVolume prepare(std::string label, std::string source, Volume volume, const 
 }
 
 } // namespace
+
+std::string shared_folder(const std::string &given)
+{
+    if (!given.empty())
+        return given;
+    if (const char *env = std::getenv("VSH_SHARED_DIR"); env && *env)
+        return env;
+    return "../shared";
+}
 
 std::filesystem::path cthead_file(const std::filesystem::path &shared)
 {

@@ -40,6 +40,9 @@ BenchVolume load_sphere(const LightSetup &light);
 // head phantom of the same size when that file is absent.
 BenchVolume load_head(const std::filesystem::path &shared, const LightSetup &light);
 
+// The shared folder: `given` if not empty, else $VSH_SHARED_DIR if set, else ../shared.
+std::string shared_folder(const std::string &given);
+
 // <shared>/data/cthead/cthead_256x256x113_int16be.raw
 std::filesystem::path cthead_file(const std::filesystem::path &shared);
 

@@ -2,12 +2,10 @@
 #include "results_json.hpp"
 
 #include <cmath>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
-#include "error.hpp"
+#include "json_file.hpp"
 
 namespace vsh::bench {
 namespace {
@@ -142,18 +140,7 @@ void write_results_json(const std::filesystem::path &path, const Analysis &a, co
     j["targets"] = targets;
     j["trad_float_simd"] = info.simd_report;
 
-    std::error_code ec;
-    if (!path.parent_path().empty())
-        std::filesystem::create_directories(path.parent_path(), ec);
-    AtomicFile file(path);
-    {
-        std::ofstream out(file.temp_path());
-        out << j.dump(2) << "\n";
-        out.close();
-        if (!out)
-            throw Error(file.temp_path().string(), "cannot write the results");
-    }
-    file.commit();
+    write_json_file(path, j);
 }
 
 } // namespace vsh::bench
