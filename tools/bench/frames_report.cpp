@@ -29,7 +29,7 @@ json times(const RendererTimes &t)
 json split(const FrameSplit &s)
 {
     return {{"composite_ms", s.composite_ms}, {"warp_ms", s.warp_ms}, {"span_calls", s.span_calls},
-            {"span_share_of_composite", s.span_share}};
+            {"span_replay_ms", s.span_ms}, {"span_one_call_ms", s.span_bulk_ms}};
 }
 
 json row_json(const FrameRow &r)
@@ -90,13 +90,14 @@ void print_frames_report(std::ostream &out, const std::vector<FrameRow> &rows, c
            "vsh_shader_set_light or vsh_render_view_init)\n";
 
     out << "\nWhere a volshade frame goes (separate pass, medians over the orbit; table shading | plan shading):\n";
-    TextTable d({"volume", "scenario", "composite ms", "warp ms", "span calls", "voxels per call", "in span fn"});
+    TextTable d({"volume", "scenario", "composite ms", "warp ms", "span calls", "voxels per call", "shading ms (replayed)", "same voxels, 1 call"});
     for (const FrameRow &r : rows) {
         const FrameSplit &t = r.table_split, &p = r.plan_split;
         d.add({r.volume, r.scenario, fixed(t.composite_ms, 3) + " | " + fixed(p.composite_ms, 3),
                fixed(t.warp_ms, 3) + " | " + fixed(p.warp_ms, 3), fixed(t.span_calls, 0),
                fixed(t.span_calls > 0 ? r.shaded / t.span_calls : 0.0, 2),
-               fixed(100.0 * t.span_share, 1) + " % | " + fixed(100.0 * p.span_share, 1) + " %"});
+               fixed(t.span_ms, 3) + " | " + fixed(p.span_ms, 3),
+               fixed(t.span_bulk_ms, 3) + " | " + fixed(p.span_bulk_ms, 3)});
     }
     d.print(out);
 

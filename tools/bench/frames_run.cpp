@@ -57,14 +57,15 @@ void time_frame(Stage &s, int frame)
 
 FrameSplit median_split(const std::vector<FrameSplit> &all)
 {
-    std::vector<double> c, w, n, sh;
+    std::vector<double> c, w, n, sh, b;
     for (const FrameSplit &s : all) {
+        b.push_back(s.span_bulk_ms);
         c.push_back(s.composite_ms);
         w.push_back(s.warp_ms);
         n.push_back(s.span_calls);
-        sh.push_back(s.span_share);
+        sh.push_back(s.span_ms);
     }
-    return {median_of(c), median_of(w), median_of(n), median_of(sh)};
+    return {median_of(c), median_of(w), median_of(n), median_of(sh), median_of(b)};
 }
 
 RendererTimes times_of(const Stage &s)

@@ -2,12 +2,12 @@
 #include "frames_volshade.hpp"
 
 #include <time.h>
-#include <x86intrin.h>
 
 #include <chrono>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "error.hpp"
 #include "frames_volpack.hpp"
@@ -28,21 +28,19 @@ double thread_ms()
     return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
 }
 
-// Wraps a span function: counts its calls and the cycles spent in it.
-struct SpanProbe {
+// Wraps a span function: passes every call on and records it, so the frame's shading can be
+// replayed alone afterwards (same voxels, same counts).
+struct SpanRecorder {
     vsh_rle_span_fn inner;
     void *ctx;
-    uint64_t calls = 0, cycles = 0;
+    std::vector<std::pair<const uint32_t *, size_t>> calls;
 };
 
-vsh_status probe_span(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n)
+vsh_status record_span(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n)
 {
-    SpanProbe *p = static_cast<SpanProbe *>(ctx);
-    const uint64_t t0 = __rdtsc();
-    const vsh_status s = p->inner(p->ctx, k, voxels, rgba, n);
-    p->cycles += __rdtsc() - t0;
-    ++p->calls;
-    return s;
+    SpanRecorder *r = static_cast<SpanRecorder *>(ctx);
+    r->calls.emplace_back(voxels, n);
+    return r->inner(r->ctx, k, voxels, rgba, n);
 }
 
 } // namespace
@@ -229,14 +227,33 @@ FrameSplit VolshadeFrames::split()
     const double t2 = thread_ms();
     s.composite_ms = t1 - t0;
     s.warp_ms = t2 - t1;
-    SpanProbe probe{span, ctx};
-    const uint64_t c0 = __rdtsc();
-    check(vsh_render_rle_composite(&view_, &rle_, probe_span, &probe, workspace_.data(), workspace_.size() * 4,
+    SpanRecorder rec{span, ctx, {}};
+    check(vsh_render_rle_composite(&view_, &rle_, record_span, &rec, workspace_.data(), workspace_.size() * 4,
                                    nullptr),
           "vsh_render_rle_composite", v_.label);
-    const uint64_t c1 = __rdtsc();
-    s.span_calls = double(probe.calls);
-    s.span_share = c1 > c0 ? double(probe.cycles) / double(c1 - c0) : 0.0;
+    s.span_calls = double(rec.calls.size());
+    // The recorded calls again, alone: the best of three replays.
+    std::vector<uint32_t> scratch(v_.volume.nx > v_.volume.ny ? v_.volume.nx : v_.volume.ny);
+    s.span_ms = 1e30;
+    for (int rep = 0; rep < 3; ++rep) {
+        const double r0 = thread_ms();
+        for (const auto &c : rec.calls)
+            check(span(ctx, 0, c.first, scratch.data(), c.second), "span function", v_.label);
+        s.span_ms = std::min(s.span_ms, thread_ms() - r0);
+    }
+    // The same voxels in one call: the shading without the per-call cost.
+    std::vector<uint32_t> all, out;
+    for (const auto &c : rec.calls)
+        all.insert(all.end(), c.first, c.first + c.second);
+    out.resize(all.size());
+    s.span_bulk_ms = 1e30;
+    for (int rep = 0; rep < 3 && !all.empty(); ++rep) {
+        const double r0 = thread_ms();
+        check(span(ctx, 0, all.data(), out.data(), all.size()), "span function", v_.label);
+        s.span_bulk_ms = std::min(s.span_bulk_ms, thread_ms() - r0);
+    }
+    if (all.empty())
+        s.span_bulk_ms = 0;
     return s;
 }
 

@@ -25,7 +25,8 @@ enum class FrameShading { plan, table };
 struct FrameSplit {
     double composite_ms = 0, warp_ms = 0; // vsh_render_rle_composite, then vsh_render_warp: the two halves of vsh_render_rle
     double span_calls = 0;                // calls of the span function per frame
-    double span_share = 0;                // share of the composite's cycles spent inside the span function (rdtsc)
+    double span_ms = 0;                   // the frame's span calls replayed alone (same voxels, same n), best of 3
+    double span_bulk_ms = 0;              // the same voxels shaded in one call, best of 3
 };
 
 class VolshadeFrames {
@@ -35,7 +36,7 @@ public:
     void set_camera(const FrameCamera &c); // vsh_render_view_init (workspace grown if this view needs more)
     void set_light(const LightSetup &l);   // plan: vsh_plan_build; table: vsh_shader_set_light
     void render();                         // vsh_render_rle with the plan's or the shader's span function
-    FrameSplit split();                    // the current frame again: composite and warp timed apart, span calls counted
+    FrameSplit split();                    // the current frame again: composite and warp timed apart, span calls recorded and replayed
 
     const vsh_rle_stats &stats() const { return stats_; }
     RgbImage image() const;
