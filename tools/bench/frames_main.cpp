@@ -1,5 +1,7 @@
 // frames_main.cpp - `frames`: volshade's run-length renderer and VolPack, frame by frame on three volumes; table, PNGs, JSON.
 #include <cstdlib>
+#include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -27,6 +29,7 @@ struct Options {
     std::string png_dir = "build/bench";
     std::string volumes = "cthead,sphere,brainsmall";
     int rounds = 3;
+    bool den_given = false; // --den on the command line
 };
 
 std::string load_average()
@@ -81,6 +84,18 @@ int run(const Options &o)
     const LayoutTables tables;
     std::vector<FrameRow> rows;
     for (const std::string &name : names) {
+        // A missing default input skips its volume (said on stderr and in the JSON); a missing
+        // file named on the command line is an error (read below).
+        std::error_code ec;
+        const std::filesystem::path input = name == "cthead" ? cthead_file(shared_folder(o.shared))
+                                            : name == "brainsmall" ? std::filesystem::path(o.den)
+                                                                   : std::filesystem::path();
+        const bool named = name == "cthead" ? !o.shared.empty() : name == "brainsmall" && o.den_given;
+        if (!input.empty() && !named && !std::filesystem::exists(input, ec)) {
+            progress_line(name + ": " + input.string() + " not found; skipped");
+            info.volume_notes.push_back(name + ": skipped, " + input.string() + " not found");
+            continue;
+        }
         FrameVolume v = name == "cthead"   ? load_frame_cthead(shared_folder(o.shared))
                         : name == "sphere" ? load_frame_sphere()
                                            : load_frame_brainsmall(o.den);
@@ -104,6 +119,8 @@ int run(const Options &o)
             progress_line("wrote " + png);
         }
     }
+    if (rows.empty())
+        throw Error("--volumes", "none of the selected volumes could be read");
     info.machine = m.cpu_model + ", " + std::to_string(m.logical_cpus) + " logical CPUs, load average " +
                    load_average() + " at the end, " + m.compiler + ", started " + m.date_utc;
 
@@ -134,6 +151,7 @@ int main(int argc, char **argv)
                                                "(empty: none)")
             ->capture_default_str();
         const int parsed = vsh::bench::parse_command_line(app, argc, argv, "frames");
+        o.den_given = app.count("--den") > 0;
         return parsed >= 0 ? parsed : vsh::bench::run(o);
     });
 }
