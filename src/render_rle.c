@@ -1,16 +1,23 @@
 /* render_rle.c - shear-warp over the run-length volume: skips transparent runs and terminated pixels (rle.h).
  *
  * Per slice k, front to back, placed as render_composite.c places it (same
- * offsets, same corner weights), per sample row r1 = 0 .. nj of the slice:
+ * offsets, same corner weights):
  *
- *   shade     row r1's kept voxels into a scanline buffer, each only if one
- *             of the four intermediate pixels it feeds (rows ov + r1 and
- *             ov + r1 + 1, columns ou + c and ou + c + 1) is still open;
+ *   gather    every row's kept voxels that feed an intermediate pixel still
+ *             open before the slice (rows ov + r and ov + r + 1, columns
+ *             ou + c and ou + c + 1), with where each stretch goes;
+ *   shade     them in one call of the span function (one call per slice:
+ *             the call's cost is not paid per stretch);
+ *   then per sample row r1 = 0 .. nj:
+ *   scatter   row r1's colours into its scanline buffer;
  *   sample    the union of sample columns [s, e + 1] of the runs of rows
  *             r1 - 1 and r1, the open pixels only, with render_sample.h's
  *             arithmetic (the same bits as the full-slice compositor);
- *   clear     row r1 - 1's entries, so the buffer is zero outside the runs
- *             again (a dropped voxel reads 0, as its alpha would be).
+ *   clear     what row r1 - 1's stretches wrote, so the buffer is zero
+ *             again wherever the next row has no colour (a dropped voxel
+ *             reads 0, as its alpha would be).  A kept voxel left unshaded
+ *             is never read: the pixels it feeds were terminated before the
+ *             slice, and a sample is taken only at an open pixel.
  *
  * Scanline buffers hold column c at index c + 1, with a zero word at each end
  * for the missing neighbours.  Open pixels are found through a uint16 link per
@@ -30,6 +37,11 @@ typedef struct rle_frame {
     uint16_t *links;    /* inter_w x inter_h */
     uint32_t *row_a;    /* row r1 - 1, ni + 2 words */
     uint32_t *row_b;    /* row r1 */
+    uint32_t *gather;   /* the slice's voxels to shade, then their colours: ni nj words each */
+    uint32_t *shaded;
+    uint32_t *segs;     /* where they go: (buffer index << 16) | words, row after row */
+    uint32_t *row_seg;  /* nj + 1: each row's first segment */
+    uint32_t n_gather, n_segs;
     const vsh_rle_lines *lines;
     uint32_t k_scale, line_step; /* line of (row j, slice k): k k_scale + j line_step */
     vsh_rle_span_fn span;
@@ -68,15 +80,16 @@ static VSH_ALWAYS_INLINE int open_at(const uint16_t *links, uint32_t u)
     return VSH_LD(&links[u]) == 0u;
 }
 
-/* Shades the kept voxels of one line that feed an open pixel into buf. */
-static vsh_status shade_row(rle_frame *f, uint32_t line, uint32_t k, uint32_t *buf, uint32_t ou, uint32_t row0)
+/* Gathers the kept voxels of one line that feed an open pixel, and where
+ * they go in the row's scanline buffer (one segment per stretch). */
+static void gather_row(rle_frame *f, uint32_t line, uint32_t ou, uint32_t row0)
 {
     const vsh_rle_lines *l = f->lines;
     const uint32_t w = f->v->inter_w;
     uint16_t *l0 = f->links + (size_t)row0 * w, *l1 = l0 + w;
     uint32_t p = VSH_LD(&l->line_pair[line]), p_end = VSH_LD(&l->line_pair[line + 1u]);
     const uint32_t *words = l->words + VSH_LD(&l->line_word[line]);
-    uint32_t c = 0;
+    uint32_t c = 0, i;
     for (; p < p_end; ++p) {
         const uint32_t s = c + VSH_LD(&l->pairs[2u * p]), n = VSH_LD(&l->pairs[2u * p + 1u]), e = s + n - 1u;
         uint32_t x = s;
@@ -85,7 +98,6 @@ static vsh_status shade_row(rle_frame *f, uint32_t line, uint32_t k, uint32_t *b
             /* first column >= x with an open pixel in either row; voxel col - 1 feeds it too */
             uint32_t o0 = next_open(l0, ou + x, w, &f->st.skipped), o1 = next_open(l1, ou + x, w, &f->st.skipped);
             uint32_t first = (o0 < o1 ? o0 : o1) - ou, end;
-            vsh_status st;
             if (first > x)
                 x = first - 1u;
             if (x > e)
@@ -96,27 +108,38 @@ static vsh_status shade_row(rle_frame *f, uint32_t line, uint32_t k, uint32_t *b
                 if (!(open_at(l0, u) || open_at(l1, u) || open_at(l0, u + 1u) || open_at(l1, u + 1u)))
                     break;
             }
-            st = f->span(f->ctx, k, words + (x - s), buf + x + 1u, (size_t)(end - x) + 1u);
-            if (st != VSH_OK)
-                return st;
-            f->st.shaded += (uint64_t)(end - x) + 1u;
+            for (i = x; i <= end; ++i)
+                VSH_ST(&f->gather[f->n_gather++], VSH_LD(&words[i - s]));
+            VSH_ST(&f->segs[f->n_segs++], (x + 1u) << 16 | (end - x + 1u));
             x = end + 1u;
         }
         c = e + 1u;
         words += n;
     }
-    return VSH_OK;
 }
 
-/* Zeroes a line's run entries in buf. */
-static void clear_row(const vsh_rle_lines *l, uint32_t line, uint32_t *buf)
+/* Copies row r's shaded colours into its scanline buffer; from: the first colour. */
+static uint32_t scatter_row(const rle_frame *f, uint32_t r, uint32_t *buf, uint32_t from)
 {
-    uint32_t p = VSH_LD(&l->line_pair[line]), p_end = VSH_LD(&l->line_pair[line + 1u]), c = 0, i;
-    for (; p < p_end; ++p) {
-        const uint32_t s = c + VSH_LD(&l->pairs[2u * p]), n = VSH_LD(&l->pairs[2u * p + 1u]);
-        for (i = 0; i < n; ++i)
-            VSH_ST(&buf[s + 1u + i], 0u);
-        c = s + n;
+    uint32_t i, j, first = VSH_LD(&f->row_seg[r]), last = VSH_LD(&f->row_seg[r + 1u]);
+    for (i = first; i < last; ++i) {
+        const uint32_t sg = VSH_LD(&f->segs[i]), at = sg >> 16, len = sg & 0xFFFFu;
+        for (j = 0; j < len; ++j)
+            VSH_ST(&buf[at + j], VSH_LD(&f->shaded[from + j]));
+        from += len;
+    }
+    return from;
+}
+
+/* Zeroes what row r's segments wrote into buf, so the cost is the voxels
+ * shaded, not the voxels kept. */
+static void clear_row(const rle_frame *f, uint32_t r, uint32_t *buf)
+{
+    uint32_t i, j, first = VSH_LD(&f->row_seg[r]), last = VSH_LD(&f->row_seg[r + 1u]);
+    for (i = first; i < last; ++i) {
+        const uint32_t sg = VSH_LD(&f->segs[i]), at = sg >> 16, len = sg & 0xFFFFu;
+        for (j = 0; j < len; ++j)
+            VSH_ST(&buf[at + j], 0u);
     }
 }
 
@@ -193,24 +216,35 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     const vsh_render_view *v = f->v;
     const vsh_rle_lines *l = f->lines;
     slice_place p;
-    uint32_t r1, line = VSH_MUL(k, f->k_scale); /* line of row 0 */
+    uint32_t r1, line0 = VSH_MUL(k, f->k_scale), line = line0, from = 0; /* line of row 0 */
     vsh_status st;
     vshi_slice_place(v, k, &p);
-    for (r1 = 0; r1 <= v->nj; ++r1, line += f->line_step) {
+    /* what the slice needs shaded, by the pixels open before it: a voxel whose
+     * four pixels are all terminated now stays unread by every sample */
+    f->n_gather = f->n_segs = 0;
+    for (r1 = 0; r1 < v->nj; ++r1, line += f->line_step) {
+        VSH_ST(&f->row_seg[r1], f->n_segs);
+        gather_row(f, line, p.ou, p.ov + r1);
+    }
+    VSH_ST(&f->row_seg[v->nj], f->n_segs);
+    if (f->n_gather != 0u) { /* one call shades the whole slice */
+        st = f->span(f->ctx, k, f->gather, f->shaded, f->n_gather);
+        if (st != VSH_OK)
+            return st;
+        f->st.shaded += f->n_gather;
+    }
+    for (r1 = 0, line = line0; r1 <= v->nj; ++r1, line += f->line_step) {
         const int has_a = r1 > 0u, has_b = r1 < v->nj;
         const uint32_t line_a = line - f->line_step; /* used only when has_a */
         run_cursor ca, cb;
         uint32_t *t;
-        if (has_b) {
-            st = shade_row(f, line, k, f->row_b, p.ou, p.ov + r1);
-            if (st != VSH_OK)
-                return st;
-        }
+        if (has_b)
+            from = scatter_row(f, r1, f->row_b, from);
         cursor_init(&ca, l, line_a, has_a);
         cursor_init(&cb, l, line, has_b);
         sample_row(f, p.ov + r1, p.ou, &p.w, &ca, &cb);
         if (has_a)
-            clear_row(l, line_a, f->row_a);
+            clear_row(f, r1 - 1u, f->row_a);
         t = f->row_a; /* row r1 becomes row r1 - 1 of the next sample row */
         f->row_a = f->row_b;
         f->row_b = t;
@@ -218,20 +252,25 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     return VSH_OK;
 }
 
-/* Workspace: intermediate image, links, two scanline buffers; 0 on overflow. */
+/* Workspace: intermediate image, links, two scanline buffers, the slice's
+ * gathered voxels, colours and segments; 0 on overflow. */
 static size_t rle_workspace_bytes(const vsh_render_view *v, size_t *inter_bytes, size_t *link_bytes)
 {
-    size_t inter, links, rows;
+    size_t inter, links, rows, slice;
     if ((size_t)v->inter_h > SIZE_MAX / VSHI_INTER_PIXEL_BYTES / v->inter_w)
         return 0;
     inter = (size_t)v->inter_w * v->inter_h * VSHI_INTER_PIXEL_BYTES;
     links = ((size_t)v->inter_w * v->inter_h * sizeof(uint16_t) + 3u) & ~(size_t)3u;
-    rows = ((size_t)v->ni + 2u) * 2u * sizeof(uint32_t);
-    if (inter > SIZE_MAX - links || inter + links > SIZE_MAX - rows)
+    rows = ((size_t)v->ni + 2u) * 2u * sizeof(uint32_t) + ((size_t)v->nj + 1u) * sizeof(uint32_t);
+    /* gathered words and colours (ni nj each), segments (at most (ni + 1) / 2 a row) */
+    if ((size_t)v->nj > SIZE_MAX / 12u / v->ni)
+        return 0;
+    slice = (size_t)v->ni * v->nj * 2u * sizeof(uint32_t) + (((size_t)v->ni + 1u) / 2u) * v->nj * sizeof(uint32_t);
+    if (inter > SIZE_MAX - links || inter + links > SIZE_MAX - rows || inter + links + rows > SIZE_MAX - slice)
         return 0;
     *inter_bytes = inter;
     *link_bytes = links;
-    return inter + links + rows;
+    return inter + links + rows + slice;
 }
 
 vsh_status vsh_render_rle_workspace_size(const vsh_render_view *view, size_t *bytes)
@@ -304,6 +343,11 @@ vsh_status vsh_render_rle_composite(const vsh_render_view *view, const vsh_rle_v
     f.links = (uint16_t *)(void *)((unsigned char *)workspace + inter_bytes);
     f.row_a = (uint32_t *)(void *)((unsigned char *)workspace + inter_bytes + link_bytes);
     f.row_b = f.row_a + view->ni + 2u;
+    f.row_seg = f.row_b + view->ni + 2u;
+    f.gather = f.row_seg + view->nj + 1u;
+    f.shaded = f.gather + (size_t)view->ni * view->nj;
+    f.segs = f.shaded + (size_t)view->ni * view->nj;
+    f.n_gather = f.n_segs = 0;
     f.lines = lines;
     f.k_scale = k_scale;
     f.line_step = step;

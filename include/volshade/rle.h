@@ -18,8 +18,9 @@
  *                  Lacroute's run-length intermediate image), so terminated
  *                  rays cost one jump per run of them.
  *   shade late     a voxel is shaded, through the caller's span function (any
- *                  kernel of shade.h, or a plan), only when one of the four
- *                  intermediate pixels it contributes to is still open.
+ *                  kernel of shade.h, or a plan; one call per slice), only
+ *                  when one of the four intermediate pixels it contributes
+ *                  to is still open when its slice begins.
  *
  * Copies.  A scanline runs along the slice's fastest axis i.  For principal
  * axes z and y that axis is x in both (render.h: k = z -> (x, y), k = y ->
@@ -47,8 +48,10 @@
  * Per copy: 4 bytes per kept voxel, 4 per run pair (two uint16) and 8 per
  * scanline, + 8; 4-byte aligned.  The render workspace
  * (vsh_render_rle_workspace_size) holds render.h's intermediate image, a
- * uint16 link per intermediate pixel and two scanline buffers of ni + 2
- * RGBA words: 10 inter_w inter_h + 8 (ni + 2) bytes, rounded up to 4.
+ * uint16 link per intermediate pixel, two scanline buffers of ni + 2 RGBA
+ * words, and per slice the voxels to shade, their colours and where they go:
+ * 10 inter_w inter_h (rounded up to 4) + 8 (ni + 2) + 4 (nj + 1) + 8 ni nj
+ * + 4 nj floor((ni + 1) / 2) bytes.
  *
  * Counts (vsh_rle_stats).  Visited: kept voxels of the runs a frame walks
  * (every slice, both scanlines of a sample row).  Shaded: voxels given to the
