@@ -30,16 +30,18 @@ double thread_ms()
 
 // Wraps a span function: passes every call on and records it, so the frame's shading can be
 // replayed alone afterwards (same voxels, same counts).
+// Each call's voxels are copied: the renderer hands over its own workspace, which the next
+// slice overwrites.
 struct SpanRecorder {
     vsh_rle_span_fn inner;
     void *ctx;
-    std::vector<std::pair<const uint32_t *, size_t>> calls;
+    std::vector<std::vector<uint32_t>> calls;
 };
 
 vsh_status record_span(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n)
 {
     SpanRecorder *r = static_cast<SpanRecorder *>(ctx);
-    r->calls.emplace_back(voxels, n);
+    r->calls.emplace_back(voxels, voxels + n);
     return r->inner(r->ctx, k, voxels, rgba, n);
 }
 
@@ -233,18 +235,21 @@ FrameSplit VolshadeFrames::split()
           "vsh_render_rle_composite", v_.label);
     s.span_calls = double(rec.calls.size());
     // The recorded calls again, alone: the best of three replays.
-    std::vector<uint32_t> scratch(v_.volume.nx > v_.volume.ny ? v_.volume.nx : v_.volume.ny);
+    size_t longest = 0;
+    for (const auto &c : rec.calls)
+        longest = std::max(longest, c.size());
+    std::vector<uint32_t> scratch(longest);
     s.span_ms = 1e30;
     for (int rep = 0; rep < 3; ++rep) {
         const double r0 = thread_ms();
         for (const auto &c : rec.calls)
-            check(span(ctx, 0, c.first, scratch.data(), c.second), "span function", v_.label);
+            check(span(ctx, 0, c.data(), scratch.data(), c.size()), "span function", v_.label);
         s.span_ms = std::min(s.span_ms, thread_ms() - r0);
     }
     // The same voxels in one call: the shading without the per-call cost.
     std::vector<uint32_t> all, out;
     for (const auto &c : rec.calls)
-        all.insert(all.end(), c.first, c.first + c.second);
+        all.insert(all.end(), c.begin(), c.end());
     out.resize(all.size());
     s.span_bulk_ms = 1e30;
     for (int rep = 0; rep < 3 && !all.empty(); ++rep) {
