@@ -259,6 +259,8 @@ cacheprof: deps
 
 # ---- the cross-check harness (tools/crosscheck/crosscheck.mk) ------------
 -include tools/crosscheck/crosscheck.mk
+# the R3000 frame (tools/crosscheck/framecost.mk): make framecost
+-include tools/crosscheck/framecost.mk
 # ---- the benchmark (tools/bench/bench.mk): make bench ----------------------
 -include tools/bench/bench.mk
 

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <mutex>
 #include <string>
 #include <system_error>
@@ -123,6 +124,24 @@ void AtomicFile::commit()
     slot_ = -1;
     const std::filesystem::path folder = final_.has_parent_path() ? final_.parent_path() : ".";
     sync_path(folder.string(), final_.string(), true);
+}
+
+void write_file_atomically(const std::filesystem::path &path, const std::string &text)
+{
+    std::error_code ec;
+    if (path.has_parent_path())
+        std::filesystem::create_directories(path.parent_path(), ec);
+    AtomicFile file(path);
+    {
+        std::ofstream stream(file.temp_path(), std::ios::trunc);
+        if (!stream)
+            throw Error(path.string(), "cannot create " + file.temp_path().string());
+        stream << text;
+        stream.close();
+        if (!stream)
+            throw Error(path.string(), "write failed (disk full?)");
+    }
+    file.commit();
 }
 
 } // namespace vsh

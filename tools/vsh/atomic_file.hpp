@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace vsh {
 
@@ -29,5 +30,9 @@ private:
     bool committed_ = false;
     int slot_ = -1; // in the signal handler's list of temporaries
 };
+
+// The whole text written to path through an AtomicFile, path's folder created first; throws Error
+// naming path when it cannot be created or written.
+void write_file_atomically(const std::filesystem::path &path, const std::string &text);
 
 } // namespace vsh

@@ -169,6 +169,11 @@ void test_trace(Tests &t)
         t.check(c.stall_cycles == 22 && c.cycles == 33, "trace: MULT/MFLO stalls across TB boundaries",
                 "stalls " + std::to_string(c.stall_cycles) + ", cycles " + std::to_string(c.cycles));
         t.check(c.scopes == 1, "trace: one begin..end scope");
+        // Every in-scope TB is "kernel": its cycles are the whole count, stalls included.
+        const auto k = c.per_symbol.find("kernel");
+        t.check(c.per_symbol.size() == 1 && k != c.per_symbol.end() && k->second.cycles == 33,
+                "trace: cycles per symbol, where the stalls occur",
+                k == c.per_symbol.end() ? "no symbol 'kernel'" : "got " + std::to_string(k->second.cycles));
     });
     bool threw = false;
     try {

@@ -4,6 +4,7 @@
 #include <new>
 
 #include "cmd_cacheprof.hpp"
+#include "cmd_framecost.hpp"
 #include "cmd_plan_cost.hpp"
 #include "cmd_render.hpp"
 #include "cmd_tables.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char **argv)
         vsh::RenderOptions render_options;
         vsh::TablesOptions tables_options;
         vsh::TradeoffOptions tradeoff_options;
+        vsh::FrameCostOptions framecost_options;
         CLI::App *gen = vsh::add_gen_command(app, gen_options);
         CLI::App *demo = vsh::add_demo_command(app, demo_options);
         CLI::App *crosscheck = vsh::add_crosscheck_command(app, crosscheck_options);
@@ -31,6 +33,7 @@ int main(int argc, char **argv)
         CLI::App *render = vsh::add_render_command(app, render_options);
         CLI::App *tables = vsh::add_tables_command(app, tables_options);
         CLI::App *tradeoff = vsh::add_tradeoff_command(app, tradeoff_options);
+        CLI::App *framecost = vsh::add_framecost_command(app, framecost_options);
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError &e) {
@@ -55,6 +58,8 @@ int main(int argc, char **argv)
             vsh::run_tables(tables_options);
         else if (tradeoff->parsed())
             vsh::run_tradeoff(tradeoff_options);
+        else if (framecost->parsed())
+            vsh::run_framecost(framecost_options);
         return 0;
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";

@@ -190,12 +190,14 @@ void TraceAnalyzer::execute(const Key &key, std::string_view symbol)
     // the order.
     Block &b = blocks_[index];
     ++b.executions;
+    const uint64_t before = pipeline_.cycles();
     if (b.interlocks) {
         for (const r3000::Insn &insn : b.insns)
             pipeline_.execute(insn);
     } else {
         pipeline_.execute_plain(b.instructions);
     }
+    b.cycles += pipeline_.cycles() - before;
 }
 
 TraceCounts TraceAnalyzer::finish()
@@ -237,6 +239,7 @@ TraceCounts TraceAnalyzer::finish()
         s.executions += n;
         s.instructions += n * b.instructions;
         s.multiplies += n * (b.int_mults + b.fp_mults);
+        s.cycles += b.cycles;
     }
     c.cycles = pipeline_.cycles();
     c.stall_cycles = pipeline_.stall_cycles();

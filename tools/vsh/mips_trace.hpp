@@ -29,6 +29,7 @@ namespace vsh {
 
 struct SymbolCounts {
     uint64_t executions = 0, instructions = 0, multiplies = 0;
+    uint64_t cycles = 0; // the model's cycles while this symbol's TBs ran (stalls where they occur)
 };
 
 struct TraceCounts {
@@ -59,6 +60,7 @@ private:
         uint64_t int_mults = 0, fp_mults = 0, divides = 0, hilo = 0;
         bool interlocks = false;
         uint64_t executions = 0; // inside the markers
+        uint64_t cycles = 0;     // the model's cycles over those executions
     };
     struct Key {
         uint32_t pc, flags, cflags;
