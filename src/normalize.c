@@ -72,7 +72,7 @@ static int data_aligned(const vsh_volume *volume)
     return type_bits(volume->type) == 8u || VSH_IS_ALIGNED(volume->data, 2);
 }
 
-static int weights_ok(const uint8_t w[3])
+static int weights_ok(const uint16_t w[3])
 {
     int a;
     for (a = 0; a < 3; ++a)
@@ -81,7 +81,8 @@ static int weights_ok(const uint8_t w[3])
     return 1;
 }
 
-void vshi_gradient_at(const vsh_volume *v, const uint8_t w[3], uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
+/* w_a * difference: |w| <= 2^12, |difference| <= 2 * 65535 < 2^17, so < 2^29. */
+void vshi_gradient_at(const vsh_volume *v, const uint16_t w[3], uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
 {
     size_t sy = v->nx;
     size_t sz = (size_t)v->nx * v->ny;
@@ -91,7 +92,7 @@ void vshi_gradient_at(const vsh_volume *v, const uint8_t w[3], uint32_t x, uint3
     g[2] = (int32_t)w[2] * axis_diff(v, i, z, v->nz, sz);
 }
 
-vsh_status vsh_gradient(const vsh_volume *volume, const uint8_t weight[3],
+vsh_status vsh_gradient(const vsh_volume *volume, const uint16_t weight[3],
                         uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
 {
     size_t n;
@@ -109,6 +110,50 @@ vsh_status vsh_gradient(const vsh_volume *volume, const uint8_t weight[3],
     return VSH_OK;
 }
 
+/* |v| / 2^e rounded, halves away from zero; e in 0..8. */
+static int32_t shift_round(int32_t v, uint32_t e)
+{
+    uint32_t m = v < 0 ? 0u - (uint32_t)v : (uint32_t)v;
+    if (e != 0u)
+        m = (m + (1u << (e - 1u))) >> e;
+    return v < 0 ? -(int32_t)m : (int32_t)m;
+}
+
+uint32_t vshi_encoder_input(const int32_t g_q8[3], uint32_t mag_shift, int32_t g[3])
+{
+    const int32_t limit = (int32_t)1 << 25;
+    uint32_t e = mag_shift > 16u ? mag_shift - 16u : 0u;
+    int a;
+    for (;;) {
+        int fits = 1;
+        for (a = 0; a < 3; ++a) {
+            g[a] = shift_round(g_q8[a], e);
+            if (g[a] > limit || g[a] < -limit)
+                fits = 0;
+        }
+        if (fits || e == 8u) /* |g_q8| < 2^30: e = 5 always fits */
+            break;
+        e++;
+    }
+    return mag_shift + 8u - e;
+}
+
+vsh_status vsh_gradient_encoder_input(const int32_t g_q8[3], uint32_t mag_shift, int32_t g[3],
+                                      uint32_t *encoder_shift)
+{
+    const int32_t limit = (int32_t)1 << 30;
+    int a;
+    if (g_q8 == NULL || g == NULL || encoder_shift == NULL)
+        return VSH_ERR_NULL;
+    if (mag_shift > VSH_MAG_SHIFT_MAX)
+        return VSH_ERR_RANGE;
+    for (a = 0; a < 3; ++a)
+        if (g_q8[a] >= limit || g_q8[a] <= -limit)
+            return VSH_ERR_RANGE;
+    *encoder_shift = vshi_encoder_input(g_q8, mag_shift, g);
+    return VSH_OK;
+}
+
 uint32_t vshi_classify(const vsh_volume *volume, const vsh_normalize_params *params, size_t i)
 {
     return params->classify[(uint32_t)vshi_sample(volume, i) >> params->classify_shift];
@@ -122,7 +167,7 @@ static vsh_status check_params(const vsh_volume *volume, const vsh_normalize_par
     st = vsh_volume_voxels(volume, count);
     if (st != VSH_OK)
         return st;
-    if (vsh_classify_map_length(volume->type, params->classify_shift) == 0u || !weights_ok(params->weight)
+    if (vsh_classify_map_length(volume->type, params->classify_shift) == 0u || !weights_ok(params->weight_q8)
         || params->mag_shift > VSH_MAG_SHIFT_MAX)
         return VSH_ERR_RANGE;
     if (!data_aligned(volume))
@@ -173,14 +218,15 @@ vsh_status vshi_normalize_slab_with(const vsh_volume *volume, const vsh_normaliz
         for (y = 0; y < volume->ny; ++y) {
             for (x = 0; x < volume->nx; ++x) {
                 size_t i = (size_t)z * slice + (size_t)y * volume->nx + x;
-                int32_t g[3];
-                uint32_t mag, phi, theta, material;
-                vshi_gradient_at(volume, params->weight, x, y, z, g);
-                g[0] = -g[0]; /* the normal is -grad f */
-                g[1] = -g[1];
-                g[2] = -g[2];
-                st = encode(g, params->mag_shift, &mag, &phi, &theta);
-                VSH_ASSERT(st == VSH_OK); /* |g| < 2^21 by construction */
+                int32_t g_q8[3], g[3];
+                uint32_t mag, phi, theta, material, shift;
+                vshi_gradient_at(volume, params->weight_q8, x, y, z, g_q8);
+                g_q8[0] = -g_q8[0]; /* the normal is -grad f */
+                g_q8[1] = -g_q8[1];
+                g_q8[2] = -g_q8[2];
+                shift = vshi_encoder_input(g_q8, params->mag_shift, g);
+                st = encode(g, shift, &mag, &phi, &theta);
+                VSH_ASSERT(st == VSH_OK); /* |g| <= 2^25, shift <= 24 by construction */
                 material = vshi_classify(volume, params, i);
                 *out++ = vsh_voxel_pack(material, mag, phi, theta);
             }

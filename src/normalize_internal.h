@@ -21,9 +21,14 @@ vsh_status vshi_check_normalize(const vsh_volume *volume, const vsh_normalize_pa
 /* The scalar at linear index i, offset so the type's minimum is 0. */
 int32_t vshi_sample(const vsh_volume *volume, size_t i);
 
-/* The doubled, weighted gradient at (x, y, z), unchecked (vsh_gradient checks). */
-void vshi_gradient_at(const vsh_volume *volume, const uint8_t weight[3], uint32_t x, uint32_t y, uint32_t z,
+/* The doubled, weighted gradient at (x, y, z), Q8, unchecked (vsh_gradient checks). */
+void vshi_gradient_at(const vsh_volume *volume, const uint16_t weight_q8[3], uint32_t x, uint32_t y, uint32_t z,
                       int32_t g[3]);
+
+/* The encoder's input from a Q8 gradient: g shifted right (rounded) by the
+ * e in 0..8 that brings every |g_a| to <= 2^25 and mag_shift + 8 - e to <= 24;
+ * returns that shift, mag_shift + 8 - e (normalize.h). */
+uint32_t vshi_encoder_input(const int32_t g_q8[3], uint32_t mag_shift, int32_t g[3]);
 
 /* The material of the voxel at linear index i. */
 uint32_t vshi_classify(const vsh_volume *volume, const vsh_normalize_params *params, size_t i);

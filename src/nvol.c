@@ -2,7 +2,7 @@
 #include "volshade/nvol.h"
 #include "internal.h"
 
-static const uint8_t magic[8] = { 'V', 'S', 'H', 'N', 'V', 'O', 'L', 1 };
+static const uint8_t magic[7] = { 'V', 'S', 'H', 'N', 'V', 'O', 'L' };
 
 uint32_t vsh_fnv1a_words(uint32_t hash, const uint32_t *words, size_t n)
 {
@@ -19,6 +19,17 @@ uint32_t vsh_fnv1a_words(uint32_t hash, const uint32_t *words, size_t n)
 static uint32_t get_be32(const uint8_t *p)
 {
     return ((uint32_t)p[0] << 24) | ((uint32_t)p[1] << 16) | ((uint32_t)p[2] << 8) | (uint32_t)p[3];
+}
+
+static uint16_t get_be16(const uint8_t *p)
+{
+    return (uint16_t)(((uint32_t)p[0] << 8) | (uint32_t)p[1]);
+}
+
+static void put_be16(uint8_t *p, uint32_t v)
+{
+    p[0] = (uint8_t)(v >> 8);
+    p[1] = (uint8_t)v;
 }
 
 static void put_be32(uint8_t *p, uint32_t v)
@@ -57,11 +68,18 @@ vsh_status vsh_nvol_parse_header(const uint8_t header[VSH_NVOL_HEADER_BYTES], si
         return VSH_ERR_NULL;
     if (file_bytes < VSH_NVOL_HEADER_BYTES)
         return VSH_ERR_SIZE;
-    for (i = 0; i < 8; ++i)
+    for (i = 0; i < 7; ++i)
         if (header[i] != magic[i])
             return VSH_ERR_RANGE;
-    if (header[8] > 1u || header[9] != 1u || header[10] != 0u || header[11] != 0u || get_be32(header + 28) != 0u)
+    if ((header[7] != 1u && header[7] != 2u) || header[8] > 1u || header[9] != 1u)
         return VSH_ERR_RANGE;
+    in.version = header[7];
+    in.spacing[0] = get_be16(header + 10);
+    in.spacing[1] = get_be16(header + 28);
+    in.spacing[2] = get_be16(header + 30);
+    for (i = 0; i < 3; ++i)
+        if ((in.version == 1u) != (in.spacing[i] == 0u)) /* version 1: reserved zeros; 2: every spacing set */
+            return VSH_ERR_RANGE;
     in.byte_order = header[8];
     in.nx = get_be32(header + 12);
     in.ny = get_be32(header + 16);
@@ -95,30 +113,48 @@ vsh_status vsh_nvol_decode(const vsh_nvol_info *info, const uint8_t *payload, si
     return VSH_OK;
 }
 
-vsh_status vsh_nvol_make_header(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order,
-                                const uint32_t *words, uint8_t header[VSH_NVOL_HEADER_BYTES])
+/* Version 1 with spacing NULL (zeros in its place), else version 2. */
+static vsh_status make_header(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order, const uint16_t *spacing,
+                              const uint32_t *words, uint8_t header[VSH_NVOL_HEADER_BYTES])
 {
     size_t voxels;
     vsh_status st;
     int i;
     if (words == NULL || header == NULL)
         return VSH_ERR_NULL;
-    if (byte_order > 1u)
+    if (byte_order > 1u || (spacing != NULL && (spacing[0] == 0u || spacing[1] == 0u || spacing[2] == 0u)))
         return VSH_ERR_RANGE;
     st = count_voxels(nx, ny, nz, &voxels);
     if (st != VSH_OK)
         return st;
-    for (i = 0; i < 8; ++i)
+    for (i = 0; i < 7; ++i)
         header[i] = magic[i];
+    header[7] = spacing != NULL ? 2u : 1u;
     header[8] = (uint8_t)byte_order;
     header[9] = 1u;
-    header[10] = header[11] = 0u;
+    put_be16(header + 10, spacing != NULL ? spacing[0] : 0u);
     put_be32(header + 12, nx);
     put_be32(header + 16, ny);
     put_be32(header + 20, nz);
     put_be32(header + 24, vsh_fnv1a_words(VSH_FNV_OFFSET, words, voxels));
-    put_be32(header + 28, 0u);
+    put_be16(header + 28, spacing != NULL ? spacing[1] : 0u);
+    put_be16(header + 30, spacing != NULL ? spacing[2] : 0u);
     return VSH_OK;
+}
+
+vsh_status vsh_nvol_make_header(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order,
+                                const uint32_t *words, uint8_t header[VSH_NVOL_HEADER_BYTES])
+{
+    return make_header(nx, ny, nz, byte_order, NULL, words, header);
+}
+
+vsh_status vsh_nvol_make_header_spaced(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order,
+                                       const uint16_t spacing[3], const uint32_t *words,
+                                       uint8_t header[VSH_NVOL_HEADER_BYTES])
+{
+    if (spacing == NULL)
+        return VSH_ERR_NULL;
+    return make_header(nx, ny, nz, byte_order, spacing, words, header);
 }
 
 vsh_status vsh_nvol_encode(uint32_t byte_order, const uint32_t *words, size_t count, uint8_t *out)

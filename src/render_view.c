@@ -6,7 +6,7 @@
  * bits go through a 64 x 64 -> 128-bit multiply made of 32 x 32 -> 64-bit
  * ones.  Formats of every quantity are in render.h; the bounds that keep each
  * intermediate inside int64 are stated where it is computed, for dimensions
- * <= 2^12, spacing <= 2^4 and vector components <= 2^14.
+ * <= 2^12, spacing < 2^16 (UQ8.8) and vector components <= 2^14.
  */
 #include "volshade/render.h"
 #include "internal.h"
@@ -49,6 +49,28 @@ static int64_t div_round(int64_t n, int64_t d)
     if (r >= ad - r)
         q++;
     return with_sign(q, (n < 0) != (d < 0));
+}
+
+/* m 2^s / d rounded to nearest, halves up: m < 2^32, s <= 64, d in [1, 2^62),
+ * the quotient below 2^63.  Restoring division of the 128-bit m 2^s, one bit
+ * at a time from the top; the remainder stays below 2d < 2^63. */
+static uint64_t udiv_shifted_round(uint64_t m, unsigned s, uint64_t d)
+{
+    uint64_t hi = s == 0u ? 0u : s >= 64u ? m << (s - 64u) : m >> (64u - s);
+    uint64_t lo = s >= 64u ? 0u : m << s, q = 0, r = 0;
+    int b;
+    VSH_ASSERT(m < ((uint64_t)1 << 32) && s <= 64u && d != 0u && d < ((uint64_t)1 << 62));
+    for (b = 127; b >= 0; --b) {
+        r = (r << 1) | ((b >= 64 ? hi >> (b - 64) : lo >> b) & 1u);
+        q <<= 1; /* the quotient's top 64 bits are zero: asserted by the caller's bounds */
+        if (r >= d) {
+            r -= d;
+            q |= 1u;
+        }
+    }
+    if (r >= d - r)
+        q++;
+    return q;
 }
 
 /* a * b / 2^s rounded to nearest, halves away from zero, s in 1..127, from
@@ -158,8 +180,8 @@ vsh_status vsh_render_view_init(const vsh_render_params *p, vsh_render_view *vie
 {
     int32_t d[3], upv[3], sp[3], nn[3], right[3], f[3], r[3], u[3], delta;
     int64_t xmax = 0, xmin = 0, ymax = 0, ymin = 0, dx, dy, lambda, x0, y0;
-    int64_t a_ux, a_uy, a_vx, a_vy, ti, tj;
-    uint32_t k = 2u, i, j, a;
+    int64_t a_ux, a_uy, a_vx, a_vy, ti, tj, di, dj;
+    uint32_t k = 2u, i, j, a, e = 0u;
     if (p == NULL || view == NULL)
         return VSH_ERR_NULL;
     if (!vec_ok(p->dir) || !vec_ok(p->up))
@@ -171,11 +193,11 @@ vsh_status vsh_render_view_init(const vsh_render_params *p, vsh_render_view *vie
     if (p->ert_threshold == 0u || p->ert_threshold > VSH_RENDER_ERT_MAX)
         return VSH_ERR_RANGE;
     for (a = 0; a < 3u; ++a) {
-        if (p->spacing[a] < 1u || p->spacing[a] > VSH_RENDER_SPACING_MAX)
+        if (p->spacing[a] < 1u)
             return VSH_ERR_RANGE;
         d[a] = p->dir[a];
         upv[a] = p->up[a];
-        sp[a] = p->spacing[a];
+        sp[a] = (int32_t)p->spacing[a];
     }
     nn[0] = (int32_t)p->nx;
     nn[1] = (int32_t)p->ny;
@@ -188,9 +210,9 @@ vsh_status vsh_render_view_init(const vsh_render_params *p, vsh_render_view *vie
         return VSH_ERR_RANGE;
 
     /* Principal axis: largest |d_a| / s_a, compared as |d_a| s_b > |d_b| s_a
-     * (< 2^18); a tie keeps the later axis. */
+     * (< 2^30, in 64 bits); a tie keeps the later axis. */
     for (a = 2u; a-- > 0u;)
-        if ((d[a] < 0 ? -d[a] : d[a]) * sp[k] > (d[k] < 0 ? -d[k] : d[k]) * sp[a])
+        if ((int64_t)(d[a] < 0 ? -d[a] : d[a]) * sp[k] > (int64_t)(d[k] < 0 ? -d[k] : d[k]) * sp[a])
             k = a;
     slice_axes(k, &i, &j);
     view->axis = (vsh_axis)k;
@@ -205,9 +227,10 @@ vsh_status vsh_render_view_init(const vsh_render_params *p, vsh_render_view *vie
     view->k_step = d[k] > 0 ? 1 : -1;
     view->k_first = d[k] > 0 ? 0u : view->nk - 1u;
 
-    /* Shear -v_i / v_k = -(d_i s_k) / (d_k s_i), |.| <= 1: numerator <= 2^34. */
-    view->shear_i = (int32_t)div_round((int64_t)(-d[i] * sp[k]) * 65536, d[k] * sp[i]);
-    view->shear_j = (int32_t)div_round((int64_t)(-d[j] * sp[k]) * 65536, d[k] * sp[j]);
+    /* Shear -v_i / v_k = -(d_i s_k) / (d_k s_i), |.| <= 1: numerator < 2^46,
+     * denominator < 2^30. */
+    view->shear_i = (int32_t)div_round((int64_t)(-d[i]) * sp[k] * 65536, (int64_t)d[k] * sp[i]);
+    view->shear_j = (int32_t)div_round((int64_t)(-d[j]) * sp[k] * 65536, (int64_t)d[k] * sp[j]);
     view->trans_i = view->shear_i < 0 ? -view->shear_i * (int32_t)(view->nk - 1u) : 0;
     view->trans_j = view->shear_j < 0 ? -view->shear_j * (int32_t)(view->nk - 1u) : 0;
     view->inter_w = inter_extent(view->ni, view->shear_i, view->nk);
@@ -222,51 +245,71 @@ vsh_status vsh_render_view_init(const vsh_render_params *p, vsh_render_view *vie
     u[2] = cross_q30(r[0], f[1], r[1], f[0]);
 
     /* Screen extent of the volume's box [-1/2, n - 1/2] s per axis, in doubled
-     * coordinates (so the corners are integers -1 and 2n - 1) times the Q30
-     * vectors: each term <= 2^13 * 2^4 * 2^30, sums < 2^49. */
+     * world units (spacing LSBs, so the corners are the integers -s and
+     * (2n - 1) s, |.| < 2^29) times the Q30 vectors: each term < 2^59, the
+     * sums of three < 2^61, then rounded to Q(30 - e), e the least shift
+     * that brings the largest corner (2n - 1) s below 2^17 (so < 2^49, and
+     * e = 0 - no rounding - for the old integer spacings up to 16). */
     for (a = 0; a < 3u; ++a) {
-        int32_t lo = -sp[a], hi = (2 * nn[a] - 1) * sp[a];
+        uint32_t corner = (2u * (uint32_t)nn[a] - 1u) * (uint32_t)sp[a]; /* < 2^29: 32-bit */
+        while ((corner >> e) > ((uint32_t)1 << 17))
+            e++;
+    }
+    for (a = 0; a < 3u; ++a) {
+        int32_t lo = -sp[a], hi = (2 * nn[a] - 1) * sp[a]; /* widening 32 x 32 -> 64-bit products */
         int64_t x1 = (int64_t)lo * r[a], x2 = (int64_t)hi * r[a], y1 = (int64_t)lo * u[a], y2 = (int64_t)hi * u[a];
         xmax += x1 > x2 ? x1 : x2;
         xmin += x1 > x2 ? x2 : x1;
         ymax += y1 > y2 ? y1 : y2;
         ymin += y1 > y2 ? y2 : y1;
     }
+    if (e != 0u) {
+        xmax = mul_shift(xmax, 1, e);
+        xmin = mul_shift(xmin, 1, e);
+        ymax = mul_shift(ymax, 1, e);
+        ymin = mul_shift(ymin, 1, e);
+    }
     dx = xmax - xmin;
     dy = ymax - ymin;
     VSH_ASSERT(dx > 0 && dy > 0);
     /* World units per output pixel: the larger of the two fits, extent / size
-     * = d / (2 size) * 2^-30, in Q40: d 2^9 / size < 2^58. */
+     * = d / (2 size) * 2^(e - 30), in Q(40 - e): d 2^9 / size < 2^58. */
     if (dx * (int64_t)p->height >= dy * (int64_t)p->width)
         lambda = div_round(dx * 512, (int64_t)p->width);
     else
         lambda = div_round(dy * 512, (int64_t)p->height);
-    /* Screen position of pixel (0, 0)'s centre, Q32: the box centre
-     * (max + min) / 2 of doubled Q30 coordinates is max + min in Q32; then
-     * (1/2 - W/2) lambda right and (H/2 - 1/2) lambda up (Q40 * int >> 9). */
+    /* Screen position of pixel (0, 0)'s centre, Q(32 - e): the box centre
+     * (max + min) / 2 of doubled Q(30 - e) coordinates is max + min in
+     * Q(32 - e); then (1/2 - W/2) lambda right and (H/2 - 1/2) lambda up
+     * (Q(40 - e) * int >> 9). */
     x0 = xmax + xmin + mul_shift(1 - (int64_t)p->width, lambda, 9u);
     y0 = ymax + ymin + mul_shift((int64_t)p->height - 1, lambda, 9u);
 
     /* Inverse of (u - t_i, v - t_j) -> screen: with M = [s_i r_i  s_j r_j;
      * s_i u_i  s_j u_j] and delta = r_i u_j - r_j u_i (= -+f_k, |.| >= 1/sqrt(513)
      * since axis k is principal), u - t_i = (u_j X - r_j Y) / (s_i delta) and
-     * v - t_j = (r_i Y - u_i X) / (s_j delta).  Coefficients Q30, |.| < 23. */
+     * v - t_j = (r_i Y - u_i X) / (s_j delta).  Coefficients Q46 index units
+     * per world unit: |Q30 component| 2^46 / (s delta) with s delta >= 2^25
+     * (denominator < 2^46), so |.| < 2^52; their sign is taken apart. */
     delta = cross_q30(r[i], u[j], r[j], u[i]);
     VSH_ASSERT(delta != 0);
-    a_ux = div_round(u[j] * Q30_ONE, (int64_t)sp[i] * delta);
-    a_uy = div_round(-r[j] * Q30_ONE, (int64_t)sp[i] * delta);
-    a_vx = div_round(-u[i] * Q30_ONE, (int64_t)sp[j] * delta);
-    a_vy = div_round(r[i] * Q30_ONE, (int64_t)sp[j] * delta);
-    /* Q30 * Q40 >> 46 = Q24 per pixel; screen Y grows upwards, rows down. */
-    view->warp_du_dx = mul_shift(a_ux, lambda, 46u);
-    view->warp_dv_dx = mul_shift(a_vx, lambda, 46u);
-    view->warp_du_dy = -mul_shift(a_uy, lambda, 46u);
-    view->warp_dv_dy = -mul_shift(a_vy, lambda, 46u);
-    /* Q30 * Q32 >> 38 = Q24, plus t (Q16 * 2^8). */
+    di = (int64_t)sp[i] * (delta < 0 ? -(int64_t)delta : delta);
+    dj = (int64_t)sp[j] * (delta < 0 ? -(int64_t)delta : delta);
+    a_ux = with_sign(udiv_shifted_round(mag64(u[j]), 46u, (uint64_t)di), (u[j] < 0) != (delta < 0));
+    a_uy = with_sign(udiv_shifted_round(mag64(r[j]), 46u, (uint64_t)di), (r[j] > 0) != (delta < 0));
+    a_vx = with_sign(udiv_shifted_round(mag64(u[i]), 46u, (uint64_t)dj), (u[i] > 0) != (delta < 0));
+    a_vy = with_sign(udiv_shifted_round(mag64(r[i]), 46u, (uint64_t)dj), (r[i] < 0) != (delta < 0));
+    /* Q46 * Q(40 - e) >> (62 - e) = Q24 per pixel; screen Y grows upwards,
+     * rows down. */
+    view->warp_du_dx = mul_shift(a_ux, lambda, 62u - e);
+    view->warp_dv_dx = mul_shift(a_vx, lambda, 62u - e);
+    view->warp_du_dy = -mul_shift(a_uy, lambda, 62u - e);
+    view->warp_dv_dy = -mul_shift(a_vy, lambda, 62u - e);
+    /* Q46 * Q(32 - e) >> (54 - e) = Q24, plus t (Q16 * 2^8). */
     ti = (int64_t)view->trans_i * 256;
     tj = (int64_t)view->trans_j * 256;
-    view->warp_u0 = ti + mul_shift(a_ux, x0, 38u) + mul_shift(a_uy, y0, 38u);
-    view->warp_v0 = tj + mul_shift(a_vx, x0, 38u) + mul_shift(a_vy, y0, 38u);
+    view->warp_u0 = ti + mul_shift(a_ux, x0, 54u - e) + mul_shift(a_uy, y0, 54u - e);
+    view->warp_v0 = tj + mul_shift(a_vx, x0, 54u - e) + mul_shift(a_vy, y0, 54u - e);
 
     view->width = p->width;
     view->height = p->height;

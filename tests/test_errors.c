@@ -89,11 +89,11 @@ static void test_normalize_errors(void **state)
     static uint8_t map[256];
     uint32_t out[64];
     vsh_volume v = {data, VSH_SCALAR_U16, 4, 3, 2};
-    vsh_normalize_params p = {map, 8, {1, 2, 3}, 4};
+    vsh_normalize_params p = {map, 8, {256, 512, 768}, 4};
     size_t c;
     int32_t g[3] = {1, 2, 3};
     uint32_t a, b, d;
-    uint8_t w[3] = {1, 1, 1};
+    uint16_t w[3] = {256, 256, 256};
     assert_int_equal(vsh_classify_map_length(VSH_SCALAR_U16, 8), 256);
     assert_int_equal(vsh_classify_map_length(VSH_SCALAR_U16, 17), 0);
     assert_int_equal(vsh_classify_map_length((vsh_scalar)7, 0), 0);
@@ -111,9 +111,9 @@ static void test_normalize_errors(void **state)
     assert_true(vsh_gradient(&v, w, 0, 0, 2, g) < 0);
     w[1] = 0;
     assert_true(vsh_gradient(&v, w, 0, 0, 0, g) < 0);
-    w[1] = 17;
+    w[1] = VSH_WEIGHT_MAX + 1u;
     assert_true(vsh_gradient(&v, w, 0, 0, 0, g) < 0);
-    w[1] = 16;
+    w[1] = VSH_WEIGHT_MAX;
     assert_int_equal(vsh_gradient(&v, w, 3, 2, 1, g), VSH_OK);
     /* encoders */
     assert_int_equal(vsh_encode_gradient(NULL, 0, &a, &b, &d), VSH_ERR_NULL);
@@ -140,11 +140,11 @@ static void test_normalize_errors(void **state)
     p.classify_shift = 17;
     assert_int_equal(vsh_normalize(&v, &p, out, n), VSH_ERR_RANGE);
     p.classify_shift = 8;
-    p.weight[2] = 0;
+    p.weight_q8[2] = 0;
     assert_int_equal(vsh_normalize(&v, &p, out, n), VSH_ERR_RANGE);
-    p.weight[2] = 17;
+    p.weight_q8[2] = VSH_WEIGHT_MAX + 1u;
     assert_int_equal(vsh_normalize(&v, &p, out, n), VSH_ERR_RANGE);
-    p.weight[2] = 3;
+    p.weight_q8[2] = 3u * VSH_WEIGHT_ONE;
     p.mag_shift = 25;
     assert_int_equal(vsh_normalize(&v, &p, out, n), VSH_ERR_RANGE);
     p.mag_shift = 4;

@@ -420,7 +420,8 @@ static void hard_tiny_gradients_code_deterministically_and_int_float_agree_withi
             vsh_volume v;
             void *data = fx_volume(types[ti], n3[0], n3[1], n3[2], f, &v);
             uint8_t *map = fx_classify_map(types[ti], fx_classify_shift256(types[ti]), NULL);
-            vsh_normalize_params p = {map, fx_classify_shift256(types[ti]), {weights[wi][0], weights[wi][1], weights[wi][2]},
+            vsh_normalize_params p = {map, fx_classify_shift256(types[ti]), {(uint16_t)(weights[wi][0] * VSH_WEIGHT_ONE), (uint16_t)(weights[wi][1] * VSH_WEIGHT_ONE),
+                                       (uint16_t)(weights[wi][2] * VSH_WEIGHT_ONE)},
                                       mshift[wi]};
             uint32_t *w1 = tu_alloc(n * 4u), *w2 = tu_alloc(n * 4u), *ws = tu_alloc(n * 4u), *wf = tu_alloc(n * 4u);
             assert_int_equal(vsh_normalize(&v, &p, w1, n), VSH_OK);
@@ -431,16 +432,17 @@ static void hard_tiny_gradients_code_deterministically_and_int_float_agree_withi
             assert_int_equal(vsh_normalize_float(&v, &p, wf, n), VSH_OK);
             TU_CHECK(&t, memcmp(w1, w2, n * 4u) == 0, "type %d weights %u: second normalization differs", types[ti], wi);
             TU_CHECK(&t, memcmp(w1, ws, n * 4u) == 0, "type %d weights %u: slab-by-slab differs", types[ti], wi);
-            const uint32_t wt[3] = {p.weight[0], p.weight[1], p.weight[2]};
+            const uint32_t wt[3] = {p.weight_q8[0], p.weight_q8[1], p.weight_q8[2]};
             for (uint32_t z = 0; z < n3[2]; z++)
                 for (uint32_t y = 0; y < n3[1]; y++)
                     for (uint32_t x = 0; x < n3[0]; x++) {
                         size_t i = ((size_t)z * n3[1] + y) * n3[0] + x;
                         int64_t g[3];
                         or_gradient(f, n3, wt, x, y, z, g);
-                        int32_t ng[3] = {(int32_t)-g[0], (int32_t)-g[1], (int32_t)-g[2]};
-                        uint32_t m, ph, th;
-                        assert_int_equal(vsh_encode_gradient(ng, p.mag_shift, &m, &ph, &th), VSH_OK);
+                        int32_t ngq[3] = {(int32_t)-g[0], (int32_t)-g[1], (int32_t)-g[2]}, ng[3];
+                        uint32_t m, ph, th, es;
+                        assert_int_equal(vsh_gradient_encoder_input(ngq, p.mag_shift, ng, &es), VSH_OK);
+                        assert_int_equal(vsh_encode_gradient(ng, es, &m, &ph, &th), VSH_OK);
                         uint32_t want = vsh_voxel_pack(vsh_voxel_material(w1[i]), m, ph, th);
                         TU_CHECK(&t, w1[i] == want, "type %d (%u,%u,%u): word 0x%08x, encoding of -g 0x%08x", types[ti], x,
                                  y, z, w1[i], want);
@@ -484,7 +486,7 @@ static void hard_tiny_gradients_code_deterministically_and_int_float_agree_withi
         vsh_volume v;
         void *data = fx_volume(VSH_SCALAR_U16, 6, 6, 6, f, &v);
         uint8_t *map = fx_classify_map(VSH_SCALAR_U16, 8, NULL);
-        vsh_normalize_params p = {map, 8, {1, 1, 1}, 0};
+        vsh_normalize_params p = {map, 8, {256, 256, 256}, 0};
         uint32_t wi[216], wf[216];
         assert_int_equal(vsh_normalize(&v, &p, wi, 216), VSH_OK);
         assert_int_equal(vsh_normalize_float(&v, &p, wf, 216), VSH_OK);
@@ -558,9 +560,9 @@ static void hard_shapes_degenerate_odd_and_non_cubic_normalize_exactly(void **st
             vsh_normalize_params p;
             p.classify = map;
             p.classify_shift = cs;
-            for (int a = 0; a < 3; a++) p.weight[a] = (uint8_t)tu_range(&r, 1, 16);
+            for (int a = 0; a < 3; a++) p.weight_q8[a] = (uint16_t)tu_range(&r, 1, VSH_WEIGHT_MAX);
             p.mag_shift = (uint8_t)tu_below(&r, 25);
-            const uint32_t wt[3] = {p.weight[0], p.weight[1], p.weight[2]};
+            const uint32_t wt[3] = {p.weight_q8[0], p.weight_q8[1], p.weight_q8[2]};
             size_t cnt = 0;
             assert_int_equal(vsh_volume_voxels(&v, &cnt), VSH_OK);
             TU_CHECK(&t, cnt == n, "%ux%ux%u: %zu voxels", n3[0], n3[1], n3[2], cnt);
@@ -587,14 +589,15 @@ static void hard_shapes_degenerate_odd_and_non_cubic_normalize_exactly(void **st
                         int64_t g[3];
                         int32_t lg[3];
                         or_gradient(f, n3, wt, x, y, z, g);
-                        assert_int_equal(vsh_gradient(&v, p.weight, x, y, z, lg), VSH_OK);
+                        assert_int_equal(vsh_gradient(&v, p.weight_q8, x, y, z, lg), VSH_OK);
                         TU_CHECK(&t, lg[0] == g[0] && lg[1] == g[1] && lg[2] == g[2],
                                  "%ux%ux%u (%u,%u,%u): gradient (%d,%d,%d) reference (%lld,%lld,%lld)", n3[0], n3[1], n3[2],
                                  x, y, z, lg[0], lg[1], lg[2], (long long)g[0], (long long)g[1], (long long)g[2]);
-                        int32_t ng[3] = {(int32_t)-g[0], (int32_t)-g[1], (int32_t)-g[2]};
-                        uint32_t mi, pi, thi, mf, pf, tf;
-                        assert_int_equal(vsh_encode_gradient(ng, p.mag_shift, &mi, &pi, &thi), VSH_OK);
-                        assert_int_equal(vsh_encode_gradient_float(ng, p.mag_shift, &mf, &pf, &tf), VSH_OK);
+                        int32_t ngq[3] = {(int32_t)-g[0], (int32_t)-g[1], (int32_t)-g[2]}, ng[3];
+                        uint32_t mi, pi, thi, mf, pf, tf, es;
+                        assert_int_equal(vsh_gradient_encoder_input(ngq, p.mag_shift, ng, &es), VSH_OK);
+                        assert_int_equal(vsh_encode_gradient(ng, es, &mi, &pi, &thi), VSH_OK);
+                        assert_int_equal(vsh_encode_gradient_float(ng, es, &mf, &pf, &tf), VSH_OK);
                         uint32_t cls = map[(uint32_t)(f[i] - fx_type_min(types[ti])) >> cs];
                         TU_CHECK(&t, wi[i] == vsh_voxel_pack(cls, mi, pi, thi) && wf[i] == vsh_voxel_pack(cls, mf, pf, tf),
                                  "%ux%ux%u type %d (%u,%u,%u): int 0x%08x float 0x%08x, want 0x%08x / 0x%08x", n3[0], n3[1],
@@ -655,7 +658,7 @@ static void hard_shapes_whose_byte_count_overflows_are_rejected_never_wrapped(vo
         vsh_status st = vsh_volume_voxels(&v, &c);
         TU_CHECK(&t, fits ? (st == VSH_OK && (u128)c == voxels) : st == VSH_ERR_OVERFLOW,
                  "%ux%ux%u: vsh_volume_voxels %s, count %zu", n3[0], n3[1], n3[2], vsh_status_name(st), c);
-        vsh_normalize_params p = {map, 8, {1, 1, 1}, 0};
+        vsh_normalize_params p = {map, 8, {256, 256, 256}, 0};
         uint32_t out[4] = {0, 0, 0, 0};
         vsh_status want = fits ? VSH_ERR_SIZE : VSH_ERR_OVERFLOW;
         st = vsh_normalize(&v, &p, out, 4);
@@ -667,7 +670,7 @@ static void hard_shapes_whose_byte_count_overflows_are_rejected_never_wrapped(vo
         TU_CHECK(&t, vsh_normalize_float(&v, &p, out, 4) < 0, "%ux%ux%u: float normalization accepted", n3[0], n3[1], n3[2]);
         if (!fits) {
             int32_t g[3];
-            uint8_t w[3] = {1, 1, 1};
+            uint16_t w[3] = {256, 256, 256};
             st = vsh_gradient(&v, w, 0, 0, 0, g);
             TU_CHECK(&t, st == VSH_ERR_OVERFLOW, "%ux%ux%u: vsh_gradient %s", n3[0], n3[1], n3[2], vsh_status_name(st));
         }

@@ -314,9 +314,13 @@ static void hard_largest_16bit_gradient_saturates_the_magnitude_without_overflow
             uint8_t *map = fx_classify_map(types[ti], fx_classify_shift256(types[ti]), NULL);
             for (unsigned wi = 0; wi < 2; wi++)
                 for (unsigned si = 0; si < 6; si++) {
-                    vsh_normalize_params p = {map, fx_classify_shift256(types[ti]), {weights[wi][0], weights[wi][1], weights[wi][2]},
+                    /* whole weights in UQ8.8: the codes are those of the integer gradient (normalize.h) */
+                    vsh_normalize_params p = {map, fx_classify_shift256(types[ti]),
+                                              {(uint16_t)(weights[wi][0] * VSH_WEIGHT_ONE),
+                                               (uint16_t)(weights[wi][1] * VSH_WEIGHT_ONE),
+                                               (uint16_t)(weights[wi][2] * VSH_WEIGHT_ONE)},
                                               shifts[si]};
-                    const uint32_t wt[3] = {p.weight[0], p.weight[1], p.weight[2]};
+                    const uint32_t wt[3] = {weights[wi][0], weights[wi][1], weights[wi][2]};
                     uint32_t *wi_ = tu_alloc(n * 4u), *wf = tu_alloc(n * 4u);
                     assert_int_equal(vsh_normalize(&v, &p, wi_, n), VSH_OK);
                     assert_int_equal(vsh_normalize_float(&v, &p, wf, n), VSH_OK);
@@ -327,11 +331,11 @@ static void hard_largest_16bit_gradient_saturates_the_magnitude_without_overflow
                                 int64_t g[3];
                                 int32_t lg[3];
                                 or_gradient(f, n3, wt, x, y, z, g);
-                                assert_int_equal(vsh_gradient(&v, p.weight, x, y, z, lg), VSH_OK);
+                                assert_int_equal(vsh_gradient(&v, p.weight_q8, x, y, z, lg), VSH_OK);
                                 for (int a = 0; a < 3; a++) {
                                     tu_worst_add(&wg, fabs((double)g[a]), "type %d shape %u weights %u (%u,%u,%u)",
                                                  types[ti], pi, wi, x, y, z);
-                                    TU_CHECK(&t, lg[a] == g[a] && llabs(g[a]) <= 2097120,
+                                    TU_CHECK(&t, lg[a] == 256 * g[a] && llabs(g[a]) <= 2097120,
                                              "type %d (%u,%u,%u) axis %d: gradient %d, reference %lld", types[ti], x, y,
                                              z, a, lg[a], (long long)g[a]);
                                 }

@@ -221,8 +221,8 @@ static int32_t sample(const vsh_volume *v, uint32_t x, uint32_t y, uint32_t z)
     return 0;
 }
 
-/* normalize.h's gradient, written out. */
-static void ref_gradient(const vsh_volume *v, const uint8_t w[3], uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
+/* normalize.h's gradient, written out: Q8 for UQ8.8 weights. */
+static void ref_gradient(const vsh_volume *v, const uint16_t w[3], uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
 {
     uint32_t n[3] = {v->nx, v->ny, v->nz};
     uint32_t p[3] = {x, y, z};
@@ -245,6 +245,30 @@ static void ref_gradient(const vsh_volume *v, const uint8_t w[3], uint32_t x, ui
         }
         g[a] = (int32_t)w[a] * f * (sample(v, hi[0], hi[1], hi[2]) - sample(v, lo[0], lo[1], lo[2]));
     }
+}
+
+/* normalize.h's step from the Q8 gradient to the encoder, written out: the
+ * least e in 0..8 with mag_shift + 8 - e <= 24 and every |round(g / 2^e)| <= 2^25. */
+static uint32_t ref_encoder_input(const int32_t g_q8[3], uint32_t mag_shift, int32_t g[3])
+{
+    for (uint32_t e = 0; e <= 8u; e++) {
+        int fits = mag_shift + 8u - e <= 24u;
+        for (int a = 0; a < 3; a++) {
+            double q = fabs((double)g_q8[a]) / (double)(1u << e);
+            double m = floor(q + 0.5); /* halves away from zero */
+            g[a] = (int32_t)(g_q8[a] < 0 ? -m : m);
+            if (m > 33554432.0) fits = 0;
+        }
+        if (fits) return mag_shift + 8u - e;
+    }
+    fail_msg("no shift fits");
+    return 0;
+}
+
+/* A weight: a whole number 1..16 (a multiple of 256) or any UQ8.8 value 1..4096. */
+static uint16_t random_weight(tu_rng *r)
+{
+    return tu_below(r, 2) ? (uint16_t)(256u * (1u + tu_below(r, 16))) : (uint16_t)(1u + tu_below(r, 4096));
 }
 
 static int32_t type_min(vsh_scalar t)
@@ -308,8 +332,8 @@ static void test_gradient_exact(void **state)
         for (unsigned di = 0; di < N_DIMS; di++) {
             vsh_volume v;
             void *d = random_volume(&r, all_types[ti], dims[di][0], dims[di][1], dims[di][2], &v);
-            uint8_t w[3] = {(uint8_t)(1 + tu_below(&r, 16)), (uint8_t)(1 + tu_below(&r, 16)), 16};
-            if (di == 0) w[0] = w[1] = w[2] = 16; /* the extreme weight on extreme values: |g| near 2^21 */
+            uint16_t w[3] = {random_weight(&r), random_weight(&r), VSH_WEIGHT_MAX};
+            if (di == 0) w[0] = w[1] = w[2] = VSH_WEIGHT_MAX; /* the extreme weight on extreme values: |g| near 2^29 */
             for (uint32_t z = 0; z < v.nz; z++)
                 for (uint32_t y = 0; y < v.ny; y++)
                     for (uint32_t x = 0; x < v.nx; x++) {
@@ -363,9 +387,9 @@ static void test_normalize_words(void **state)
             vsh_normalize_params p;
             p.classify = map;
             p.classify_shift = sh;
-            p.weight[0] = (uint8_t)(1 + tu_below(&r, 16));
-            p.weight[1] = (uint8_t)(1 + tu_below(&r, 16));
-            p.weight[2] = (uint8_t)(1 + tu_below(&r, 16));
+            p.weight_q8[0] = random_weight(&r);
+            p.weight_q8[1] = random_weight(&r);
+            p.weight_q8[2] = random_weight(&r);
             p.mag_shift = (uint8_t)tu_below(&r, 25);
             size_t plane = (size_t)v.nx * v.ny;
             uint32_t *out = tu_alloc((n + plane + 4u) * 4u);
@@ -377,13 +401,27 @@ static void test_normalize_words(void **state)
                     for (uint32_t y = 0; y < v.ny; y++)
                         for (uint32_t x = 0; x < v.nx; x++) {
                             size_t i = ((size_t)z * v.ny + y) * v.nx + x;
-                            int32_t g[3];
-                            ref_gradient(&v, p.weight, x, y, z, g);
-                            int32_t nrm[3] = {-g[0], -g[1], -g[2]}; /* normalize.h: the normal -grad f is coded */
-                            uint32_t m, ph, th;
-                            vsh_status st = f ? vsh_encode_gradient_float(nrm, p.mag_shift, &m, &ph, &th)
-                                              : vsh_encode_gradient(nrm, p.mag_shift, &m, &ph, &th);
+                            int32_t g[3], nrm[3], lib_nrm[3];
+                            ref_gradient(&v, p.weight_q8, x, y, z, g);
+                            int32_t nrm_q8[3] = {-g[0], -g[1], -g[2]}; /* normalize.h: the normal -grad f is coded */
+                            uint32_t m, ph, th, shift = ref_encoder_input(nrm_q8, p.mag_shift, nrm), lib_shift = 99;
+                            assert_int_equal(vsh_gradient_encoder_input(nrm_q8, p.mag_shift, lib_nrm, &lib_shift), VSH_OK);
+                            TU_CHECK(&t, lib_shift == shift && lib_nrm[0] == nrm[0] && lib_nrm[1] == nrm[1]
+                                             && lib_nrm[2] == nrm[2], "encoder input at (%u,%u,%u)", x, y, z);
+                            vsh_status st = f ? vsh_encode_gradient_float(nrm, shift, &m, &ph, &th)
+                                              : vsh_encode_gradient(nrm, shift, &m, &ph, &th);
                             assert_int_equal(st, VSH_OK);
+                            /* whole weights: the codes of the old integer gradient g / 256, mag_shift as given */
+                            if (p.weight_q8[0] % 256u == 0 && p.weight_q8[1] % 256u == 0 && p.weight_q8[2] % 256u == 0) {
+                                int32_t old_g[3] = {nrm_q8[0] / 256, nrm_q8[1] / 256, nrm_q8[2] / 256};
+                                uint32_t om, oph, oth;
+                                assert_int_equal(f ? vsh_encode_gradient_float(old_g, p.mag_shift, &om, &oph, &oth)
+                                                   : vsh_encode_gradient(old_g, p.mag_shift, &om, &oph, &oth),
+                                                 VSH_OK);
+                                TU_CHECK(&t, om == m && oph == ph && oth == th,
+                                         "whole weights at (%u,%u,%u): codes differ from the integer gradient's", x, y,
+                                         z);
+                            }
                             uint32_t cls = map[(uint32_t)(sample(&v, x, y, z) - type_min(v.type)) >> sh];
                             uint32_t want = vsh_voxel_pack(cls, m, ph, th);
                             TU_CHECK(&t, out[i] == want, "%s type %d %ux%ux%u at (%u,%u,%u): 0x%08x want 0x%08x",
@@ -440,7 +478,7 @@ static void test_classify_indexing(void **state)
                     else ((uint16_t *)d)[i] = (uint16_t)(val & 0xFFFF);
                 }
                 v.data = d;
-                vsh_normalize_params p = {map, sh, {1, 1, 1}, 0};
+                vsh_normalize_params p = {map, sh, {256, 256, 256}, 0};
                 uint32_t *out = tu_alloc((size_t)nx * 4u);
                 assert_int_equal(vsh_normalize(&v, &p, out, nx), VSH_OK);
                 for (uint32_t i = 0; i < nx; i++) {
@@ -542,7 +580,7 @@ static void sphere_case(vsh_scalar type, double S, int use_float)
     vsh_volume v = {d, type, n, n, n};
     size_t maplen;
     uint8_t *map = make_classify(type, 0, &maplen);
-    vsh_normalize_params p = {map, 0, {1, 1, 1}, 0};
+    vsh_normalize_params p = {map, 0, {256, 256, 256}, 0};
     uint32_t *out = tu_alloc(nv * 4u);
     run_normalize(&v, &p, out, nv, use_float);
     const double *dirs = or_dir_table();
@@ -621,7 +659,7 @@ static void test_int_vs_float_volume(void **state)
             }
     vsh_volume v = {d, VSH_SCALAR_U16, nx, ny, nz};
     uint8_t *map = make_classify(VSH_SCALAR_U16, 8, NULL);
-    vsh_normalize_params p = {map, 8, {2, 2, 1}, 6};
+    vsh_normalize_params p = {map, 8, {512, 512, 256}, 6};
     uint32_t *wi = tu_alloc(nv * 4u), *wf = tu_alloc(nv * 4u);
     run_normalize(&v, &p, wi, nv, 0);
     run_normalize(&v, &p, wf, nv, 1);
@@ -677,7 +715,7 @@ static void test_trad_voxels(void **state)
             if (di == 0) memset(d, 0, (size_t)v.nx * v.ny * 2u * (type_bits(v.type) / 8u));
             size_t n = (size_t)v.nx * v.ny * v.nz;
             uint8_t *map = make_classify(v.type, 2, NULL);
-            vsh_normalize_params p = {map, 2, {3, 1, 2}, 1};
+            vsh_normalize_params p = {map, 2, {3 * 256, 1 * 256 + 77, 2 * 256}, 1};
             vsh_float_voxel *fv = tu_alloc(n * sizeof *fv);
             vsh_trad_voxel *qv = tu_alloc(n * sizeof *qv);
             uint32_t *words = tu_alloc(n * 4u);
@@ -689,7 +727,7 @@ static void test_trad_voxels(void **state)
                     for (uint32_t x = 0; x < v.nx; x++) {
                         size_t i = ((size_t)z * v.ny + y) * v.nx + x;
                         int32_t g[3];
-                        ref_gradient(&v, p.weight, x, y, z, g);
+                        ref_gradient(&v, p.weight_q8, x, y, z, g);
                         double len = sqrt((double)g[0] * g[0] + (double)g[1] * g[1] + (double)g[2] * g[2]);
                         uint32_t cls = map[(uint32_t)(sample(&v, x, y, z) - type_min(v.type)) >> 2];
                         TU_CHECK(&t, fv[i].material == cls && qv[i].material == cls, "material at %zu", i);

@@ -116,8 +116,8 @@ static void test_header_bytes_and_parse(void **state)
         static const struct {
             unsigned at;
             uint8_t value;
-        } bad[] = {{0, 'X'}, {6, 'X'}, {7, 0x02}, {7, 0x00}, {8, 2}, {9, 0}, {9, 2}, {10, 1}, {11, 1},
-                   {28, 1}, {31, 1}, {15, 0}}; /* the last: nx = 0 (5 was in byte 15) */
+        } bad[] = {{0, 'X'}, {6, 'X'}, {7, 0x02}, {7, 0x03}, {7, 0x00}, {8, 2}, {9, 0}, {9, 2}, {10, 1}, {11, 1},
+                   {28, 1}, {31, 1}, {15, 0}}; /* 7 = 2: version 2 with zero spacings; the last: nx = 0 (5 was in byte 15) */
         for (unsigned b = 0; b < sizeof bad / sizeof bad[0]; b++) {
             uint8_t hh[VSH_NVOL_HEADER_BYTES];
             memcpy(hh, h, sizeof hh);
@@ -127,6 +127,51 @@ static void test_header_bytes_and_parse(void **state)
             assert_int_equal(st, VSH_ERR_RANGE);
         }
     }
+}
+
+/* Version 2: the spacing in bytes 10-11, 28-29, 30-31, big-endian; every one non-zero. */
+static void test_version2_spacing(void **state)
+{
+    (void)state;
+    uint32_t w[6] = {9, 8, 7, 6, 5, 4};
+    const uint16_t sp[3] = {20906, 0x0102, 32768};
+    uint8_t h[VSH_NVOL_HEADER_BYTES], v1[VSH_NVOL_HEADER_BYTES];
+    vsh_nvol_info info;
+    assert_int_equal(vsh_nvol_make_header_spaced(3, 2, 1, VSH_NVOL_LITTLE_ENDIAN, sp, w, h), VSH_OK);
+    assert_memory_equal(h, "VSHNVOL\x02", 8);
+    assert_int_equal(h[10], 20906 >> 8);
+    assert_int_equal(h[11], 20906 & 0xFF);
+    assert_int_equal(h[28], 0x01);
+    assert_int_equal(h[29], 0x02);
+    assert_int_equal(h[30], 0x80);
+    assert_int_equal(h[31], 0x00);
+    assert_int_equal(vsh_nvol_parse_header(h, 32u + 24u, &info), VSH_OK);
+    assert_int_equal(info.version, 2);
+    assert_int_equal(info.spacing[0], 20906);
+    assert_int_equal(info.spacing[1], 0x0102);
+    assert_int_equal(info.spacing[2], 32768);
+    assert_int_equal(info.checksum, ref_hash_words(w, 6));
+    /* the rest of the header is version 1's */
+    assert_int_equal(vsh_nvol_make_header(3, 2, 1, VSH_NVOL_LITTLE_ENDIAN, w, v1), VSH_OK);
+    for (unsigned i = 0; i < VSH_NVOL_HEADER_BYTES; i++)
+        if (i != 7 && i != 10 && i != 11 && i < 28) assert_int_equal(h[i], v1[i]);
+    assert_int_equal(vsh_nvol_parse_header(v1, 32u + 24u, &info), VSH_OK);
+    assert_int_equal(info.version, 1);
+    assert_int_equal(info.spacing[0] | info.spacing[1] | info.spacing[2], 0);
+    /* a zero spacing in version 2 is refused, writing and reading */
+    for (unsigned at = 0; at < 3; at++) {
+        uint16_t z[3] = {sp[0], sp[1], sp[2]};
+        uint8_t hh[VSH_NVOL_HEADER_BYTES];
+        static const unsigned pos[3] = {10, 28, 30};
+        z[at] = 0;
+        memset(hh, 0x5A, sizeof hh);
+        assert_int_equal(vsh_nvol_make_header_spaced(3, 2, 1, 0, z, w, hh), VSH_ERR_RANGE);
+        assert_int_equal(hh[0], 0x5A); /* nothing written */
+        memcpy(hh, h, sizeof hh);
+        hh[pos[at]] = hh[pos[at] + 1] = 0;
+        assert_int_equal(vsh_nvol_parse_header(hh, 32u + 24u, &info), VSH_ERR_RANGE);
+    }
+    assert_int_equal(vsh_nvol_make_header_spaced(3, 2, 1, 0, NULL, w, h), VSH_ERR_NULL);
 }
 
 static void test_make_and_overflow_errors(void **state)
@@ -153,6 +198,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fnv),
         cmocka_unit_test(test_header_bytes_and_parse),
+        cmocka_unit_test(test_version2_spacing),
         cmocka_unit_test(test_make_and_overflow_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -130,7 +130,7 @@ static vsh_render_params make_params(const unsigned n[3], const unsigned sp[3], 
     p.ny = n[1];
     p.nz = n[2];
     for (int a = 0; a < 3; a++) {
-        p.spacing[a] = (uint8_t)sp[a];
+        p.spacing[a] = (uint16_t)sp[a];
         p.dir[a] = dir[a];
         p.up[a] = up[a];
     }
@@ -471,7 +471,7 @@ static void test_view_setup(void **state)
     }
     tu_tally_done(&t);
 
-    /* A sweep of random views, dimensions 1..4096, spacing 1..16, components
+    /* A sweep of random views, dimensions 1..4096, spacing 1..65535, components
      * up to 2^14, images 1..4096: the set-up against the oracle. */
     tu_rng r;
     tu_seed(&r, 0x5EA12u);
@@ -485,7 +485,8 @@ static void test_view_setup(void **state)
         int dir[3], up[3];
         for (int a = 0; a < 3; a++) {
             n[a] = 1u + (unsigned)(exp2(tu_unit(&r) * 12.0) - 1.0);
-            sp[a] = c % 3 ? 1u + tu_below(&r, 16) : 1u;
+            /* whole ratios 1..16, any UQ8.8 spacing, or 1 */
+            sp[a] = c % 3 == 1 ? 1u + tu_below(&r, 16) : c % 3 == 2 ? 1u + tu_below(&r, VSH_RENDER_SPACING_MAX) : 1u;
             int big = c % 4 == 0 ? 16384 : c % 4 == 1 ? 3 : 300;
             dir[a] = tu_range(&r, -big, big);
             up[a] = tu_range(&r, -big, big);
@@ -1069,7 +1070,6 @@ static void test_errors(void **state)
     BAD(width, 0, VSH_ERR_RANGE);
     BAD(height, VSH_RENDER_DIM_MAX + 1, VSH_ERR_RANGE);
     BAD(spacing[1], 0, VSH_ERR_RANGE);
-    BAD(spacing[2], VSH_RENDER_SPACING_MAX + 1, VSH_ERR_RANGE);
     BAD(spacing[2], VSH_RENDER_SPACING_MAX, VSH_OK);
     BAD(ert_threshold, 0, VSH_ERR_RANGE);
     BAD(ert_threshold, VSH_RENDER_ERT_MAX + 1, VSH_ERR_RANGE);
@@ -1147,6 +1147,103 @@ static void test_errors(void **state)
     free(img);
 }
 
+/* ---- anisotropic spacing: an analytic ellipsoid's outline ------------------------ */
+
+/* Does the index-space line o + t d meet the ellipsoid of world semi-axes
+ * r[a] + grow (mm) about index centre c, world = index * mm[a]? */
+static int ray_meets_ellipsoid(const double o[3], const double d[3], const double c[3], const double mm[3],
+                               const double r[3], double grow)
+{
+    double aa = 0, ab = 0, bb = 0;
+    for (int a = 0; a < 3; a++) {
+        double ra = r[a] + grow, p = (o[a] - c[a]) * mm[a] / ra, q = d[a] * mm[a] / ra;
+        aa += p * p;
+        ab += p * q;
+        bb += q * q;
+    }
+    return aa - ab * ab / bb <= 1.0;
+}
+
+/* Pixels against the outline: lit (>= half level) wherever the ray meets the
+ * ellipsoid shrunk by `margin` mm, black wherever it misses the grown one.
+ * Returns the count of pixels that break either rule. */
+static unsigned outline_faults(const shot *s, const double c[3], const double mm[3], const double r[3], double margin,
+                               unsigned *inside, unsigned *outside)
+{
+    unsigned faults = 0;
+    *inside = *outside = 0;
+    for (unsigned py = 0; py < s->h; py++)
+        for (unsigned px = 0; px < s->w; px++) {
+            double o[3], d[3];
+            const uint8_t *q = pixel(s, px, py);
+            ro_pixel_ray(&s->ro, px, py, o, d);
+            if (ray_meets_ellipsoid(o, d, c, mm, r, -margin)) {
+                (*inside)++;
+                faults += q[0] < 128u;
+            } else if (!ray_meets_ellipsoid(o, d, c, mm, r, margin)) {
+                (*outside)++;
+                faults += q[0] != 0u || q[1] != 0u || q[2] != 0u;
+            }
+        }
+    return faults;
+}
+
+/* A CT-like spacing of 0.957 x 0.957 x 1.5 mm, as the renderer's UQ8.8
+ * (round(32768 s / s_max)), on an opaque ellipsoid of semi-axes 22, 17, 26
+ * mm: every view's outline is the analytic one within 2 voxels of the
+ * largest spacing (3 mm: the coverage supports, -1 and +2 voxels, and the
+ * voxelisation's half voxel).
+ * The same volume rendered as 1:1:2 - the integer ratio the renderer took
+ * before - stretches z by 28 % (26 -> 33 mm) and must break the rule. */
+static void test_anisotropic_ellipsoid(void **state)
+{
+    (void)state;
+    const double mm[3] = {0.957, 0.957, 1.5}, r[3] = {22.0, 17.0, 26.0}, margin = 2.0 * 1.5;
+    const unsigned sp[3] = {20906u, 20906u, 32768u}, stretched[3] = {256u, 256u, 512u};
+    static const int dirs[][3] = {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {1, -2, 3}, {-3, 1, 1}, {2, 3, -1}};
+    static const int ups[][3] = {{0, 0, 1}, {0, 0, 1}, {0, 1, 0}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    scene sc;
+    double c[3];
+    scene_init(&sc, 56, 52, 44);
+    for (int a = 0; a < 3; a++) c[a] = (sc.n[a] - 1) / 2.0;
+    for (unsigned z = 0; z < sc.n[2]; z++)
+        for (unsigned y = 0; y < sc.n[1]; y++)
+            for (unsigned x = 0; x < sc.n[0]; x++) {
+                double p[3] = {x, y, z}, q = 0;
+                for (int a = 0; a < 3; a++) q += pow((p[a] - c[a]) * mm[a] / r[a], 2.0);
+                if (q <= 1.0) sc.rgba[((size_t)z * sc.n[1] + y) * sc.n[0] + x] = vsh_rgba_pack(255, 255, 255, 255);
+            }
+    assert_int_equal(sp[0], (unsigned)lround(32768.0 * 0.957 / 1.5));
+    tu_tally t;
+    tu_tally_init(&t, "anisotropic spacing: ellipsoid outlines");
+    unsigned detected = 0, z_in_plane = 0;
+    for (unsigned q = 0; q < sizeof dirs / sizeof dirs[0]; q++) {
+        shot s, wrong;
+        unsigned in, out, in2, out2;
+        shoot(&s, &sc, sp, dirs[q], ups[q], 90, 90, VSH_RENDER_ERT_MAX);
+        unsigned f = outline_faults(&s, c, mm, r, margin, &in, &out);
+        printf("  dir (%d, %d, %d): %u pixels inside, %u outside the margin band, %u break the outline\n", dirs[q][0],
+               dirs[q][1], dirs[q][2], in, out, f);
+        TU_CHECK(&t, f == 0 && in > 500u && out > 500u, "dir (%d, %d, %d): %u faults (%u in, %u out)", dirs[q][0],
+                 dirs[q][1], dirs[q][2], f, in, out);
+        /* the negative control: the true outline's rule on the stretched render */
+        shoot(&wrong, &sc, stretched, dirs[q], ups[q], 90, 90, VSH_RENDER_ERT_MAX);
+        ro_view_init(&wrong.ro, sc.n, sp, dirs[q], ups[q], 90, 90); /* the true camera and fit */
+        unsigned f2 = outline_faults(&wrong, c, mm, r, margin, &in2, &out2);
+        if (dirs[q][2] == 0 || abs(dirs[q][2]) < abs(dirs[q][0]) + abs(dirs[q][1])) {
+            z_in_plane++;
+            detected += f2 > 0u;
+        }
+        printf("     as 1:1:2: %u pixels break it\n", f2);
+        free(s.img);
+        free(wrong.img);
+    }
+    TU_CHECK(&t, detected == z_in_plane, "the 1:1:2 stretch went unseen in %u of %u views with z across the image",
+             z_in_plane - detected, z_in_plane);
+    free(sc.rgba);
+    tu_tally_done(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1155,6 +1252,7 @@ int main(void)
         cmocka_unit_test(test_semitransparent_stack),
         cmocka_unit_test(test_model_random),
         cmocka_unit_test(test_oblique_silhouette),
+        cmocka_unit_test(test_anisotropic_ellipsoid),
         cmocka_unit_test(test_random_views),
         cmocka_unit_test(test_early_termination),
         cmocka_unit_test(test_shade_voxels_callback),

@@ -284,11 +284,18 @@ void test_views_and_options(void **)
     assert_true(parse_method("trad", "--method") == RenderMethod::trad);
     expect_error([] { make_render_scene(VSH_SCALAR_U8, {1, 1, 1}, "glass", "x"); }, "--preset");
 
-    // Spacing that is not an integer ratio is rounded, and said so.
+    // Any positive spacing, in UQ8.8: the renderer's scaled so the largest is 32768, the
+    // gradient weights 256 * largest / spacing; a ratio above 16 is refused.
     const RenderScene odd = make_render_scene(VSH_SCALAR_S16, {0.49, 0.49, 2.5}, "ct", "odd");
-    assert_int_equal(odd.spacing[2], 5);
-    assert_int_equal(odd.weights[0], 5);
-    assert_false(odd.spacing_note.empty());
+    assert_int_equal(odd.spacing[2], 32768);
+    assert_int_equal(odd.spacing[0], 6423); // 32768 * 0.49 / 2.5 = 6422.5 -> 6423
+    assert_int_equal(odd.weights[0], 1306); // 256 * 2.5 / 0.49 = 1306.1
+    assert_int_equal(odd.weights[2], 256);
+    const RenderScene ct = make_render_scene(VSH_SCALAR_S16, {0.957, 0.957, 1.5}, "ct", "ct");
+    assert_int_equal(ct.weights[0], 401);
+    assert_int_equal(ct.spacing[0], 20906);
+    expect_error([] { make_render_scene(VSH_SCALAR_U8, {1, 1, 17}, "value", "x"); }, "at most 16 times");
+    expect_error([] { make_render_scene(VSH_SCALAR_U8, {1, 0, 1}, "value", "x"); }, "positive");
 }
 
 // ---- the command: scene files, comparison output, atomic PNGs ------------------------------------

@@ -36,9 +36,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // A lumpy ball (two densities, noise on the rim) written as a raw file in `order`.
-Volume ball(uint32_t nx, uint32_t ny, uint32_t nz, vsh_scalar type)
+Volume ball(uint32_t nx, uint32_t ny, uint32_t nz, vsh_scalar type, std::array<double, 3> aspect = {1, 1, 1})
 {
-    Volume v("ball", nx, ny, nz, type, {1, 1, 1});
+    Volume v("ball", nx, ny, nz, type, aspect);
     uint32_t seed = 12345;
     for (uint32_t z = 0; z < nz; ++z)
         for (uint32_t y = 0; y < ny; ++y)
@@ -74,21 +74,24 @@ struct Case {
     vsh_scalar type;
     ByteOrder order;
     const char *preset;
+    std::array<double, 3> aspect;
 };
 
 void test_slab_render_identical(void **)
 {
     const Case cases[] = {
-        {23, 17, 13, VSH_SCALAR_U16, ByteOrder::big, "ct"},   // ct: the opacity ramp goes through a shading plan
-        {19, 21, 11, VSH_SCALAR_U8, ByteOrder::little, "value"}, // value: the plain table kernel
+        {23, 17, 13, VSH_SCALAR_U16, ByteOrder::big, "ct", {1, 1, 1}}, // ct: the opacity ramp goes through a shading plan
+        {19, 21, 11, VSH_SCALAR_U8, ByteOrder::little, "value", {1, 1, 1}}, // value: the plain table kernel
+        // a CT's anisotropic spacing, no longer rounded: fixed-point spacing and gradient weights
+        {23, 17, 13, VSH_SCALAR_S16, ByteOrder::little, "ct", {0.957, 0.957, 1.5}},
     };
     const std::array<double, 3> views[] = {{0.2, -0.3, 1}, {-0.1, 0.3, -1}, {1, 0.3, -0.2},
                                            {-1, 0.2, 0.4}, {0.3, 1, 0.2}, {-0.2, -1, -0.3}};
     TempDir dir("render_slab");
     int compared = 0;
     for (const Case &c : cases) {
-        const Volume v = ball(c.nx, c.ny, c.nz, c.type);
-        const std::string raw = dir.file(std::string("ball_") + c.preset + ".raw");
+        const Volume v = ball(c.nx, c.ny, c.nz, c.type, c.aspect);
+        const std::string raw = dir.file(std::string("ball_") + c.preset + std::to_string(compared) + ".raw");
         write_raw(v, raw, c.order);
         const RenderScene scene = make_render_scene(v.type, v.aspect, c.preset, raw);
         RenderInput whole(Volume(v), scene);
@@ -126,7 +129,7 @@ void test_slab_render_identical(void **)
         }
     }
     // The scratch file of an x or y render is unlinked at once: only the raw files remain.
-    assert_int_equal(dir.entries(), 2);
+    assert_int_equal(dir.entries(), 3);
     std::printf("  %d streamed renders bit-identical to the whole-volume render (axes x, y, z both ways, slabs 1, 2, 3, 7, nz)\n",
                 compared);
 }

@@ -136,8 +136,8 @@ void test_defaults_and_conversions(void **)
     assert_int_equal(p.volume.type, VSH_SCALAR_S16);
     assert_int_equal(p.classify_shift, 4); // 16-bit default
     assert_int_equal(p.mag_shift, 4);
-    assert_int_equal(p.weights[0], 2);     // 1:1:2
-    assert_int_equal(p.weights[2], 1);
+    assert_int_equal(p.weights[0], 512);   // 1:1:2, UQ8.8
+    assert_int_equal(p.weights[2], 256);
     assert_int_equal(p.effects, VSH_EFFECT_DIFFUSE | VSH_EFFECT_OPACITY);
     assert_int_equal(p.sides, VSH_TWO_SIDED);
     assert_int_equal(p.layout, VSH_LAYOUT_PAPER128);
@@ -202,8 +202,8 @@ void test_errors_name_the_pointer(void **)
     expect_error(scene_text(two_materials, "", R"({"builtin": "teapot"})"),
                  "/volume/builtin: must be one of \"sphere\", \"phantom\", \"cthead\", got a string (\"teapot\")");
     expect_error(scene_text(two_materials, "", R"({"path": "v.raw", "type": "u8"})"), "/volume/dims: is missing (required)");
-    expect_error(scene_text(two_materials, "", R"({"path": "v.raw", "dims": [4, 4, 4], "type": "u8", "aspect": [1, 1, 1.5]})"),
-                 "/volume/aspect: spacing 1:1:1.5: the largest spacing divided by each spacing must be an integer");
+    expect_error(scene_text(two_materials, "", R"({"path": "v.raw", "dims": [4, 4, 4], "type": "u8", "aspect": [1, 1, 17]})"),
+                 "/volume/aspect: spacing 1:1:17: the largest voxel spacing may be at most 16 times the smallest");
     expect_error(scene_text(two_materials, R"("sides": "both")"), "/sides: must be one of \"one\", \"two\"");
     expect_error(scene_text(two_materials, R"("effects": {"difuse": false})"),
                  "/effects/difuse: unknown key (did you mean \"diffuse\"?)");
@@ -251,8 +251,8 @@ void test_nrrd_volumes(void **)
         assert_int_equal(s.volume.type, VSH_SCALAR_S16);
         assert_int_equal(s.volume.dims[0], 4);
         assert_int_equal(s.volume.dims[2], 2);
-        assert_int_equal(s.weights[0], 2);
-        assert_int_equal(s.weights[2], 1);
+        assert_int_equal(s.weights[0], 512);
+        assert_int_equal(s.weights[2], 256);
         const Volume v = load_scene_volume(s.volume, "");
         assert_int_equal(v.voxels(), values.size());
         for (size_t i = 0; i < values.size(); ++i)

@@ -62,9 +62,9 @@ static void make_volume(test_volume *t, uint32_t nx, uint32_t ny, uint32_t nz, v
         t->classify[i] = (uint8_t)(i < 60 ? 0 : i < 150 ? 1 : 2);
     t->params.classify = t->classify;
     t->params.classify_shift = wide ? 8u : 0u;
-    t->params.weight[0] = 2;
-    t->params.weight[1] = 1;
-    t->params.weight[2] = 3;
+    t->params.weight_q8[0] = 2u * VSH_WEIGHT_ONE;
+    t->params.weight_q8[1] = 1u * VSH_WEIGHT_ONE;
+    t->params.weight_q8[2] = 3u * VSH_WEIGHT_ONE;
     t->params.mag_shift = wide ? 6u : 0u;
 }
 

@@ -6,11 +6,17 @@
  *             axis a, one-sided w_a * 2 * (f(a+1) - f(a)) (or f(a) - f(a-1))
  *             at the borders, 0 along an axis of size 1.  That is twice the
  *             gradient in scalar units per voxel, times a per-axis weight
- *             w_a in 1..16 (for voxel spacing: CT 1:1:2 -> weights 2, 2, 1).
- *             Exact in int32: |g_a| <= 16 * 2 * 65535 < 2^21.
- *   magnitude code = round(|g| / 2^(mag_shift + 1)), i.e. |grad f| / 2^mag_shift,
- *             saturating at 255; a non-zero gradient gets at least 1, so 0
- *             means a zero gradient (voxel.h).
+ *             w_a, UQ8.8 (VSH_WEIGHT_ONE = 256 is 1.0), 1 .. 4096 (1/256 ..
+ *             16.0): for voxel spacing s_a, w_a = 256 s_max / s_a rounded
+ *             (CT 1:1:2 -> 512, 512, 256; 0.957:0.957:1.5 mm -> 401, 401,
+ *             256).  g is Q8, exact in int32: |g_a| <= 4096 * 2 * 65535 < 2^30.
+ *   magnitude code = round(|g| / 2^(mag_shift + 9)), i.e. |grad f| / 2^mag_shift
+ *             for weights 1.0, saturating at 255; a non-zero gradient gets at
+ *             least 1, so 0 means a zero gradient (voxel.h).  The encoder
+ *             takes |g_a| <= 2^25 and a shift <= 24: g is shifted right by
+ *             the e in 0..8 that needs (rounded, halves away from zero) and
+ *             encoded with mag_shift + 8 - e, so integer weights (multiples
+ *             of 256) give exactly the codes of g / 256.
  *   phi, theta  the surface normal N = -grad f / |grad f|, coded as in
  *             voxel.h: the normal points from higher to lower values, out of
  *             a dense object, so a lit surface faces the light (integer
@@ -41,11 +47,12 @@ typedef struct vsh_volume {
 typedef struct vsh_normalize_params {
     const uint8_t *classify;  /* vsh_classify_map_length(type, classify_shift) entries */
     uint32_t classify_shift;  /* 0 .. bits of the type */
-    uint8_t weight[3];        /* gradient weights for x, y, z: 1 .. 16 */
+    uint16_t weight_q8[3];    /* gradient weights for x, y, z: UQ8.8, 1 .. 4096 */
     uint8_t mag_shift;        /* 0 .. 24 */
 } vsh_normalize_params;
 
-#define VSH_WEIGHT_MAX 16u
+#define VSH_WEIGHT_ONE 256u   /* gradient weight 1.0 in UQ8.8 */
+#define VSH_WEIGHT_MAX 4096u  /* 16.0 */
 #define VSH_MAG_SHIFT_MAX 24u
 
 /* Entries the classification map needs; 0 for an unknown type or a shift
@@ -57,11 +64,21 @@ size_t vsh_classify_map_length(vsh_scalar type, uint32_t classify_shift);
  * size_t on this target). */
 vsh_status vsh_volume_voxels(const vsh_volume *volume, size_t *count);
 
-/* The doubled, weighted central-difference gradient at (x, y, z), exact.
+/* The doubled, weighted central-difference gradient at (x, y, z), exact, Q8
+ * (weights UQ8.8: 256 times the doubled gradient when every weight is 1.0).
  * Errors: NULL, RANGE (dimension, type, a coordinate outside the volume, a
- * weight outside 1..16), OVERFLOW, ALIGN (16-bit samples not 2-byte aligned). */
-vsh_status vsh_gradient(const vsh_volume *volume, const uint8_t weight[3],
+ * weight outside 1..4096), OVERFLOW, ALIGN (16-bit samples not 2-byte aligned). */
+vsh_status vsh_gradient(const vsh_volume *volume, const uint16_t weight_q8[3],
                         uint32_t x, uint32_t y, uint32_t z, int32_t g[3]);
+
+/* The encoder's input for a Q8 gradient of vsh_gradient (the step
+ * vsh_normalize takes): g = g_q8 / 2^e rounded, halves away from zero, with
+ * the least e in 0..8 that makes every |g_a| <= 2^25 and *encoder_shift =
+ * mag_shift + 8 - e <= 24.  Pass g and *encoder_shift to vsh_encode_gradient
+ * (with g negated for the normal).  Errors: NULL, RANGE (mag_shift above 24,
+ * a component at or beyond 2^30); nothing is written on an error. */
+vsh_status vsh_gradient_encoder_input(const int32_t g_q8[3], uint32_t mag_shift, int32_t g[3],
+                                      uint32_t *encoder_shift);
 
 /* Magnitude code of |g|, and the phi and theta codes of the direction of g
  * itself (components in [-2^25, 2^25]), integer-only; vsh_normalize passes
@@ -85,7 +102,7 @@ vsh_status vsh_encode_gradient(const int32_t g[3], uint32_t mag_shift,
  *
  * Errors: NULL (volume, its data, params, the map, out), RANGE (a zero
  * dimension, unknown type, classify_shift above the type's bits, a weight
- * outside 1..16, mag_shift above 24, z_begin >= z_end or z_end > nz, or out
+ * outside 1..4096, mag_shift above 24, z_begin >= z_end or z_end > nz, or out
  * overlapping the samples), OVERFLOW (the voxel count), SIZE (out_count
  * below the slab's words), ALIGN (out not 4-byte aligned, 16-bit samples not
  * 2-byte aligned).  Nothing is written on an error. */

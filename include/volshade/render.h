@@ -8,11 +8,13 @@
  *   warp         (render_warp.c)  intermediate image -> final image
  *
  * Geometry.  Voxel (x, y, z) is the point (x sx, y sy, z sz) of the world, sx..sz
- * the integer spacing (CT head: 1, 1, 2); a voxel's cell is the box of side
- * one voxel around it, so the volume is the box [-1/2, n - 1/2] on each axis
- * in index units.  dir is the view direction, from the eye into the volume;
- * the camera's right vector is dir x up, its up vector right x dir (both
- * normalised), so up need only not be parallel to dir.  Output pixel (px, py)
+ * the voxel spacing (CT head: 1, 1, 2; a CT of 0.957 x 0.957 x 1.5 mm: just
+ * that); a voxel's cell is the box of side one voxel around it, so the
+ * volume is the box [-1/2, n - 1/2] on each axis in index units.  Only the
+ * ratios of the spacings matter: the image is fitted to the output.  dir is
+ * the view direction, from the eye into the volume; the camera's right
+ * vector is dir x up, its up vector right x dir (both normalised), so up
+ * need only not be parallel to dir.  Output pixel (px, py)
  * has its centre at (px + 1/2, py + 1/2); row 0 is the top of the image, px
  * grows to the right.  The projected bounding box of the volume is fitted
  * into width x height, centred, keeping the aspect ratio (one scale for both
@@ -37,11 +39,16 @@
  * Formats (Q<n>: value = raw / 2^n):
  *
  *   dir, up        integers, each component in [-VSH_RENDER_VEC_MAX, VSH_RENDER_VEC_MAX]
- *   spacing        integers 1 .. VSH_RENDER_SPACING_MAX
+ *   spacing        UQ8.8 (uint16, VSH_RENDER_SPACING_ONE = 256 is 1.0), any
+ *                  value 1 .. 65535 (1/256 .. 255.996) per axis; only the
+ *                  ratios matter, so a caller keeps precision by scaling
+ *                  the largest towards 2^15 (vsh does: round(32768 s_a /
+ *                  s_max), a relative error below 2^-12 for ratios up to 16)
  *   camera         unit vectors Q30 (int32): forward and right within 1 LSB
  *                  of exact, up = right x forward within 4
  *   shear s_i, s_j Q16 (int32): round(2^16 (-v_i / v_k)) = round(-2^16 d_i s_k
- *                  / (d_k s_i)), one exact integer division (within 1/2 LSB)
+ *                  / (d_k s_i)), one exact integer division (within 1/2 LSB;
+ *                  numerator < 2^46, denominator < 2^30)
  *   offsets        off(k) = t + s k in Q16 (t = -s (nk - 1) if s < 0, else 0),
  *                  rounded to Q8 per slice: (off + 128) >> 8 = 256 o + f,
  *                  o whole pixels, f in 0..255 the per-slice fraction
@@ -68,6 +75,12 @@
  *                  when at most 2^-16 transparency is left.  Skipping changes a
  *                  channel by at most 255 (65536 - threshold) / 65536 levels
  *                  (12.75 at 0.95) plus rounding.
+ *   view set-up    screen extent of the box in Q(30 - e) world units (a
+ *                  world unit is one spacing LSB; e >= 0 the least shift
+ *                  that brings every (2 n_a - 1) s_a to <= 2^17, so 0 for
+ *                  spacings up to 16 LSB), pixel size Q(40 - e), inverse warp
+ *                  coefficients Q46 index units per world unit (a 128 / 64-bit
+ *                  division, once per view)
  *   warp           inverse affine, output pixel -> intermediate position, Q24
  *                  (int64: row start computed, then one addition per pixel);
  *                  bilinear weights Q15, separable with a rounding to Q8 after
@@ -122,7 +135,8 @@
 
 #define VSH_RENDER_DIM_MAX 4096u      /* volume and image dimensions: 1 .. 4096 */
 #define VSH_RENDER_VEC_MAX 16384      /* |dir|, |up| components: at most 2^14 */
-#define VSH_RENDER_SPACING_MAX 16u    /* voxel spacing: 1 .. 16 per axis */
+#define VSH_RENDER_SPACING_ONE 256u   /* voxel spacing 1.0 in UQ8.8 */
+#define VSH_RENDER_SPACING_MAX 65535u /* voxel spacing: 1 .. 65535 (UQ8.8) per axis */
 #define VSH_RENDER_ERT_DEFAULT 62259u /* 0.95 in Q16 */
 #define VSH_RENDER_ERT_MAX 65535u     /* the least termination the format allows */
 
@@ -130,7 +144,7 @@ typedef enum vsh_axis { VSH_AXIS_X = 0, VSH_AXIS_Y = 1, VSH_AXIS_Z = 2 } vsh_axi
 
 typedef struct vsh_render_params {
     uint32_t nx, ny, nz;     /* volume, voxels along x, y, z */
-    uint8_t spacing[3];      /* voxel spacing along x, y, z (relative, 1 .. 16) */
+    uint16_t spacing[3];     /* voxel spacing along x, y, z: UQ8.8, 1 .. 65535, only ratios matter */
     int32_t dir[3];          /* view direction, from the eye into the volume */
     int32_t up[3];           /* up on the screen; not parallel to dir */
     uint32_t width, height;  /* output image, pixels */
@@ -157,7 +171,7 @@ typedef struct vsh_render_view {
 
 /* Checks the parameters and sets the view up, integer-only.  Errors: NULL,
  * ZERO (dir is the zero vector), RANGE (a dimension 0 or above
- * VSH_RENDER_DIM_MAX, a spacing 0 or above 16, a dir or up component beyond
+ * VSH_RENDER_DIM_MAX, a spacing 0, a dir or up component beyond
  * VSH_RENDER_VEC_MAX, up parallel to dir - the zero up included -, a
  * threshold 0 or above 65535). */
 vsh_status vsh_render_view_init(const vsh_render_params *params, vsh_render_view *view);

@@ -71,12 +71,13 @@ static vsh_status trad_voxels(const vsh_volume *volume, const vsh_normalize_para
     for (z = 0; z < volume->nz; ++z)
         for (y = 0; y < volume->ny; ++y)
             for (x = 0; x < volume->nx; ++x, ++i) {
-                int32_t g[3];
+                int32_t g[3], g_enc[3];
                 uint32_t mag, phi, theta, material = vshi_classify(volume, params, i);
                 double len;
                 int a;
-                vshi_gradient_at(volume, params->weight, x, y, z, g);
-                (void)vsh_encode_gradient_float(g, params->mag_shift, &mag, &phi, &theta);
+                vshi_gradient_at(volume, params->weight_q8, x, y, z, g);
+                (void)vsh_encode_gradient_float(g_enc, vshi_encoder_input(g, params->mag_shift, g_enc), &mag, &phi,
+                                                &theta);
                 len = sqrt((double)g[0] * g[0] + (double)g[1] * g[1] + (double)g[2] * g[2]);
                 for (a = 0; a < 3; ++a) {
                     double c = len > 0.0 ? -g[a] / len : 0.0; /* the normal is -grad f */

@@ -87,7 +87,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         st = vsh_volume_voxels(&vol, &voxels);
         if (st == VSH_OK && (voxels != (size_t)vol.nx * vol.ny * vol.nz || voxels / vol.nx / vol.ny != vol.nz))
             violated("vsh_volume_voxels: a wrong count");
-        np.weight[0] = np.weight[1] = np.weight[2] = 1;
+        np.weight_q8[0] = np.weight_q8[1] = np.weight_q8[2] = VSH_WEIGHT_ONE;
         st = vsh_normalize(&vol, &np, &out_word, 0);
         if (st == VSH_OK && voxels != 0)
             violated("vsh_normalize accepted an output of 0 words");
@@ -98,9 +98,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     vol.ny = 1u + take(&in, 1) % 24u;
     vol.nz = 1u + take(&in, 1) % 24u;
     np.classify_shift = take(&in, 1) % 18u;
-    np.weight[0] = (uint8_t)(take(&in, 1) % 18u);
-    np.weight[1] = (uint8_t)(take(&in, 1) % 18u);
-    np.weight[2] = (uint8_t)(take(&in, 1) % 18u);
+    np.weight_q8[0] = (uint16_t)(take(&in, 2) % (VSH_WEIGHT_MAX + 2u));
+    np.weight_q8[1] = (uint16_t)(take(&in, 2) % (VSH_WEIGHT_MAX + 2u));
+    np.weight_q8[2] = (uint16_t)(take(&in, 2) % (VSH_WEIGHT_MAX + 2u));
     np.mag_shift = (uint8_t)(take(&in, 1) % 26u);
 
     st = vsh_volume_voxels(&vol, &voxels);
@@ -133,8 +133,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         /* a slab may reach one slice past the volume: the library must refuse it */
         const size_t want = whole ? voxels : (z1 > z0 ? (size_t)(z1 - z0) * vol.nx * vol.ny : 0);
         words = malloc(((want > voxels ? want : voxels) + 1u) * sizeof *words);
-        const int params_ok = map != NULL && np.weight[0] >= 1 && np.weight[0] <= 16 && np.weight[1] >= 1
-                           && np.weight[1] <= 16 && np.weight[2] >= 1 && np.weight[2] <= 16 && np.mag_shift <= 24;
+        const int params_ok = map != NULL && np.weight_q8[0] >= 1 && np.weight_q8[0] <= VSH_WEIGHT_MAX
+                           && np.weight_q8[1] >= 1 && np.weight_q8[1] <= VSH_WEIGHT_MAX && np.weight_q8[2] >= 1
+                           && np.weight_q8[2] <= VSH_WEIGHT_MAX && np.mag_shift <= 24;
         words[want] = GUARD;
         st = whole ? vsh_normalize(&vol, &np, words, want) : vsh_normalize_slab(&vol, &np, z0, z1, words, want);
         check_guard(&words[want], "vsh_normalize(_slab) wrote past its output");

@@ -225,9 +225,9 @@ static void normalize_case(void)
     v.nz = GOLDEN_NORM_NZ;
     p.classify = classify;
     p.classify_shift = 4;
-    p.weight[0] = 2;
-    p.weight[1] = 2;
-    p.weight[2] = 1;
+    p.weight_q8[0] = 2u * VSH_WEIGHT_ONE;
+    p.weight_q8[1] = 2u * VSH_WEIGHT_ONE;
+    p.weight_q8[2] = 1u * VSH_WEIGHT_ONE;
     p.mag_shift = 3;
     if ((st = vsh_normalize(&v, &p, norm_out, GOLDEN_NORM_VOXELS)) != VSH_OK)
         die("vsh_normalize", st);
@@ -600,7 +600,7 @@ static void hard_volume_cases(void)
         vol.nz = h->nz;
         p.classify = hard_classify;
         p.classify_shift = h->classify_shift;
-        memcpy(p.weight, h->weight, 3);
+        for (int a_ = 0; a_ < 3; a_++) p.weight_q8[a_] = (uint16_t)(h->weight[a_] * VSH_WEIGHT_ONE);
         p.mag_shift = h->mag_shift;
         if ((st = vsh_normalize(&vol, &p, hard_words + first, n)) != VSH_OK)
             die("hard vsh_normalize", st);
@@ -702,7 +702,7 @@ static void render_cases(void)
     vol.nx = vol.ny = vol.nz = GOLDEN_RENDER_N;
     p.classify = cls;
     p.classify_shift = 0;
-    p.weight[0] = p.weight[1] = p.weight[2] = 1;
+    p.weight_q8[0] = p.weight_q8[1] = p.weight_q8[2] = VSH_WEIGHT_ONE;
     p.mag_shift = 0;
     if ((st = vsh_normalize(&vol, &p, render_words, GOLDEN_RENDER_VOXELS)) != VSH_OK)
         die("render: vsh_normalize", st);
@@ -1022,9 +1022,9 @@ static void octa_cases(void)
     v.nz = GOLDEN_NORM_NZ;
     p.classify = classify;
     p.classify_shift = 4;
-    p.weight[0] = 2;
-    p.weight[1] = 2;
-    p.weight[2] = 1;
+    p.weight_q8[0] = 2u * VSH_WEIGHT_ONE;
+    p.weight_q8[1] = 2u * VSH_WEIGHT_ONE;
+    p.weight_q8[2] = 1u * VSH_WEIGHT_ONE;
     p.mag_shift = 3;
     if ((st = vsh_octa_normalize(&v, &p, octa_norm_out, GOLDEN_NORM_VOXELS)) != VSH_OK)
         die("vsh_octa_normalize", st);

@@ -141,9 +141,9 @@ static void check_normalize(void)
     v.nz = GOLDEN_NORM_NZ;
     p.classify = golden_norm_classify;
     p.classify_shift = 4;
-    p.weight[0] = 2;
-    p.weight[1] = 2;
-    p.weight[2] = 1;
+    p.weight_q8[0] = 2u * VSH_WEIGHT_ONE;
+    p.weight_q8[1] = 2u * VSH_WEIGHT_ONE;
+    p.weight_q8[2] = 1u * VSH_WEIGHT_ONE;
     p.mag_shift = 3;
     check(vsh_normalize(&v, &p, norm, GOLDEN_NORM_VOXELS) == VSH_OK, "normalize", 0, 0, 0);
     for (i = 0; i < GOLDEN_NORM_VOXELS; ++i)
@@ -308,9 +308,9 @@ static void check_hard_volumes(void)
         vol.nz = h->nz;
         p.classify = golden_hard_classify;
         p.classify_shift = h->classify_shift;
-        p.weight[0] = h->weight[0];
-        p.weight[1] = h->weight[1];
-        p.weight[2] = h->weight[2];
+        p.weight_q8[0] = (uint16_t)(h->weight[0] * VSH_WEIGHT_ONE); /* golden.h: whole weights */
+        p.weight_q8[1] = (uint16_t)(h->weight[1] * VSH_WEIGHT_ONE);
+        p.weight_q8[2] = (uint16_t)(h->weight[2] * VSH_WEIGHT_ONE);
         p.mag_shift = h->mag_shift;
         check(vsh_normalize(&vol, &p, hard_norm, n) == VSH_OK, "hard normalize status", v, 0, 0);
         for (z = 0; z < h->nz; ++z)
@@ -350,7 +350,7 @@ static void check_hard_shapes(void)
             check((uint32_t)count == g->voxels, "hard shape: voxel count", k, (uint32_t)count, g->voxels);
         p.classify = golden_hard_classify;
         p.classify_shift = 8;
-        p.weight[0] = p.weight[1] = p.weight[2] = 1;
+        p.weight_q8[0] = p.weight_q8[1] = p.weight_q8[2] = VSH_WEIGHT_ONE;
         p.mag_shift = 0;
         want = g->volume_status == VSH_OK ? VSH_ERR_SIZE : VSH_ERR_OVERFLOW;
         st = vsh_normalize(&v, &p, out, 1);
@@ -359,7 +359,7 @@ static void check_hard_shapes(void)
         check(st == want, "hard shape: vsh_normalize_slab", k, (uint32_t)st, (uint32_t)want);
         if (g->volume_status != VSH_OK) {
             int32_t grad[3];
-            static const uint8_t w[3] = { 1, 1, 1 };
+            static const uint16_t w[3] = { VSH_WEIGHT_ONE, VSH_WEIGHT_ONE, VSH_WEIGHT_ONE };
             st = vsh_gradient(&v, w, 0, 0, 0, grad);
             check(st == VSH_ERR_OVERFLOW, "hard shape: vsh_gradient", k, (uint32_t)st, (uint32_t)VSH_ERR_OVERFLOW);
         }
@@ -440,7 +440,7 @@ static void check_renders(void)
     vol.nx = vol.ny = vol.nz = GOLDEN_RENDER_N;
     p.classify = render_cls;
     p.classify_shift = 0;
-    p.weight[0] = p.weight[1] = p.weight[2] = 1;
+    p.weight_q8[0] = p.weight_q8[1] = p.weight_q8[2] = VSH_WEIGHT_ONE;
     p.mag_shift = 0;
     check(vsh_normalize(&vol, &p, render_words, GOLDEN_RENDER_VOXELS) == VSH_OK, "render normalize", 0, 0, 0);
     h = vsh_fnv1a_words(VSH_FNV_OFFSET, render_words, GOLDEN_RENDER_VOXELS);
@@ -634,9 +634,9 @@ static void check_octa(void)
     v.nz = GOLDEN_NORM_NZ;
     p.classify = golden_norm_classify;
     p.classify_shift = 4;
-    p.weight[0] = 2;
-    p.weight[1] = 2;
-    p.weight[2] = 1;
+    p.weight_q8[0] = 2u * VSH_WEIGHT_ONE;
+    p.weight_q8[1] = 2u * VSH_WEIGHT_ONE;
+    p.weight_q8[2] = 1u * VSH_WEIGHT_ONE;
     p.mag_shift = 3;
     check(vsh_octa_normalize(&v, &p, octa_norm, GOLDEN_NORM_VOXELS) == VSH_OK, "octa normalize", 0, 0, 0);
     for (i = 0; i < GOLDEN_NORM_VOXELS; ++i)

@@ -58,6 +58,7 @@ void run_gen(const GenOptions &o)
         n.ny = v.ny;
         n.nz = v.nz;
         n.file_order = order;
+        n.aspect = v.aspect;
         n.words.resize(v.voxels());
         check(vsh_normalize(&view, &p, n.words.data(), n.words.size()), "vsh_normalize", v.name);
         write_nvol(n, o.output);

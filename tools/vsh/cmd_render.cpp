@@ -202,10 +202,7 @@ void run_render(const RenderOptions &o)
     }
     RenderInput &input = streamed ? *streamed : *held;
     std::cout << "   materials: " << (file ? "" : "preset ") << scene.preset << ": " << scene.classification
-              << "; gradient weights " << int(scene.weights[0]) << "," << int(scene.weights[1]) << ","
-              << int(scene.weights[2]) << ", mag_shift " << int(scene.mag_shift) << "\n";
-    if (!scene.spacing_note.empty())
-        std::cout << "   note: " << scene.spacing_note << "\n";
+              << "; gradient weights " << q8_triple(scene.weights) << ", mag_shift " << int(scene.mag_shift) << "\n";
 
     RenderSettings s;
     s.method = method;
@@ -273,6 +270,7 @@ void run_render(const RenderOptions &o)
         n.ny = input.dims()[1];
         n.nz = input.dims()[2];
         n.words = input.packed();
+        n.aspect = std::array<double, 3>{scene.spacing[0] / 256.0, scene.spacing[1] / 256.0, scene.spacing[2] / 256.0};
         write_nvol(n, o.write_vshn);
         std::cout << "   wrote " << o.write_vshn << " (normalized voxels)\n";
     }

@@ -26,8 +26,7 @@ void print_header(const Scene &s, size_t nonzero, std::ostream &out)
 {
     const Volume &v = s.volume;
     out << "== " << v.name << ": " << v.dims_string() << " " << scalar_name(v.type) << ", aspect "
-        << v.aspect_string() << ", gradient weights " << int(s.weights[0]) << "," << int(s.weights[1]) << ","
-        << int(s.weights[2]) << ", mag_shift " << int(s.mag_shift) << "\n";
+        << v.aspect_string() << ", gradient weights " << q8_triple(s.weights) << ", mag_shift " << int(s.mag_shift) << "\n";
     out << "   classification: classify_shift " << s.classify_shift << " (" << s.classify.size()
         << "-entry map): " << s.classification << "\n";
     out << "   materials:";

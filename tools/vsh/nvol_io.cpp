@@ -9,6 +9,7 @@
 #include "atomic_file.hpp"
 #include "error.hpp"
 #include "parse.hpp"
+#include "volume.hpp"
 #include "vsh_api.hpp"
 
 namespace vsh {
@@ -32,14 +33,16 @@ std::string header_fault(const uint8_t *h)
     for (size_t i = 0; i < sizeof magic; ++i)
         if (h[i] != static_cast<uint8_t>(magic[i]))
             return "not a normalized volume (the file does not start with \"VSHNVOL\")";
-    if (h[7] != 1)
-        return "unknown .vshn version " + std::to_string(h[7]) + " (this tool reads version 1)";
+    if (h[7] != 1 && h[7] != 2)
+        return "unknown .vshn version " + std::to_string(h[7]) + " (this tool reads versions 1 and 2)";
     if (h[8] > 1)
         return "bad payload byte order code " + std::to_string(h[8]) + " (0 big, 1 little)";
     if (h[9] != 1)
         return "unknown voxel format " + std::to_string(h[9]) + " (1 is the 32-bit word of voxel.h)";
-    if (h[10] || h[11] || h[28] || h[29] || h[30] || h[31])
+    if (h[7] == 1 && (h[10] || h[11] || h[28] || h[29] || h[30] || h[31]))
         return "reserved header bytes are not zero";
+    if (h[7] == 2 && ((!h[10] && !h[11]) || (!h[28] && !h[29]) || (!h[30] && !h[31])))
+        return "a voxel spacing in the version 2 header is zero";
     if (be32(h + 12) == 0 || be32(h + 16) == 0 || be32(h + 20) == 0)
         return "a dimension is zero (" + std::to_string(be32(h + 12)) + "x" + std::to_string(be32(h + 16)) + "x"
              + std::to_string(be32(h + 20)) + ")";
@@ -105,6 +108,8 @@ NormalizedVolume read_nvol(const std::string &path)
     v.ny = info.ny;
     v.nz = info.nz;
     v.file_order = info.byte_order == VSH_NVOL_LITTLE_ENDIAN ? ByteOrder::little : ByteOrder::big;
+    if (info.version >= 2)
+        v.aspect = std::array<double, 3>{info.spacing[0] / 256.0, info.spacing[1] / 256.0, info.spacing[2] / 256.0};
     v.words.resize(info.voxels);
     check(vsh_nvol_decode(&info, payload.data(), 0, info.voxels, v.words.data()), "vsh_nvol_decode", path);
     const uint32_t sum = vsh_fnv1a_words(VSH_FNV_OFFSET, v.words.data(), v.words.size());
@@ -123,7 +128,14 @@ void write_nvol(const NormalizedVolume &v, const std::string &path)
         throw Error(path, "internal: " + std::to_string(v.words.size()) + " words for " + v.dims_string());
     const uint32_t order = v.file_order == ByteOrder::little ? VSH_NVOL_LITTLE_ENDIAN : VSH_NVOL_BIG_ENDIAN;
     std::vector<uint8_t> bytes(VSH_NVOL_HEADER_BYTES + 4 * v.words.size());
-    check(vsh_nvol_make_header(v.nx, v.ny, v.nz, order, v.words.data(), bytes.data()), "vsh_nvol_make_header", path);
+    if (v.aspect) {
+        const std::array<uint16_t, 3> spacing = render_spacing(*v.aspect, path);
+        check(vsh_nvol_make_header_spaced(v.nx, v.ny, v.nz, order, spacing.data(), v.words.data(), bytes.data()),
+              "vsh_nvol_make_header_spaced", path);
+    } else {
+        check(vsh_nvol_make_header(v.nx, v.ny, v.nz, order, v.words.data(), bytes.data()), "vsh_nvol_make_header",
+              path);
+    }
     check(vsh_nvol_encode(order, v.words.data(), v.words.size(), bytes.data() + VSH_NVOL_HEADER_BYTES),
           "vsh_nvol_encode", path);
 

@@ -1,7 +1,9 @@
 // nvol_io.hpp - normalized-volume files (.vshn, volshade/nvol.h): read with every check, write atomically.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,9 @@ struct NormalizedVolume {
     uint32_t nx = 0, ny = 0, nz = 0;
     std::vector<uint32_t> words;
     ByteOrder file_order = ByteOrder::big; // the payload order the file had (reading) or gets (writing)
+    // Voxel spacing x : y : z: read from a version 2 file (unset for version 1); written as
+    // version 2 when set (as render_spacing's UQ8.8, so only its ratios are kept), else version 1.
+    std::optional<std::array<double, 3>> aspect;
 
     size_t voxels() const { return static_cast<size_t>(nx) * ny * nz; }
     std::string dims_string() const;

@@ -127,7 +127,7 @@ PlanErrors compare_with_reference(const SceneFile &s, const PlanVolume &pv, cons
     }
 
     const std::vector<int32_t> f = vol.values();
-    const glm::dvec3 weight(s.weights[0], s.weights[1], s.weights[2]);
+    const glm::dvec3 weight = glm::dvec3(s.weights[0], s.weights[1], s.weights[2]) / double(VSH_WEIGHT_ONE);
     const size_t sy = vol.nx, sz = size_t(vol.nx) * vol.ny;
     double sum_plan = 0.0, sum_floor = 0.0, sum_bound = 0.0;
     std::string first_over, first_alpha, first_material;

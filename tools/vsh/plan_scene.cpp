@@ -33,7 +33,7 @@ std::shared_ptr<const PlanVolume> PlanVolumes::get(const SceneFile &s)
     }
     const std::vector<uint8_t> map = s.classify_map();
     const std::string nkey = vkey + "|" + std::to_string(s.classify_shift) + "|" + std::to_string(s.mag_shift) + "|"
-                           + std::to_string(s.weights[0]) + std::to_string(s.weights[1]) + std::to_string(s.weights[2])
+                           + q8_triple(s.weights)
                            + "|" + std::string(map.begin(), map.end());
     for (const auto &[k, p] : normalized_)
         if (k == nkey)
@@ -45,7 +45,7 @@ std::shared_ptr<const PlanVolume> PlanVolumes::get(const SceneFile &s)
     params.classify = map.data();
     params.classify_shift = s.classify_shift;
     for (int a = 0; a < 3; ++a)
-        params.weight[a] = s.weights[size_t(a)];
+        params.weight_q8[a] = s.weights[size_t(a)];
     params.mag_shift = s.mag_shift;
     const vsh_volume view = p->volume.view();
     p->packed.resize(p->volume.voxels());

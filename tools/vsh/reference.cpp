@@ -62,7 +62,7 @@ Reference compute_reference(const Scene &scene, const glm::dvec3 &light, vsh_sid
     const std::vector<int32_t> f = v.values();
     const auto materials = shade_materials(scene.materials);
     const size_t n = v.voxels();
-    const glm::dvec3 weight(scene.weights[0], scene.weights[1], scene.weights[2]);
+    const glm::dvec3 weight = glm::dvec3(scene.weights[0], scene.weights[1], scene.weights[2]) / double(VSH_WEIGHT_ONE);
     const size_t sy = v.nx, sz = static_cast<size_t>(v.nx) * v.ny;
 
     Reference r;

@@ -1,4 +1,4 @@
-// render_scene.cpp - the render presets: opacity by value for 8-bit volumes, air / skin / bone for CT, integer spacing.
+// render_scene.cpp - the render presets: opacity by value for 8-bit volumes, air / skin / bone for CT, fixed-point spacing.
 #include "render_scene.hpp"
 
 #include <algorithm>
@@ -19,25 +19,8 @@ constexpr int32_t ct_bone_from = 1360;
 
 void set_spacing(RenderScene &s, const std::array<double, 3> &aspect, const std::string &subject)
 {
-    for (double a : aspect)
-        if (!(a > 0.0) || !std::isfinite(a))
-            throw Error(subject, "every voxel spacing must be a positive number");
-    const double smallest = std::min({aspect[0], aspect[1], aspect[2]});
-    const double largest = std::max({aspect[0], aspect[1], aspect[2]});
-    bool rounded = false;
-    for (size_t a = 0; a < 3; ++a) {
-        const double sp = aspect[a] / smallest, w = largest / aspect[a];
-        const long isp = std::clamp(std::lround(sp), 1L, static_cast<long>(VSH_RENDER_SPACING_MAX));
-        const long iw = std::clamp(std::lround(w), 1L, static_cast<long>(VSH_WEIGHT_MAX));
-        rounded = rounded || std::fabs(double(isp) - sp) > 1e-3 * sp || std::fabs(double(iw) - w) > 1e-3 * w;
-        s.spacing[a] = static_cast<uint8_t>(isp);
-        s.weights[a] = static_cast<uint8_t>(iw);
-    }
-    if (rounded)
-        s.spacing_note = "voxel spacing " + fixed(aspect[0], 4) + ":" + fixed(aspect[1], 4) + ":" + fixed(aspect[2], 4)
-                       + " rounded to " + std::to_string(s.spacing[0]) + ":" + std::to_string(s.spacing[1]) + ":"
-                       + std::to_string(s.spacing[2]) + " (gradient weights " + std::to_string(s.weights[0]) + ","
-                       + std::to_string(s.weights[1]) + "," + std::to_string(s.weights[2]) + ")";
+    s.spacing = render_spacing(aspect, subject);
+    s.weights = gradient_weights(aspect, subject);
 }
 
 RenderMaterial material(const std::string &name, double ka, double kd, uint8_t r, uint8_t g, uint8_t b, uint8_t a,
@@ -68,9 +51,9 @@ vsh_normalize_params RenderScene::params() const
     vsh_normalize_params p;
     p.classify = classify.data();
     p.classify_shift = classify_shift;
-    p.weight[0] = weights[0];
-    p.weight[1] = weights[1];
-    p.weight[2] = weights[2];
+    p.weight_q8[0] = weights[0];
+    p.weight_q8[1] = weights[1];
+    p.weight_q8[2] = weights[2];
     p.mag_shift = mag_shift;
     return p;
 }

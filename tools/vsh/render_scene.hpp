@@ -26,10 +26,9 @@ struct RenderScene {
     std::string classification;        // one line, for the report
     uint32_t classify_shift = 0;
     std::vector<uint8_t> classify;     // vsh_classify_map_length entries
-    std::array<uint8_t, 3> weights{1, 1, 1}; // gradient weights (normalize.h)
+    std::array<uint16_t, 3> weights{256, 256, 256}; // gradient weights, UQ8.8 (normalize.h)
     uint8_t mag_shift = 0;
-    std::array<uint8_t, 3> spacing{1, 1, 1}; // the renderer's voxel spacing (render.h)
-    std::string spacing_note;          // set when the volume's aspect had to be rounded
+    std::array<uint16_t, 3> spacing{256, 256, 256}; // the renderer's voxel spacing, UQ8.8 (render.h)
     std::vector<RenderMaterial> materials;
 
     bool has_ramp() const;
@@ -48,8 +47,8 @@ struct RenderScene {
 //   ct:    air below 512, skin and soft tissue below 1360 (alpha 100, and only where the
 //          gradient is strong: a ramp over magnitude codes 6 .. 40), bone (opaque) above;
 //          map entries of 16 values (8-bit: of 1), mag_shift 4 (8-bit: 0).
-// Gradient weights and render spacing come from the volume's aspect, rounded to the integer
-// ratios the library takes (1 .. 16; spacing_note says when rounding changed them).
+// Gradient weights and render spacing come from the volume's aspect, in the library's UQ8.8
+// (volume.hpp's gradient_weights and render_spacing: any positive spacing, ratios up to 16).
 RenderScene make_render_scene(const Volume &volume, const std::string &preset);
 // The same for a volume of known type and aspect but no samples (a .vshn file).
 RenderScene make_render_scene(vsh_scalar type, const std::array<double, 3> &aspect, const std::string &preset,

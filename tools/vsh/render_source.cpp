@@ -117,6 +117,8 @@ LoadedVolume load_volume(const VolumeArgs &a)
         } else if (ext == ".vshn") {
             out.words = read_nvol(first);
             out.kind = ".vshn";
+            if (out.words->aspect)
+                out.aspect = *out.words->aspect;
         } else if (is_dicom_file(first)) {
             out.volume = read_dicom_series({first}, stem_of(first));
             out.kind = "DICOM file";

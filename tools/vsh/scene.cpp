@@ -36,9 +36,9 @@ vsh_normalize_params Scene::params() const
     vsh_normalize_params p;
     p.classify = classify.data();
     p.classify_shift = classify_shift;
-    p.weight[0] = weights[0];
-    p.weight[1] = weights[1];
-    p.weight[2] = weights[2];
+    p.weight_q8[0] = weights[0];
+    p.weight_q8[1] = weights[1];
+    p.weight_q8[2] = weights[2];
     p.mag_shift = mag_shift;
     return p;
 }

@@ -14,7 +14,7 @@ struct Scene {
     std::string classification;       // a short description of the map, for the report
     std::vector<uint8_t> classify;    // vsh_classify_map_length(type, classify_shift) entries
     uint32_t classify_shift = 0;
-    std::array<uint8_t, 3> weights{1, 1, 1};
+    std::array<uint16_t, 3> weights{256, 256, 256}; // UQ8.8
     uint8_t mag_shift = 0;
     std::vector<vsh_material> materials;
     std::vector<std::string> material_names;

@@ -71,7 +71,7 @@ struct SceneFile {
     SceneVolume volume;
     uint32_t classify_shift = 0;
     uint8_t mag_shift = 0;
-    std::array<uint8_t, 3> weights{1, 1, 1}; // gradient weights from the aspect
+    std::array<uint16_t, 3> weights{256, 256, 256}; // UQ8.8 // gradient weights from the aspect
     std::vector<ClassRange> ranges;
     uint32_t default_material = 0;
     std::vector<std::string> material_names;

@@ -159,7 +159,7 @@ void measure_volume(const Scene &scene, const TradeoffSettings &s, std::vector<C
         for (uint32_t y = 0; y < vol.ny; ++y)
             for (uint32_t x = 0; x < vol.nx; ++x) {
                 const size_t i = vol.index(x, y, z);
-                check(vsh_gradient(&view, params.weight, x, y, z, &grad[3 * i]), "vsh_gradient", name);
+                check(vsh_gradient(&view, params.weight_q8, x, y, z, &grad[3 * i]), "vsh_gradient", name);
                 material[i] = scene.material_of(vol.get(i));
             }
     std::vector<uint32_t> packed8(n);
@@ -186,9 +186,11 @@ void measure_volume(const Scene &scene, const TradeoffSettings &s, std::vector<C
         std::vector<uint32_t> &w = words[a];
         w.resize(n);
         for (size_t i = 0; i < n; ++i) {
-            const int32_t g[3] = {-grad[3 * i], -grad[3 * i + 1], -grad[3 * i + 2]};
-            uint32_t m = 0, p = 0, t = 0;
-            check(ops->encode_gradient(g, params.mag_shift, &m, &p, &t), "encode_gradient", ops->name);
+            const int32_t g_q8[3] = {-grad[3 * i], -grad[3 * i + 1], -grad[3 * i + 2]};
+            int32_t g[3];
+            uint32_t m = 0, p = 0, t = 0, shift = 0;
+            check(vsh_gradient_encoder_input(g_q8, params.mag_shift, g, &shift), "vsh_gradient_encoder_input", name);
+            check(ops->encode_gradient(g, shift, &m, &p, &t), "encode_gradient", ops->name);
             w[i] = ops->pack(material[i], m, p, t);
         }
         GridReference &gr = grids[a];

@@ -140,21 +140,49 @@ std::string Volume::aspect_string() const
     return s.str();
 }
 
-std::array<uint8_t, 3> gradient_weights(const std::array<double, 3> &aspect, const std::string &subject)
+namespace {
+
+// The largest spacing, after checking every one is positive and the ratio is in range.
+double checked_largest(const std::array<double, 3> &aspect, const std::string &subject)
 {
+    for (double a : aspect)
+        if (!(a > 0.0) || !std::isfinite(a))
+            throw Error(subject, "every voxel spacing must be a positive number");
     const double largest = std::max({aspect[0], aspect[1], aspect[2]});
-    std::array<uint8_t, 3> w{};
-    for (int a = 0; a < 3; ++a) {
-        if (!(aspect[a] > 0.0) || !std::isfinite(aspect[a]))
-            throw Error(subject, "every spacing must be a positive number");
-        const double ratio = largest / aspect[a];
-        const double rounded = std::round(ratio);
-        if (std::fabs(ratio - rounded) > 1e-6 * ratio || rounded < 1.0 || rounded > VSH_WEIGHT_MAX)
-            throw Error(subject, "the largest spacing divided by each spacing must be an integer 1.."
-                                     + std::to_string(VSH_WEIGHT_MAX) + " (the gradient weights)");
-        w[static_cast<size_t>(a)] = static_cast<uint8_t>(rounded);
-    }
+    const double smallest = std::min({aspect[0], aspect[1], aspect[2]});
+    if (largest > max_spacing_ratio * smallest)
+        throw Error(subject, "the largest voxel spacing may be at most 16 times the smallest, got "
+                                 + std::to_string(largest / smallest) + " times");
+    return largest;
+}
+
+} // namespace
+
+std::array<uint16_t, 3> gradient_weights(const std::array<double, 3> &aspect, const std::string &subject)
+{
+    const double largest = checked_largest(aspect, subject);
+    std::array<uint16_t, 3> w{};
+    for (size_t a = 0; a < 3; ++a)
+        w[a] = static_cast<uint16_t>(
+            std::clamp(std::lround(VSH_WEIGHT_ONE * largest / aspect[a]), 1L, static_cast<long>(VSH_WEIGHT_MAX)));
     return w;
+}
+
+std::array<uint16_t, 3> render_spacing(const std::array<double, 3> &aspect, const std::string &subject)
+{
+    const double largest = checked_largest(aspect, subject);
+    std::array<uint16_t, 3> s{};
+    for (size_t a = 0; a < 3; ++a)
+        s[a] = static_cast<uint16_t>(std::clamp(std::lround(32768.0 * aspect[a] / largest), 1L, 32768L));
+    return s;
+}
+
+std::string q8_triple(const std::array<uint16_t, 3> &v)
+{
+    std::ostringstream s;
+    for (size_t a = 0; a < 3; ++a)
+        s << (a ? "," : "") << static_cast<double>(v[a]) / 256.0;
+    return s.str();
 }
 
 } // namespace vsh

@@ -46,8 +46,19 @@ struct Volume {
     std::string aspect_string() const; // "1:1:2"
 };
 
-// Gradient weights for a voxel spacing: w_a = max spacing / spacing_a, which must be an
-// integer 1..16 (1:1:2 -> 2, 2, 1).  Throws Error(subject, ...) otherwise.
-std::array<uint8_t, 3> gradient_weights(const std::array<double, 3> &aspect, const std::string &subject);
+// The largest spacing over the smallest may be at most this (the gradient weights' range).
+constexpr double max_spacing_ratio = 16.0;
+
+// Gradient weights for a voxel spacing, UQ8.8 (normalize.h): w_a = round(256 max spacing /
+// spacing_a), 256 .. 4096 (1:1:2 -> 512, 512, 256; 0.957:0.957:1.5 -> 401, 401, 256).  Throws
+// Error(subject, ...) for a spacing that is not a positive number or a ratio above 16.
+std::array<uint16_t, 3> gradient_weights(const std::array<double, 3> &aspect, const std::string &subject);
+
+// The renderer's spacing, UQ8.8 (render.h): round(32768 spacing_a / max spacing), so the largest
+// is 32768 and every ratio is kept to within 2^-12; the same checks as gradient_weights.
+std::array<uint16_t, 3> render_spacing(const std::array<double, 3> &aspect, const std::string &subject);
+
+// Three UQ8.8 values as decimals, e.g. weights 512, 512, 256 -> "2,2,1", 401 -> "1.566".
+std::string q8_triple(const std::array<uint16_t, 3> &v);
 
 } // namespace vsh
