@@ -21,10 +21,11 @@ DESTDIR ?=
 BUILD   ?= build
 # SAN=1: the host library and tests again, under AddressSanitizer and
 # UndefinedBehaviorSanitizer with no recovery (a signed overflow, a shift out
-# of range or a read outside a table is a failure), into build/host-san/.
+# of range, a float-to-int conversion out of range or a read outside a table
+# is a failure), into build/host-san/.
 SAN     ?=
 HOST    := $(BUILD)/host$(if $(SAN),-san)
-SANITIZERS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+SANITIZERS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g
 SAN_FLAGS := $(if $(SAN),$(SANITIZERS))
 
 CC  ?= gcc
@@ -270,6 +271,7 @@ CHECK_STEPS :=
 -include tests/badinput/badinput.mk
 -include tests/fuzz/fuzz.mk
 -include tests/slab/slab.mk
+-include tests/fault/fault.mk
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)

@@ -79,9 +79,15 @@ vsh_status vsh_nvol_parse_header(const uint8_t header[VSH_NVOL_HEADER_BYTES], si
 vsh_status vsh_nvol_decode(const vsh_nvol_info *info, const uint8_t *payload, size_t first, size_t count,
                            uint32_t *out)
 {
-    size_t i;
+    size_t i, voxels;
     if (info == NULL || payload == NULL || out == NULL)
         return VSH_ERR_NULL;
+    /* The info may not come from vsh_nvol_parse_header: its byte order and its voxel count
+       (which bounds 4 * (first + count), so the offset cannot wrap) are checked again. */
+    if (info->byte_order > 1u)
+        return VSH_ERR_RANGE;
+    if (count_voxels(info->nx, info->ny, info->nz, &voxels) != VSH_OK || voxels != info->voxels)
+        return VSH_ERR_RANGE;
     if (first > info->voxels || count > info->voxels - first)
         return VSH_ERR_RANGE;
     payload += first * 4u;
@@ -128,6 +134,8 @@ vsh_status vsh_nvol_encode(uint32_t byte_order, const uint32_t *words, size_t co
         return VSH_ERR_NULL;
     if (byte_order > 1u)
         return VSH_ERR_RANGE;
+    if (count > SIZE_MAX / 4u) /* 4 * count bytes of output must be addressable */
+        return VSH_ERR_OVERFLOW;
     for (i = 0; i < count; ++i, out += 4) {
         if (byte_order == VSH_NVOL_BIG_ENDIAN) {
             put_be32(out, words[i]);

@@ -316,6 +316,25 @@ int vshi_render_view_ok(const vsh_render_view *v)
         return 0;
     if (v->ert_threshold == 0u || v->ert_threshold > VSH_RENDER_ERT_MAX)
         return 0;
+    {
+        /* The slice axes are the two others, i first, as vsh_render_view_init sets them. */
+        uint32_t si, sj;
+        slice_axes((uint32_t)v->axis, &si, &sj);
+        if ((uint32_t)v->axis_i != si || (uint32_t)v->axis_j != sj)
+            return 0;
+    }
+    {
+        /* The warp (Q24, render_warp.c): u = u0 + py du_dy + px du_dx in int64.  Positions
+         * within 2^40 (2^16 intermediate pixels) and steps within 2^38 (2^14 pixels per output
+         * pixel) keep |u| below 2^40 + 2 * 4096 * 2^38 < 2^52: no sum can overflow. */
+        const int64_t pos_max = (int64_t)1 << 40, step_max = (int64_t)1 << 38;
+        if (v->warp_u0 < -pos_max || v->warp_u0 > pos_max || v->warp_v0 < -pos_max || v->warp_v0 > pos_max)
+            return 0;
+        if (v->warp_du_dx < -step_max || v->warp_du_dx > step_max || v->warp_dv_dx < -step_max
+            || v->warp_dv_dx > step_max || v->warp_du_dy < -step_max || v->warp_du_dy > step_max
+            || v->warp_dv_dy < -step_max || v->warp_dv_dy > step_max)
+            return 0;
+    }
     return 1;
 }
 

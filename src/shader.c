@@ -138,6 +138,28 @@ vsh_q14 vsh_shader_code_nl(const vsh_shader *shader, uint32_t normal_code)
     return (vsh_q14)clamp_q14(tables_nl(shader, normal_code));
 }
 
+/* The fields a kernel indexes with, as vsh_shader_init could have left them: a known kernel with
+ * its layout, one or two sides, a material mask 2^k - 1 within the largest material table, the
+ * tables bound, and (LUT kernel) its LUT.  Whether the mask still fits the caller's own table
+ * cannot be known here (shade.h says not to change it). */
+static int shader_fields_ok(const vsh_shader *s)
+{
+    if (s->kernel < VSH_KERNEL_PAPER768 || s->kernel > VSH_KERNEL_LUT)
+        return 0;
+    if (s->kernel != VSH_KERNEL_LUT && kernel_layout(s->kernel) != s->layout)
+        return 0;
+    if (s->kernel == VSH_KERNEL_LUT && s->lut == NULL)
+        return 0;
+    if (s->sides != VSH_ONE_SIDED && s->sides != VSH_TWO_SIDED)
+        return 0;
+    if (s->tables == NULL || s->materials == NULL)
+        return 0;
+    if ((s->material_mask & (s->material_mask + 1u)) != 0u
+        || s->material_mask >= vsh_material_table_rows(VSH_MAX_MATERIALS))
+        return 0;
+    return 1;
+}
+
 /* Do the n-element spans at a (a_size bytes each) and b (b_size) share a byte? */
 static int spans_overlap(const void *a, size_t a_size, const void *b, size_t b_size, size_t n)
 {
@@ -155,13 +177,15 @@ vsh_status vsh_shade(const vsh_shader *shader, const uint32_t *voxels, uint32_t 
         return VSH_ERR_ALIGN;
     if (spans_overlap(voxels, sizeof *voxels, rgba, sizeof *rgba, n))
         return VSH_ERR_RANGE;
+    if (!shader_fields_ok(shader))
+        return VSH_ERR_RANGE;
     switch (shader->kernel) {
-    case VSH_KERNEL_PAPER768: vsh_kernel_paper768(shader, voxels, rgba, n); break;
-    case VSH_KERNEL_PAPER128: vsh_kernel_paper128(shader, voxels, rgba, n); break;
-    case VSH_KERNEL_QUARTER: vsh_kernel_quarter(shader, voxels, rgba, n); break;
-    case VSH_KERNEL_LUT: vsh_kernel_lut(shader, voxels, rgba, n); break;
+    case VSH_KERNEL_PAPER768: vsh_kernel_paper768(shader, voxels, rgba, n); return VSH_OK;
+    case VSH_KERNEL_PAPER128: vsh_kernel_paper128(shader, voxels, rgba, n); return VSH_OK;
+    case VSH_KERNEL_QUARTER: vsh_kernel_quarter(shader, voxels, rgba, n); return VSH_OK;
+    case VSH_KERNEL_LUT: vsh_kernel_lut(shader, voxels, rgba, n); return VSH_OK;
     }
-    return VSH_OK;
+    return VSH_ERR_RANGE; /* a kernel no init would have accepted: nothing written */
 }
 
 vsh_status vsh_shade_nl(const vsh_shader *shader, const uint32_t *voxels, vsh_q14 *nl, size_t n)

@@ -600,6 +600,16 @@ static void test_nvol(void **state)
     bad_info = info;
     bad_info.voxels = 3;
     BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&bad_info, bytes, 0, 4, out));
+    /* Tampered infos (issue 21): a byte order of 0xFFFFFFFF, and a voxel count that would let
+       4 * first wrap past the buffer. */
+    bad_info = info;
+    bad_info.byte_order = 0xFFFFFFFFu;
+    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&bad_info, bytes, 0, 6, out));
+    bad_info = info;
+    bad_info.voxels = SIZE_MAX;
+    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&bad_info, bytes, SIZE_MAX - 1u, 1, out));
+    if (sizeof(size_t) <= 8u)
+        BAD(VSH_ERR_OVERFLOW, bytes, sizeof bytes, vsh_nvol_encode(0, words, SIZE_MAX / 2u, bytes));
     assert_int_equal(vsh_nvol_decode(&info, bytes, 0, 6, out), VSH_OK);
     assert_memory_equal(out, words, sizeof words);
 }
@@ -799,6 +809,23 @@ static void test_render(void **state)
     b = p; b.ert_threshold = 0; bad_view(VSH_ERR_RANGE, &b);
     b = p; b.ert_threshold = VSH_RENDER_ERT_MAX + 1u; bad_view(VSH_ERR_RANGE, &b);
     assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
+    broken = view;
+    /* Views vsh_render_view_init would never make (issue 21): every field the renderer
+       indexes or adds with is checked, so none reaches render_warp.c's int64 sums. */
+    broken.axis_i = broken.axis;
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_render_workspace_size(&broken, &n));
+    broken = view;
+    broken.warp_u0 = INT64_MAX;
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_render_workspace_size(&broken, &n));
+    broken = view;
+    broken.warp_dv_dy = INT64_MIN;
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_render_workspace_size(&broken, &n));
+    broken = view;
+    broken.shear_i = INT32_MAX;
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_render_workspace_size(&broken, &n));
+    broken = view;
+    broken.k_first = view.nk;
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_render_workspace_size(&broken, &n));
     broken = view;
     broken.ni = 0; /* a view vsh_render_view_init would never make */
 

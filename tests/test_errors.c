@@ -286,6 +286,27 @@ static void test_shader_errors(void **state)
     assert_int_equal(vsh_shade(&sh, NULL, out, 4), VSH_ERR_NULL);
     assert_int_equal(vsh_shade(&sh, vox, NULL, 4), VSH_ERR_NULL);
     assert_int_equal(vsh_shade(&sh, vox, out, 4), VSH_OK);
+    {
+        /* A shader tampered with after init (issue 21): RANGE, and nothing written. */
+        vsh_shader bad = sh;
+        uint32_t untouched[4] = {7, 7, 7, 7};
+        bad.kernel = (vsh_kernel)77;
+        assert_int_equal(vsh_shade(&bad, vox, untouched, 4), VSH_ERR_RANGE);
+        bad = sh;
+        bad.material_mask = 0x12345u;
+        assert_int_equal(vsh_shade(&bad, vox, untouched, 4), VSH_ERR_RANGE);
+        bad = sh;
+        bad.material_mask = 0xFFFFu; /* 2^16 - 1: beyond the largest material table */
+        assert_int_equal(vsh_shade(&bad, vox, untouched, 4), VSH_ERR_RANGE);
+        bad = sh;
+        bad.layout = VSH_LAYOUT_PAPER768;
+        assert_int_equal(vsh_shade(&bad, vox, untouched, 4), VSH_ERR_RANGE);
+        bad = sh;
+        bad.sides = (vsh_sides)9;
+        assert_int_equal(vsh_shade(&bad, vox, untouched, 4), VSH_ERR_RANGE);
+        for (int i = 0; i < 4; ++i)
+            assert_int_equal(untouched[i], 7);
+    }
     assert_int_equal(vsh_shade_nl(NULL, vox, nl, 4), VSH_ERR_NULL);
     assert_int_equal(vsh_shade_nl(&sh, NULL, nl, 4), VSH_ERR_NULL);
     assert_int_equal(vsh_shade_nl(&sh, vox, NULL, 4), VSH_ERR_NULL);

@@ -53,7 +53,11 @@ typedef struct vsh_shader_config {
     vsh_sides sides;
 } vsh_shader_config;
 
-/* Treat as opaque; filled by vsh_shader_init. */
+/* Treat as opaque; filled by vsh_shader_init and vsh_shader_set_light, never by the caller.
+ * vsh_shade validates what it can (VSH_ERR_RANGE, nothing written): an unknown kernel, a
+ * kernel/layout mismatch, bad sides, NULL tables, a material_mask that is not 2^k - 1 within
+ * VSH_MAX_MATERIALS rows.  It cannot see the size of the caller's material table: a
+ * material_mask made larger than vsh_shader_init set it reads beyond that table. */
 typedef struct vsh_shader {
     vsh_kernel kernel;
     vsh_layout layout;

@@ -160,3 +160,63 @@ for i, z in enumerate([0.0, 2.0, 6.0, 8.0]):  # 4.0 is missing
 for i, z in enumerate([0.0, 2.0, 4.0]):
     dicom("dicom_mixed/im%d.dcm" % (i + 1), 4, 4 if i < 2 else 5, z, 20 + i)
 put("dicom_garbage.dcm", b"\0" * 128 + b"DICM" + b"\xff" * 40)
+
+# ---- round two (issue 21): nesting, NRRD header walkarounds, DICOM sizes
+put("scene_deep_nesting.json", '{"volume": ' + "[" * 10000 + "]" * 10000 + "}")
+put("scene_deep_objects.json", '{"volume": ' + '{"a": ' * 5000 + "1" + "}" * 5000 + "}")
+nrrd_u8 = "NRRD0004\ntype: uchar\ndimension: 3\n"
+put("nrrd_data_file_two_spaces.nhdr", nrrd_u8 + "sizes: 64 64 64\nencoding: raw\ndata file:  /dev/zero\n")
+put("nrrd_data_file_tab.nhdr", nrrd_u8 + "sizes: 64 64 64\nencoding: raw\ndatafile:\t/dev/zero\n")
+put("nrrd_data_file_stdin.nhdr", nrrd_u8 + "sizes: 2 2 2\nencoding: raw\ndata file: -\n")
+put("nrrd_padded_data_file.nhdr", "NRRD0004\n" + "# " + "p" * 70000 + "\ntype: uchar\ndimension: 3\nsizes: 64 64 64\n"
+    "encoding: raw\ndata file: /dev/zero\n")
+put("nrrd_padded_sizes.nrrd", "NRRD0004\n" + "# " + "p" * 70000 + "\ntype: uchar\ndimension: 3\n"
+    "sizes: 2048 2048 2048\nencoding: raw\n\n" + "x" * 16)
+put("nrrd_cr_lines.nrrd", "NRRD0004\rtype: uchar\rdimension: 3\rsizes: 100000 100000 100000\rencoding: raw\r\rxxxx")
+put("nrrd_sizes_no_space.nrrd", nrrd_u8 + "sizes:100000 100000 100000\nencoding: raw\n\nxxxx")
+put("nrrd_key_values.nrrd", "NRRD0004\n" + "k:=v\n" * 5000 + "type: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n" + "x" * 8)
+put("nrrd_header_endless.nrrd", "NRRD0004\ntype: uchar\n" + ("# " + "e" * 1000 + "\n") * 300)
+put("nrrd_sizes_plus_word.nrrd", nrrd_u8 + "sizes: 8 8 8x\nencoding: raw\n\n" + "x" * 512)
+put("nrrd_pnm_inside.nrrd", "P5\n100000 100000\n255\n" + "x" * 16)
+put("nrrd_huge_space_direction.nrrd", nrrd_u8 + "sizes: 2 2 2\nspace dimension: 3\n"
+    "space directions: (1e308,1e308,0) (0,1,0) (0,0,1)\nencoding: raw\n\n" + "x" * 8)
+put("nrrd_byte_skip_huge.nrrd", nrrd_u8 + "sizes: 2 2 2\nbyte skip: 1e300\nencoding: raw\n\n" + "x" * 8)
+put("scene_nrrd_byte_skip.json", scene(volume='{"path": "nrrd_byte_skip_huge.nrrd", "format": "nrrd"}'))
+
+
+# DICOM written byte by byte (explicit VR little endian), for what dump2dcm cannot write.
+def element(group, elem, vr, value):
+    if vr in ("OB", "OW", "SQ", "UN", "UT"):
+        return struct.pack("<HH2sHI", group, elem, vr.encode(), 0, len(value)) + value
+    return struct.pack("<HH2sH", group, elem, vr.encode(), len(value)) + value
+
+
+def dicom_bytes(dataset, xfer="1.2.840.10008.1.2.1"):
+    def ui(text):
+        b = text.encode()
+        return b + b"\0" * (len(b) % 2)
+    meta = (element(2, 1, "OB", b"\0\1") + element(2, 2, "UI", ui("1.2.840.10008.5.1.4.1.1.2"))
+            + element(2, 3, "UI", ui("1.2.3.4.99")) + element(2, 0x10, "UI", ui(xfer)))
+    meta = element(2, 0, "UL", struct.pack("<I", len(meta))) + meta
+    return b"\0" * 128 + b"DICM" + meta + dataset
+
+
+image_head = (element(0x28, 2, "US", struct.pack("<H", 1)) + element(0x28, 4, "CS", b"MONOCHROME2 ")
+              + element(0x28, 0x10, "US", struct.pack("<H", 4)) + element(0x28, 0x11, "US", struct.pack("<H", 4))
+              + element(0x28, 0x100, "US", struct.pack("<H", 16)) + element(0x28, 0x101, "US", struct.pack("<H", 16))
+              + element(0x28, 0x102, "US", struct.pack("<H", 15)) + element(0x28, 0x103, "US", struct.pack("<H", 0)))
+levels = 10000
+open_sq = struct.pack("<HH2sHI", 0x40, 0xA730, b"SQ", 0, 0xFFFFFFFF) + struct.pack("<HHI", 0xFFFE, 0xE000, 0xFFFFFFFF)
+close_sq = struct.pack("<HHI", 0xFFFE, 0xE00D, 0) + struct.pack("<HHI", 0xFFFE, 0xE0DD, 0)
+put("dicom_deep_nesting.dcm", dicom_bytes(open_sq * levels + close_sq * levels + image_head
+                                          + element(0x7FE0, 0x10, "OW", bytes(32))))
+# The same nesting with defined lengths (no delimiters to count), built from the inside out.
+inner = b""
+for _ in range(5000):
+    item = struct.pack("<HHI", 0xFFFE, 0xE000, len(inner)) + inner
+    inner = struct.pack("<HH2sHI", 0x40, 0xA730, b"SQ", 0, len(item)) + item
+put("dicom_deep_defined.dcm", dicom_bytes(inner + image_head + element(0x7FE0, 0x10, "OW", bytes(32))))
+put("dicom_pixels_truncated.dcm", dicom_bytes(image_head + element(0x7FE0, 0x10, "OW", bytes(2))))
+put("dicom_frames_huge.dcm", dicom_bytes(element(0x28, 8, "IS", b"99999999999 ") + image_head
+                                         + element(0x7FE0, 0x10, "OW", bytes(32))))
+put("dicom_deflated.dcm", dicom_bytes(b"\x01\x02", xfer="1.2.840.10008.1.2.1.99"))

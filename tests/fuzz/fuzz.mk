@@ -24,7 +24,7 @@ FUZZ_SMOKE_RUNS_api   ?= 12000
 FUZZ_OUT           := $(BUILD)/fuzz
 FUZZ_CC            ?= clang
 FUZZ_CXX           ?= clang++
-FUZZ_SAN      := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1
+FUZZ_SAN      := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1
 FUZZ_INSTR    := $(FUZZ_SAN) -fsanitize=fuzzer-no-link
 FUZZ_INC      := -Iinclude -Iport -Iport/posix
 FUZZ_LIB_CFLAGS := -std=c99 -Wall -Wextra $(FUZZ_INC) -DVSH_OPT_ROM_TABLES=1 $(VSH_DEFS) $(FUZZ_INSTR)
@@ -34,8 +34,10 @@ FUZZ_RUN_FLAGS := -timeout=20 -rss_limit_mb=2048 -max_len=8192 -print_final_stat
 # Teem 1.12 leaks on several error paths (its gzip state, airArrays of failed parses); it is
 # built without frame pointers, so LeakSanitizer cannot tell its leaks by their stacks: the NRRD
 # target runs without leak detection (memory errors and crashes are still findings).
-FUZZ_FLAGS_nrrd := -detect_leaks=0
+FUZZ_FLAGS_nrrd := -detect_leaks=0 -dict=tests/fuzz/nrrd.dict
 FUZZ_ENV_nrrd   := ASAN_OPTIONS=detect_leaks=0
+# Dictionaries (issue 21): nesting openers, header field spacings, device paths.
+FUZZ_FLAGS_scene := -dict=tests/fuzz/scene.dict
 
 FUZZ_LIB_OBJ := $(patsubst src/%.c,$(FUZZ_OUT)/obj/lib/%.o,$(CORE_SRC) $(HOSTONLY_SRC)) \
                 $(patsubst src/%.c,$(FUZZ_OUT)/obj/counted/%.o,$(COUNTED_SRC)) \
@@ -43,10 +45,10 @@ FUZZ_LIB_OBJ := $(patsubst src/%.c,$(FUZZ_OUT)/obj/lib/%.o,$(CORE_SRC) $(HOSTONL
                 $(FUZZ_OUT)/obj/lib/gen/vsh_rom_tables.o
 # The tool parts the readers reach (the scene reader's NRRD header and built-in volumes pull in
 # the demo's volumes and the renderer); add a part here when a link says a symbol is missing.
-FUZZ_TOOL_PARTS := atomic_file cmd_demo demo dicom_io figures generate heatmap image_out kernel_table kernel_trad \
-                   kernels layout_tables light_setup nrrd_io nvol_io parse plan_volume raw_io raw_slab_reader \
+FUZZ_TOOL_PARTS := atomic_file cmd_demo demo dicom_io dicom_nesting figures generate heatmap image_out kernel_table kernel_trad \
+                   kernels layout_tables light_setup nrrd_header_check nrrd_io nvol_io parse plan_volume raw_io raw_slab_reader \
                    reference render_png render_progress render_run render_scene scene scene_json stack_io stats \
-                   text_table volume
+                   sys_io text_table volume
 FUZZ_TOOL_OBJ := $(patsubst %,$(FUZZ_OUT)/obj/vsh/%.o,$(FUZZ_TOOL_PARTS))
 FUZZ_ARCHIVE  := $(FUZZ_OUT)/libvsh_fuzz.a
 FUZZ_BINS     := $(addprefix $(FUZZ_OUT)/fuzz_,$(FUZZ_TARGETS))

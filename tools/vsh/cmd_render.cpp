@@ -9,6 +9,7 @@
 #include <iostream>
 #include <optional>
 
+#include "atomic_file.hpp"
 #include "error.hpp"
 #include "heatmap.hpp"
 #include "nvol_io.hpp"
@@ -145,7 +146,15 @@ void run_render(const RenderOptions &o)
 {
     auto given = [&](const char *name) { return o.app && o.app->get_option(name)->count() > 0; };
 
-    // Every option is checked before the volume is read.
+    // Every option is checked before the volume is read; no output may overwrite an input or
+    // another output of the same command.
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const std::string &in : o.inputs)
+        if (std::error_code ec; std::filesystem::exists(in, ec))
+            files.emplace_back("volume", in);
+    files.emplace_back("-o", o.output);
+    files.emplace_back("--write-vshn", o.write_vshn);
+    require_distinct_files(files);
     std::optional<std::pair<RenderMethod, RenderMethod>> pair;
     if (!o.compare.empty())
         pair = parse_pair(o.compare);

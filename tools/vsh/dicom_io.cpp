@@ -20,6 +20,7 @@
 #include <dcmtk/dcmjpls/djdecode.h>
 #include <dcmtk/oflog/oflog.h>
 
+#include "dicom_nesting.hpp"
 #include "error.hpp"
 #include "parse.hpp"
 #include "progress.hpp"
@@ -72,6 +73,8 @@ std::unique_ptr<DcmFileFormat> load(const std::string &file)
         throw Error(file, "no such file");
     if (!std::filesystem::is_regular_file(file, ec))
         throw Error(file, "not a regular file");
+    // DCMTK reads a sequence by recursion: too deep a nesting would overflow the stack.
+    check_dicom_nesting(file);
     auto ff = std::make_unique<DcmFileFormat>();
     const OFCondition c = ff->loadFile(file.c_str());
     if (c.bad())
@@ -98,11 +101,35 @@ Slice describe(const std::string &file, DcmDataset &ds)
         s.key.has_position = true;
         s.key.position = loc;
     }
+    if (s.key.has_position && !std::isfinite(s.key.position))
+        throw Error(file, "its slice position (ImagePositionPatient along the slice normal) overflows a double");
     if (!get_doubles(ds, DCM_PixelSpacing, s.pixel_spacing, 2))
         s.pixel_spacing[0] = s.pixel_spacing[1] = 0.0;
     get_doubles(ds, DCM_SliceThickness, &s.thickness, 1);
     get_doubles(ds, DCM_SpacingBetweenSlices, &s.between, 1);
     return s;
+}
+
+// Uncompressed pixel data must hold every pixel the header claims: DCMTK would pad a truncated
+// one with zeros and report success.
+void check_native_pixel_length(const std::string &file, DcmDataset &ds, uint64_t pixels)
+{
+    DcmElement *data = nullptr;
+    if (ds.findAndGetElement(DCM_PixelData, data).bad() || !data)
+        throw Error(file, "has no pixel data");
+    const Uint32 length = data->getLength();
+    if (length == DCM_UndefinedLength || DcmXfer(ds.getOriginalXfer()).isEncapsulated())
+        return; // compressed fragments: the codec reports a short frame
+    Uint16 bits = 0, samples = 1;
+    if (ds.findAndGetUint16(DCM_BitsAllocated, bits).bad() || bits == 0)
+        return; // DicomImage says what is missing
+    if (ds.findAndGetUint16(DCM_SamplesPerPixel, samples).bad() || samples == 0)
+        samples = 1;
+    const uint64_t need = (pixels * samples * bits + 7) / 8;
+    if (length < need)
+        throw Error(file, "its pixel data is truncated: " + std::to_string(length) + " bytes, but "
+                              + std::to_string(pixels) + " pixels of " + std::to_string(bits) + " bits need "
+                              + std::to_string(need));
 }
 
 // The modality values of every frame of one file, and their size.
@@ -126,14 +153,21 @@ Pixels read_pixels(const std::string &file, DcmFileFormat &ff)
     // The header's size against the voxel limit, before DCMTK allocates for the pixels.
     DcmDataset &ds = *ff.getDataset();
     Uint16 rows = 0, columns = 0;
-    Sint32 frames = 1;
     if (ds.findAndGetUint16(DCM_Rows, rows).bad() || ds.findAndGetUint16(DCM_Columns, columns).bad())
         throw Error(file, "has no Rows and Columns: not an image");
-    if (ds.findAndGetSint32(DCM_NumberOfFrames, frames).bad())
-        frames = 1;
-    if (frames < 1)
-        throw Error(file, "NumberOfFrames is " + std::to_string(frames));
-    check_voxel_count(file, columns, rows, static_cast<uint64_t>(frames), 4);
+    // NumberOfFrames is an integer string: read as text, so 99999999999 is not wrapped to 32 bits.
+    uint64_t frames = 1;
+    OFString frames_text;
+    if (ds.findAndGetOFString(DCM_NumberOfFrames, frames_text).good() && !frames_text.empty()) {
+        std::string t = frames_text.c_str();
+        t.erase(0, t.find_first_not_of(' '));
+        t.erase(t.find_last_not_of(' ') + 1);
+        if (t.empty() || t.size() > 12 || t.find_first_not_of("0123456789") != std::string::npos || std::stoull(t) < 1)
+            throw Error(file, "NumberOfFrames is '" + t + "', not a whole number from 1 to 999999999999");
+        frames = std::stoull(t);
+    }
+    check_voxel_count(file, columns, rows, frames, 4);
+    check_native_pixel_length(file, ds, uint64_t(rows) * columns * frames);
     DicomImage image(&ff, ff.getDataset()->getOriginalXfer());
     if (image.getStatus() != EIS_Normal)
         throw Error(file, std::string("cannot decode the pixels: ") + DicomImage::getString(image.getStatus()));
@@ -303,6 +337,10 @@ Volume read_dicom_series(const std::vector<std::string> &files, const std::strin
         std::vector<double> sorted = steps;
         std::sort(sorted.begin(), sorted.end());
         dz = sorted[sorted.size() / 2];
+        for (size_t i = 0; i < steps.size(); ++i)
+            if (!std::isfinite(steps[i]))
+                throw Error(slices[order[i + 1]].file, "its slice position is too far from the previous slice's ("
+                                                           + slices[order[i]].file + "): the distance overflows a double");
         // A step half again the median's is a gap: a slice of the series is not among the files.
         for (size_t i = 0; i < steps.size(); ++i)
             if (steps[i] > 1.5 * dz)

@@ -5,6 +5,7 @@
 
 #include "atomic_file.hpp"
 #include "error.hpp"
+#include "render_png.hpp"
 
 extern "C" {
 #include "volshade/voxel.h"
@@ -28,19 +29,8 @@ void write_slice_png(const std::string &path, const std::vector<uint32_t> &rgba,
     }
 
     AtomicFile file(path);
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out)
-        throw Error(path, "OpenImageIO has no writer for it: " + OIIO::geterror());
-    const OIIO::ImageSpec spec(static_cast<int>(nx), static_cast<int>(ny), 3, OIIO::TypeDesc::UINT8);
-    if (!out->open(file.temp_path().string(), spec))
-        throw Error(path, "cannot open " + file.temp_path().string() + ": " + out->geterror());
-    if (!out->write_image(OIIO::TypeDesc::UINT8, pixels.data())) {
-        const std::string why = out->geterror();
-        out->close();
-        throw Error(path, "write failed: " + why);
-    }
-    if (!out->close())
-        throw Error(path, "close failed: " + out->geterror());
+    const std::vector<unsigned char> encoded = encode_image(path, nx, ny, pixels.data());
+    file.append(encoded.data(), encoded.size());
     file.commit();
 }
 

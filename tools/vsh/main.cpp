@@ -9,9 +9,11 @@
 #include "cmd_tables.hpp"
 #include "commands.hpp"
 #include "error.hpp"
+#include "sys_io.hpp"
 
 int main(int argc, char **argv)
 {
+    vsh::sys::start_counting_allocations(); // the fault-injection build's allocation count starts here
     try {
         CLI::App app{"vsh - host tool of volshade, fixed-point volume shading without multiplications"};
         app.require_subcommand(1);

@@ -19,6 +19,7 @@
 
 #include "atomic_file.hpp"
 #include "error.hpp"
+#include "nrrd_header_check.hpp"
 #include "parse.hpp"
 
 namespace vsh {
@@ -115,65 +116,6 @@ unsigned first_volume_axis(const std::string &path, const Nrrd &n)
     return 0;
 }
 
-// What must hold before Teem reads the data (Teem would allocate what the header claims, and
-// read a detached "data file" whatever it is): the voxel count of "sizes" within the limit and
-// a detached data file that is a regular file.  Only these two fields are looked at (in the
-// header's first 64 KiB); everything else, and every syntax error, is Teem's to report.
-void prescan_header(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error(path, "cannot open for reading");
-    std::string line;
-    size_t read = 0;
-    while (read < 65536 && std::getline(in, line)) {
-        read += line.size() + 1;
-        if (!line.empty() && line.back() == '\r')
-            line.pop_back();
-        if (line.empty())
-            break;
-        const size_t colon = line.find(": ");
-        if (colon == std::string::npos || line[0] == '#')
-            continue;
-        std::string field = line.substr(0, colon);
-        std::transform(field.begin(), field.end(), field.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-        const std::string value = line.substr(colon + 2);
-        if (field == "sizes") {
-            uint64_t count = 1;
-            bool numbers = true, overflow = false;
-            std::istringstream words(value);
-            std::string w;
-            while (words >> w) {
-                if (w.empty() || w.find_first_not_of("0123456789") != std::string::npos) {
-                    numbers = false; // not a count: Teem's parser says what is wrong with it
-                    break;
-                }
-                if (w.size() > 19) // more digits than any 64-bit count has
-                    throw Error(path, "sizes " + value + ": " + w + " does not fit 64 bits");
-                const uint64_t v = std::stoull(w);
-                if (v != 0 && count > std::numeric_limits<uint64_t>::max() / v)
-                    overflow = true;
-                else
-                    count *= v;
-            }
-            if (numbers && overflow)
-                throw Error(path, "sizes " + value + ": the voxel count overflows 64 bits");
-            if (numbers && count > max_voxels())
-                throw Error(path, "sizes " + value + ": " + std::to_string(count) + " voxels, over the limit of "
-                                      + std::to_string(max_voxels()) + " (--max-voxels or VSH_MAX_VOXELS)");
-        } else if (field == "data file" || field == "datafile") {
-            if (value.rfind("LIST", 0) == 0 || value.find('%') != std::string::npos)
-                throw Error(path, "detached data in several files (data file: " + value + ") is not read here");
-            std::filesystem::path data(value);
-            if (data.is_relative())
-                data = std::filesystem::path(path).parent_path() / data;
-            std::error_code ec;
-            if (std::filesystem::exists(data, ec) && !std::filesystem::is_regular_file(data, ec))
-                throw Error(path, "its data file " + data.string() + " is not a regular file");
-        }
-    }
-}
-
 } // namespace
 
 bool is_nrrd_name(const std::string &path)
@@ -190,7 +132,7 @@ Volume read_nrrd(const std::string &path)
         throw Error(path, ec ? ec.message() : "no such regular file");
 
     // The header's sizes and data file first, before Teem allocates for the data they claim.
-    prescan_header(path);
+    check_nrrd_header(path);
 
     std::unique_ptr<Nrrd, NrrdNuke> n(nrrdNew());
     if (!n)
@@ -210,6 +152,8 @@ Volume read_nrrd(const std::string &path)
     for (unsigned a = 0; a < axes; ++a) {
         size[a] = n->axis[first + a].size;
         spacing[a] = axis_spacing(*n, first + a);
+        if (!std::isfinite(spacing[a]))
+            throw Error(path, "axis " + std::to_string(first + a) + ": its spacing (or space direction) overflows a double");
         if (size[a] == 0 || size[a] > 0xFFFFFFFFu)
             throw Error(path, "axis " + std::to_string(first + a) + " has " + std::to_string(size[a]) + " samples");
     }

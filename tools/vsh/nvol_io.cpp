@@ -133,15 +133,7 @@ void write_nvol(const NormalizedVolume &v, const std::string &path)
     if (!std::filesystem::is_directory(folder, ec))
         throw Error(path, "folder " + folder.string() + " does not exist");
     AtomicFile file(path);
-    {
-        std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw Error(path, "cannot create " + file.temp_path().string());
-        out.write(reinterpret_cast<const char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-        out.close();
-        if (!out)
-            throw Error(path, "write failed (disk full?)");
-    }
+    file.append(bytes.data(), bytes.size());
     file.commit();
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "error.hpp"
+#include "volume.hpp"
 
 namespace vsh {
 namespace {
@@ -162,6 +163,9 @@ std::array<double, 3> parse_aspect(const std::string &text, const std::string &o
     for (double s : v)
         if (!(s > 0.0))
             throw Error(option, "every spacing must be positive, got '" + text + "'");
+    // Every source's --aspect meets the same rule the volumes' own spacings do (integer
+    // gradient-weight ratios), so none is rounded or clamped without a word.
+    gradient_weights(v, option);
     return v;
 }
 

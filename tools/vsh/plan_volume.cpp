@@ -160,8 +160,9 @@ NrrdHeader read_nrrd_header(const std::filesystem::path &file)
             h.data_file = p.is_relative() ? file.parent_path() / p : p;
         } else if (field == "byte skip") {
             const std::vector<double> v = numbers(value);
-            if (v.size() != 1 || std::floor(v[0]) != v[0] || v[0] < -1)
-                fail("byte skip '" + value + "': expected a whole number >= -1");
+            // Bounded before the conversion: a double beyond int64_t (1e300) is undefined behaviour.
+            if (v.size() != 1 || std::floor(v[0]) != v[0] || !(v[0] >= -1 && v[0] <= 9007199254740992.0))
+                fail("byte skip '" + value + "': expected a whole number from -1 to 2^53");
             byte_skip = int64_t(v[0]);
         } else if (field == "line skip") {
             if (value != "0")

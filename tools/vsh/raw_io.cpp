@@ -1,6 +1,11 @@
 // raw_io.cpp - reading and writing raw volume files, with exact size checks and byte swapping.
 #include "raw_io.hpp"
 
+#include <cerrno>
+#include <cstring>
+
+#include <fcntl.h>
+
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -8,6 +13,7 @@
 
 #include "atomic_file.hpp"
 #include "error.hpp"
+#include "sys_io.hpp"
 #include "parse.hpp"
 
 namespace vsh {
@@ -45,13 +51,16 @@ Volume read_raw(const std::string &path, const std::string &name, const std::arr
                               + (size < want ? ": truncated, or the dimensions are wrong" : ""));
     Volume volume(name, dims[0], dims[1], dims[2], type, aspect);
 
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error(path, "cannot open for reading");
-    in.read(reinterpret_cast<char *>(volume.bytes.data()), static_cast<std::streamsize>(volume.bytes.size()));
-    if (static_cast<size_t>(in.gcount()) != volume.bytes.size())
-        throw Error(path, "short read: got " + std::to_string(in.gcount()) + " of "
-                              + std::to_string(volume.bytes.size()) + " bytes");
+    const int fd = sys::open(path.c_str(), O_RDONLY);
+    if (fd < 0)
+        throw Error(path, std::string("cannot open for reading: ") + std::strerror(errno));
+    try {
+        sys::read_all(fd, volume.bytes.data(), volume.bytes.size(), path);
+    } catch (...) {
+        sys::close(fd);
+        throw;
+    }
+    sys::close(fd);
     if (scalar_bytes(type) == 2 && order != native_byte_order())
         swap_pairs(volume.bytes);
     return volume;
@@ -70,15 +79,7 @@ void write_raw(const Volume &volume, const std::string &path, ByteOrder order)
         swap_pairs(bytes);
 
     AtomicFile file(path);
-    {
-        std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw Error(path, "cannot create " + file.temp_path().string());
-        out.write(reinterpret_cast<const char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-        out.close();
-        if (!out)
-            throw Error(path, "write failed (disk full?)");
-    }
+    file.append(bytes.data(), bytes.size());
     file.commit();
 }
 

@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
@@ -73,6 +74,32 @@ RgbImage side_by_side(const std::vector<const RgbImage *> &panels, const std::ve
     return out;
 }
 
+std::vector<unsigned char> encode_image(const std::string &path, uint32_t width, uint32_t height, const uint8_t *rgb)
+{
+    // Into memory, then written by AtomicFile: OpenImageIO's own file writes do not report a
+    // failed write or close (a full disk gave a truncated PNG and "wrote").
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out)
+        throw Error(path, "OpenImageIO has no writer for this name: " + OIIO::geterror());
+    if (!out->supports("ioproxy"))
+        throw Error(path, std::string("OpenImageIO's ") + out->format_name() + " writer cannot write to memory");
+    if (!out->set_ioproxy(&memory))
+        throw Error(path, "OpenImageIO refused the memory output: " + out->geterror());
+    const OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), 3, OIIO::TypeDesc::UINT8);
+    if (!out->open(path, spec))
+        throw Error(path, "cannot encode the image: " + out->geterror());
+    if (!out->write_image(OIIO::TypeDesc::UINT8, rgb)) {
+        const std::string why = out->geterror();
+        out->close();
+        throw Error(path, "cannot encode the image: " + why);
+    }
+    if (!out->close())
+        throw Error(path, "cannot encode the image: " + out->geterror());
+    return bytes;
+}
+
 void write_png(const RgbImage &image, const std::string &path)
 {
     if (image.width == 0 || image.height == 0)
@@ -84,19 +111,8 @@ void write_png(const RgbImage &image, const std::string &path)
         throw Error(path, "folder " + folder.string() + " does not exist");
 
     AtomicFile file(path);
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out)
-        throw Error(path, "OpenImageIO has no writer for this name: " + OIIO::geterror());
-    const OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3, OIIO::TypeDesc::UINT8);
-    if (!out->open(file.temp_path().string(), spec))
-        throw Error(path, "cannot open " + file.temp_path().string() + ": " + out->geterror());
-    if (!out->write_image(OIIO::TypeDesc::UINT8, image.rgb.data())) {
-        const std::string why = out->geterror();
-        out->close();
-        throw Error(path, "write failed: " + why);
-    }
-    if (!out->close())
-        throw Error(path, "close failed: " + out->geterror());
+    const std::vector<unsigned char> encoded = encode_image(path, image.width, image.height, image.rgb.data());
+    file.append(encoded.data(), encoded.size());
     file.commit();
 }
 

@@ -31,8 +31,12 @@ bool draw_text(RgbImage &image, int x, int y, const std::string &text, int size,
 RgbImage side_by_side(const std::vector<const RgbImage *> &panels, const std::vector<std::string> &captions,
                       uint32_t gap = 8, std::array<uint8_t, 3> background = {32, 32, 32});
 
+// An RGB8 image (row-major, 3 bytes per pixel) encoded in memory in the format path's name
+// asks for (.png, ...) by OpenImageIO; throws Error(path, ...).
+std::vector<unsigned char> encode_image(const std::string &path, uint32_t width, uint32_t height, const uint8_t *rgb);
+
 // Writes an RGB8 PNG under a temporary name in the same folder, renamed to path when complete;
-// on failure or SIGINT/SIGTERM during the write the temporary file is removed, so path is
+// every write, the fsync and the close checked; on failure or a terminating signal during the write the temporary file is removed, so path is
 // either the old file or the complete new one.  Throws Error(path, ...).
 void write_png(const RgbImage &image, const std::string &path);
 

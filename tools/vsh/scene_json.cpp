@@ -214,6 +214,39 @@ private:
     std::string ptr_;
 };
 
+// Scene files nest a few levels; nlohmann's dump() (used in error text) and its destructor
+// recurse, so deeper documents are refused before they are parsed: a stack overflow otherwise.
+constexpr size_t max_json_depth = 64;
+
+// The deepest array/object nesting of `text`, outside strings; stops counting past the limit.
+void check_json_depth(const std::string &text, const std::string &file)
+{
+    size_t depth = 0, line = 1;
+    bool in_string = false, escaped = false;
+    for (char c : text) {
+        if (c == '\n')
+            ++line;
+        if (in_string) {
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                in_string = false;
+            continue;
+        }
+        if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > max_json_depth)
+                throw Error(file, "line " + std::to_string(line) + ": nested more than "
+                                      + std::to_string(max_json_depth) + " arrays or objects deep (a scene needs a few)");
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+}
+
 // Parses strictly; a key given twice in one object is an error at its pointer (nlohmann would
 // silently keep the last).
 json parse_strict(const std::string &text, const std::string &file)
@@ -225,6 +258,7 @@ json parse_strict(const std::string &text, const std::string &file)
         bool in_member = false; // between a key and the end of its value
         size_t index = 0;
     };
+    check_json_depth(text, file);
     std::vector<Frame> stack;
     // Where the parser is: the member or element being read.
     auto pointer = [&] {

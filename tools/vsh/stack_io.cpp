@@ -182,7 +182,7 @@ std::unique_ptr<OIIO::ImageInput> open_image(const std::string &file)
 {
     std::error_code ec;
     if (!std::filesystem::exists(file, ec))
-        throw Error(file, "no such file");
+        throw Error(file, ec ? ec.message() : "no such file"); // a symlink loop says so
     if (!std::filesystem::is_regular_file(file, ec))
         throw Error(file, "not a regular file");
     std::unique_ptr<OIIO::ImageInput> in;
