@@ -146,7 +146,8 @@ static int shader_fields_ok(const vsh_shader *s)
 {
     if (s->kernel < VSH_KERNEL_PAPER768 || s->kernel > VSH_KERNEL_LUT)
         return 0;
-    if (s->kernel != VSH_KERNEL_LUT && kernel_layout(s->kernel) != s->layout)
+    if (vsh_tables_size(s->layout) == 0u
+        || (s->kernel != VSH_KERNEL_LUT && kernel_layout(s->kernel) != s->layout))
         return 0;
     if (s->kernel == VSH_KERNEL_LUT && s->lut == NULL)
         return 0;

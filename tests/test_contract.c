@@ -609,7 +609,7 @@ static void test_nvol(void **state)
     bad_info.voxels = SIZE_MAX;
     BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&bad_info, bytes, SIZE_MAX - 1u, 1, out));
     if (sizeof(size_t) <= 8u)
-        BAD(VSH_ERR_OVERFLOW, bytes, sizeof bytes, vsh_nvol_encode(0, words, SIZE_MAX / 2u, bytes));
+        BAD(VSH_ERR_OVERFLOW, h2, sizeof h2, vsh_nvol_encode(0, words, SIZE_MAX / 2u, h2));
     assert_int_equal(vsh_nvol_decode(&info, bytes, 0, 6, out), VSH_OK);
     assert_memory_equal(out, words, sizeof words);
 }

@@ -299,7 +299,7 @@ static void test_shader_errors(void **state)
         bad.material_mask = 0xFFFFu; /* 2^16 - 1: beyond the largest material table */
         assert_int_equal(vsh_shade(&bad, vox, untouched, 4), VSH_ERR_RANGE);
         bad = sh;
-        bad.layout = VSH_LAYOUT_PAPER768;
+        bad.layout = (vsh_layout)99; /* no kernel's layout */
         assert_int_equal(vsh_shade(&bad, vox, untouched, 4), VSH_ERR_RANGE);
         bad = sh;
         bad.sides = (vsh_sides)9;
