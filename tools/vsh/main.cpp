@@ -1,4 +1,5 @@
 // main.cpp - the vsh host tool: CLI11 setup, dispatch to a subcommand, and the one place errors become exit status 1.
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -61,7 +62,11 @@ int main(int argc, char **argv)
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";
     } catch (const std::bad_alloc &) {
-        std::cerr << "vsh: memory: out of memory\n";
+        // A library that ran out of memory mid-call may hold a lock its static destructors
+        // assert on (OpenImageIO: found by the fault sweep): the temporaries are already gone,
+        // so leave without running them.
+        std::cerr << "vsh: memory: out of memory" << std::endl;
+        std::_Exit(1);
     } catch (const std::exception &e) {
         std::cerr << "vsh: internal error: " << e.what() << "\n";
     }
