@@ -13,7 +13,6 @@
 #include "heatmap.hpp"
 #include "nvol_io.hpp"
 #include "parse.hpp"
-#include "parse.hpp"
 #include "render_run.hpp"
 #include "render_scenefile.hpp"
 #include "scene_json.hpp"
@@ -141,6 +140,18 @@ RenderInput slab_input(const RenderOptions &o, RenderScene &scene)
 
 } // namespace
 
+NormalizedVolume vshn_of_render(RenderInput &input, const std::array<double, 3> &aspect)
+{
+    NormalizedVolume n;
+    n.name = input.name();
+    n.nx = input.dims()[0];
+    n.ny = input.dims()[1];
+    n.nz = input.dims()[2];
+    n.words = input.packed();
+    n.aspect = aspect;
+    return n;
+}
+
 void run_render(const RenderOptions &o)
 {
     auto given = [&](const char *name) { return o.app && o.app->get_option(name)->count() > 0; };
@@ -173,6 +184,7 @@ void run_render(const RenderOptions &o)
     }
 
     RenderScene scene;
+    std::array<double, 3> aspect{1, 1, 1}; // the spacing rendered, for --write-vshn
     std::optional<RenderInput> streamed, held;
     if (o.slab > 0) {
         if (file)
@@ -194,6 +206,7 @@ void run_render(const RenderOptions &o)
             const std::string p = preset_for_words(*loaded->words, o.preset);
             scene = make_render_scene(p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
         }
+        aspect = loaded->aspect;
         std::cout << "vsh render: " << loaded->description() << "\n";
         if (loaded->volume)
             held.emplace(std::move(*loaded->volume), scene);
@@ -209,10 +222,11 @@ void run_render(const RenderOptions &o)
 
     RenderSettings s;
     s.method = method;
-    s.view = parse_view(o.view, o.up, scene.preset);
+    if (!file || given("--view"))
+        s.view = parse_view(o.view, o.up, scene.preset);
     s.sides = o.two_sided ? VSH_TWO_SIDED : VSH_ONE_SIDED;
     if (file)
-        apply_scene_lighting(*file, {given("--light"), given("--view") || given("--up"), given("--two-sided")}, s);
+        apply_scene_lighting(*file, {given("--light"), given("--view"), given("--two-sided"), given("--up") ? o.up : ""}, s);
     s.light = resolve_light(o.light, s.view);
     s.width = size[0];
     s.height = size[1];
@@ -267,13 +281,7 @@ void run_render(const RenderOptions &o)
         write_png(r.image, o.output);
     }
     if (!o.write_vshn.empty()) {
-        NormalizedVolume n;
-        n.name = input.name();
-        n.nx = input.dims()[0];
-        n.ny = input.dims()[1];
-        n.nz = input.dims()[2];
-        n.words = input.packed();
-        write_nvol(n, o.write_vshn);
+        write_nvol(vshn_of_render(input, aspect), o.write_vshn);
         std::cout << "   wrote " << o.write_vshn << " (normalized voxels)\n";
     }
     std::cout << "   wrote " << o.output << "\n";

@@ -1,10 +1,14 @@
 // cmd_render.hpp - `vsh render VOLUME|SCENE -o OUT.png`: options, and the render (or comparison) it runs.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "nvol_io.hpp"
+#include "render_run.hpp"
 
 namespace vsh {
 
@@ -31,5 +35,8 @@ struct RenderOptions {
 
 CLI::App *add_render_command(CLI::App &app, RenderOptions &options);
 void run_render(const RenderOptions &options);
+
+// What --write-vshn writes: the input's normalized voxels with the spacing the render used.
+NormalizedVolume vshn_of_render(RenderInput &input, const std::array<double, 3> &aspect);
 
 } // namespace vsh

@@ -487,9 +487,13 @@ void print_report(std::ostream &out, const RunInfo &info, const std::vector<Volu
     print_table1(out, volumes, info);
     print_notes(out, volumes, info);
     out << "\n";
-    if (failures.empty()) {
+    if (failures.empty() && info.target) {
         out << "crosscheck: every check passed (counts agree, MIPS output = host output, table kernels within "
             << fixed(floor_tolerance, 2) << " x the floor)\n";
+    } else if (failures.empty()) {
+        out << "crosscheck: every host check passed (counted build = plain build, table kernels within "
+            << fixed(floor_tolerance, 2) << " x the floor); nothing ran on MIPS (--no-target): no counts compared, "
+            << "no MIPS output checked\n";
     } else {
         out << "crosscheck: " << failures.size() << " check(s) FAILED:\n";
         for (const std::string &f : failures)

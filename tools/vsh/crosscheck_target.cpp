@@ -104,14 +104,20 @@ Target::Target(const TargetConfig &config) : cfg_(config)
     runner_ = xc_dir_ / "trace_runner";
     runner_fp_ = xc_dir_ / "trace_runner_fp";
     std::error_code ec;
+    // Run outside the clone, the default --build (a relative "build") names nothing: say so first.
+    const std::string where = "--build " + cfg_.build.string() + " (" + std::filesystem::absolute(cfg_.build, ec).string() + ")";
+    if (!std::filesystem::is_directory(cfg_.build / "r3000-be", ec) && !std::filesystem::is_directory(xc_dir_, ec))
+        throw Error("--build", "no MIPS build under " + where + ": give --build the volshade clone's build folder "
+                               "(e.g. --build ~/volshade/build, after `make crosscheck-build` there), or pass --no-target");
     for (const auto &p : {runner_, runner_fp_})
         if (!std::filesystem::is_regular_file(p, ec))
-            throw Error(p.string(), "MIPS trace runner not built: run `make crosscheck` (or `make TARGET=r3000-be "
-                                    "firmware crosscheck-runners`), or pass --no-target");
+            throw Error(p.string(), "MIPS trace runner not built under " + where + ": build it in the clone (`make "
+                                    "crosscheck-build`) or point --build at a build folder that has it, or pass --no-target");
     for (const KernelSpec &s : specs) {
         const auto obj = s.fp ? xc_dir_ / "fp" / s.object : obj_dir_ / s.object;
         if (!std::filesystem::is_regular_file(obj, ec))
-            throw Error(obj.string(), "MIPS object missing: run `make crosscheck`");
+            throw Error(obj.string(), "MIPS object missing under " + where + ": build it in the clone (`make "
+                                      "crosscheck-build`) or point --build at a build folder that has it");
     }
     ranges_ = runner_ranges(runner_);
     ranges_fp_ = runner_ranges(runner_fp_);

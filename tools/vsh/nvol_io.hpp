@@ -1,6 +1,7 @@
 // nvol_io.hpp - normalized-volume files (.vshn, volshade/nvol.h): read with every check, write atomically.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ struct NormalizedVolume {
     std::string name;
     uint32_t nx = 0, ny = 0, nz = 0;
     std::vector<uint32_t> words;
+    std::array<double, 3> aspect{1.0, 1.0, 1.0}; // voxel spacing x : y : z (version 1 files cannot carry it)
     ByteOrder file_order = ByteOrder::big; // the payload order the file had (reading) or gets (writing)
 
     size_t voxels() const { return static_cast<size_t>(nx) * ny * nz; }

@@ -76,11 +76,11 @@ void apply_scene_lighting(const SceneFile &f, const SceneOverrides &given, Rende
     if (!given.light)
         s.lights = f.lights;
     if (!given.view) {
-        s.view.dir = {double(f.view[0]), double(f.view[1]), double(f.view[2])};
-        s.view.name = "the scene's";
-        // the scene gives no up: the render's own rule for a direction
-        s.view = parse_view(joined(s.view.dir, ','), "", "");
-        s.view.name = "the scene's";
+        // The scene's view is a unit vector times 10^6 (scene_json.hpp); the scene gives no up:
+        // --up if given, else the render's own rule for a direction.
+        const std::array<double, 3> dir{f.view[0] / 1e6, f.view[1] / 1e6, f.view[2] / 1e6};
+        s.view = parse_view(joined(dir, ','), given.up, "");
+        s.view.name = given.up.empty() ? "the scene's" : "the scene's, up from --up";
     }
     if (!given.sides)
         s.sides = f.sides;

@@ -20,9 +20,11 @@ VolumeArgs scene_volume_args(const SceneFile &scene, const std::string &shared_d
 RenderScene render_scene_of(const SceneFile &scene, const std::array<double, 3> &aspect);
 
 // The scene's lights, ambient, sides, effects, depth cue and view into the settings; the flags
-// say which the command line set already (those are kept).
+// say which the command line set already (those are kept).  `up` (--up's text, empty if not
+// given) turns the scene's view without replacing it.
 struct SceneOverrides {
     bool light = false, view = false, sides = false;
+    std::string up;
 };
 void apply_scene_lighting(const SceneFile &scene, const SceneOverrides &given, RenderSettings &settings);
 

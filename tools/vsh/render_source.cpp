@@ -117,6 +117,7 @@ LoadedVolume load_volume(const VolumeArgs &a)
         } else if (ext == ".vshn") {
             out.words = read_nvol(first);
             out.kind = ".vshn";
+            out.aspect = out.words->aspect;
         } else if (is_dicom_file(first)) {
             out.volume = read_dicom_series({first}, stem_of(first));
             out.kind = "DICOM file";
@@ -152,6 +153,8 @@ LoadedVolume load_volume(const VolumeArgs &a)
         const auto aspect = parse_aspect(a.aspect, "--aspect");
         if (out.volume)
             out.volume->aspect = aspect;
+        if (out.words)
+            out.words->aspect = aspect;
         out.aspect = aspect;
     }
     if (out.volume)

@@ -73,12 +73,19 @@ Scene make_scene(Volume volume)
         s.material_names.push_back("white");
         s.classification = "value <= 0 air, else white";
     } else {
+        // The thresholds are the CT head's; only there (and on the phantom made to match it) do
+        // the bands mean tissue.  On any other data they are named by their values.
+        const bool ct_head_like = s.volume.name == "cthead" || s.volume.name == "phantom";
+        const std::string low = std::to_string(ct_soft_from), high = std::to_string(ct_bone_from);
         s.materials.push_back(material(0.15, 0.85, 236, 178, 150, 64));
-        s.material_names.push_back("soft tissue");
+        s.material_names.push_back(ct_head_like ? "soft tissue" : "band " + low + " .. " + std::to_string(ct_bone_from - 1));
         s.materials.push_back(material(0.1, 0.9, 255, 250, 232, 255));
-        s.material_names.push_back("bone");
-        s.classification = "value < " + std::to_string(ct_soft_from) + " air, < " + std::to_string(ct_bone_from)
-                         + " soft tissue, else bone";
+        s.material_names.push_back(ct_head_like ? "bone" : "band " + high + " and up");
+        if (ct_head_like)
+            s.classification = "value < " + low + " air, < " + high + " soft tissue, else bone";
+        else
+            s.classification = "value < " + low + " air, < " + high + " translucent, else opaque (the CT head's "
+                             "thresholds as plain value bands: they name no tissue in this data)";
     }
 
     const int32_t lowest = scalar_min(type);

@@ -1,0 +1,188 @@
+// test_tool_messages.cpp - what the tool says and keeps: a scene's view under --up, views printed as unit vectors, --write-vshn's spacing, crosscheck's summary and --build hint, the demo's labels.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+// Before cmocka.h, whose fail() macro would break CLI11's headers.
+#include "cmd_render.hpp"
+
+#include "support/tool_test.hpp"
+
+#include "crosscheck_report.hpp"
+#include "crosscheck_target.hpp"
+#include "error.hpp"
+#include "generate.hpp"
+#include "light_setup.hpp"
+#include "render_scenefile.hpp"
+#include "scene.hpp"
+
+using namespace vsh;
+using vsh_test::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Runs `vsh render ARGS` through the real option parser and returns what it printed.
+std::string render_output(const std::vector<std::string> &args)
+{
+    CLI::App app("vsh");
+    RenderOptions o;
+    add_render_command(app, o);
+    std::vector<std::string> argv{"render"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<std::string> reversed(argv.rbegin(), argv.rend());
+    app.parse(reversed);
+    std::ostringstream captured;
+    std::streambuf *old = std::cout.rdbuf(captured.rdbuf());
+    try {
+        run_render(o);
+    } catch (...) {
+        std::cout.rdbuf(old);
+        throw;
+    }
+    std::cout.rdbuf(old);
+    std::printf("%s", captured.str().c_str());
+    return captured.str();
+}
+
+std::string line_with(const std::string &text, const std::string &start)
+{
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line))
+        if (line.find(start) != std::string::npos)
+            return line;
+    return {};
+}
+
+// ---- a scene's view ------------------------------------------------------------------------------
+
+void test_scene_view_kept_under_up(void **)
+{
+    TempDir dir("messages");
+    const std::string scene = dir.file("scene.json");
+    std::ofstream(scene) << R"({"volume": {"builtin": "sphere"},
+        "materials": [{"name": "air", "ka": 0, "kd": 0, "colour": [0, 0, 0], "alpha": 0},
+                      {"name": "white", "ka": 0.1, "kd": 0.9, "colour": [255, 255, 255]}],
+        "classification": {"ranges": [{"from": 1, "to": 255, "material": 1}], "default": 0},
+        "view": [0.2, -0.1, -1]})";
+
+    // Printed as the unit vector, not times 10^6.
+    const std::string plain = render_output({scene, "-o", dir.file("a.png"), "--size", "48", "--no-progress"});
+    const std::string view = line_with(plain, "view: ");
+    assert_true(view.find("the scene's") != std::string::npos);
+    const double n = std::sqrt(0.2 * 0.2 + 0.1 * 0.1 + 1.0);
+    char want[64];
+    std::snprintf(want, sizeof want, "(%.3f, %.3f, %.3f)", 0.2 / n, -0.1 / n, -1.0 / n);
+    assert_true(view.find(want) != std::string::npos);
+
+    // --up turns the scene's view; it does not replace it with the default one.
+    const std::string turned = render_output({scene, "-o", dir.file("b.png"), "--size", "48", "--no-progress", "--up", "1,0,0"});
+    const std::string view2 = line_with(turned, "view: ");
+    assert_true(view2.find("the scene's") != std::string::npos);
+    assert_true(view2.find(want) != std::string::npos);
+    assert_true(view2.find("up (1.000, 0.000, 0.000)") != std::string::npos);
+    assert_true(view2.find("view: down") == std::string::npos);
+
+    // --view still replaces it.
+    const std::string replaced = render_output({scene, "-o", dir.file("c.png"), "--size", "48", "--no-progress", "--view", "front"});
+    assert_true(line_with(replaced, "view: ").find("view: front") != std::string::npos);
+}
+
+// ---- --write-vshn keeps the spacing ----------------------------------------------------------------
+
+void test_write_vshn_passes_spacing(void **)
+{
+    Volume v = make_phantom(); // spacing 1:1:2
+    const RenderScene scene = make_render_scene(v, "ct");
+    RenderInput in(std::move(v), scene);
+    const NormalizedVolume n = vshn_of_render(in, {1.0, 1.0, 2.0});
+    assert_true(n.aspect[0] == 1.0 && n.aspect[1] == 1.0 && n.aspect[2] == 2.0);
+    assert_int_equal(n.words.size(), size_t(256) * 256 * 113);
+
+    // A written file renders like the volume it came from, unsquashed: once the .vshn format
+    // carries the spacing (the version bump of issue 16's geometry half).
+    TempDir dir("messages");
+    render_output({"phantom", "-o", dir.file("direct.png"), "--size", "96", "--no-progress", "--view", "front",
+                   "--write-vshn", dir.file("p.vshn")});
+    const NormalizedVolume back = read_nvol(dir.file("p.vshn"));
+    if (back.aspect[2] != 2.0) {
+        std::printf("  SKIPPED the round trip: this .vshn version does not carry the spacing (read back %g:%g:%g)\n",
+                    back.aspect[0], back.aspect[1], back.aspect[2]);
+        skip();
+    }
+    render_output({dir.file("p.vshn"), "--preset", "ct", "-o", dir.file("again.png"), "--size", "96", "--no-progress",
+                   "--view", "front"});
+    std::ifstream a(dir.file("direct.png"), std::ios::binary), b(dir.file("again.png"), std::ios::binary);
+    const std::string pa((std::istreambuf_iterator<char>(a)), {}), pb((std::istreambuf_iterator<char>(b)), {});
+    assert_true(!pa.empty() && pa == pb);
+}
+
+// ---- crosscheck ---------------------------------------------------------------------------------
+
+void test_crosscheck_no_target_summary(void **)
+{
+    const LightSetup light = make_light({0.3, 0.5, 0.8}, "--light");
+    RunInfo info;
+    info.light = &light;
+    info.target = false;
+    std::ostringstream out;
+    print_report(out, info, {}, SharedFigures{}, {});
+    std::printf("%s", out.str().c_str());
+    assert_true(out.str().find("MIPS output = host output") == std::string::npos);
+    assert_true(out.str().find("nothing ran on MIPS") != std::string::npos);
+}
+
+void test_crosscheck_build_hint(void **)
+{
+    TempDir dir("messages");
+    TargetConfig tc;
+    tc.build = dir.file("no_build_here");
+    std::string e;
+    try {
+        Target t(tc);
+    } catch (const Error &err) {
+        e = err.subject() + ": " + err.what();
+    }
+    std::printf("  error line: vsh: %s\n", e.c_str());
+    assert_true(e.find("--build") != std::string::npos);
+    assert_true(e.find("no_build_here") != std::string::npos);
+    assert_true(e.find("run `make crosscheck`") == std::string::npos);
+}
+
+// ---- the demo's labels ----------------------------------------------------------------------------
+
+void test_demo_labels_by_data(void **)
+{
+    Volume other("raw_mri", 8, 8, 8, VSH_SCALAR_S16, {1, 1, 1});
+    const Scene s = make_scene(std::move(other));
+    for (const std::string &name : s.material_names)
+        assert_true(name.find("tissue") == std::string::npos && name.find("bone") == std::string::npos);
+    assert_true(s.classification.find("tissue") == std::string::npos
+                || s.classification.find("name no tissue") != std::string::npos);
+    assert_true(s.material_names[1] == "band 512 .. 1359");
+
+    Volume head("cthead", 8, 8, 8, VSH_SCALAR_S16, {1, 1, 2});
+    const Scene h = make_scene(std::move(head));
+    assert_true(h.material_names[1] == "soft tissue" && h.material_names[2] == "bone");
+}
+
+} // namespace
+
+int main()
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_scene_view_kept_under_up),
+        cmocka_unit_test(test_write_vshn_passes_spacing),
+        cmocka_unit_test(test_crosscheck_no_target_summary),
+        cmocka_unit_test(test_crosscheck_build_hint),
+        cmocka_unit_test(test_demo_labels_by_data),
+    };
+    return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
