@@ -43,7 +43,9 @@ VSH_DEFS ?=
 CORE_CFLAGS := -std=c99 $(OPT) $(WARN) -ffreestanding -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
 HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
 TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(VSH_DEFS) $(SAN_FLAGS)
-CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh $(SAN_FLAGS)
+# nifti2_io.h includes its siblings (znzlib.h) by bare name.
+NIFTI_CFLAGS := -isystem /usr/include/nifti
+CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh $(NIFTI_CFLAGS) $(SAN_FLAGS)
 
 # The firmware core: freestanding, integer-only.
 CORE_SRC := $(wildcard src/*.c)
@@ -71,8 +73,8 @@ TOOL_OBJ := $(patsubst tools/vsh/%.cpp,$(HOST)/obj/vsh/%.o,$(TOOL_SRC))
 VSH      := $(HOST)/vsh
 OIIO_CFLAGS = $(shell pkg-config --cflags OpenImageIO 2>/dev/null)
 OIIO_LIBS   = $(shell pkg-config --libs OpenImageIO 2>/dev/null)
-# NRRD through Teem, DICOM series through DCMTK (JPEG-LS, JPEG codecs too).
-TOOL_LIBS   = $(OIIO_LIBS) -lteem -ldcmjpls -ldcmjpeg -ldcmimgle -ldcmdata -loflog -lofstd
+# NRRD through Teem, DICOM series through DCMTK (JPEG-LS, JPEG codecs too), NIfTI-1/2 through nifti2_io.
+TOOL_LIBS   = $(OIIO_LIBS) -lteem -ldcmjpls -ldcmjpeg -ldcmimgle -ldcmdata -loflog -lofstd -lnifti2 -lznz -lz
 
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(patsubst tests/%.c,$(HOST)/tests/%,$(TEST_SRC))

@@ -16,6 +16,7 @@ libopenimageio-dev   images in and out (PNG, TIFF, DICOM)
 libglm-dev           the float reference of the host tool
 libteem-dev          NRRD volumes in and out (vsh render, vsh gen)
 libdcmtk-dev         DICOM series in, ordered by slice position
+libnifti2-dev        NIfTI-1/2 volumes in (.nii, .nii.gz; vsh render, vsh info)
 libcli11-dev         the vsh command-line parser
 nlohmann-json3-dev   JSON out of vsh (--json) and scene files in
 fonts-dejavu-core    the text in vsh's plots

@@ -154,7 +154,7 @@ void run_crosscheck(const CrosscheckOptions &o)
     const std::vector<std::string> kernels = chosen_kernels(o);
     const vsh_sides sides = o.two_sided ? VSH_TWO_SIDED : VSH_ONE_SIDED;
     const LightSetup light = make_light(parse_vector(o.light, "--light"), "--light");
-    std::optional<Volume> raw = read_raw_option({o.raw, o.dims, o.type, o.endian, o.aspect});
+    std::optional<Volume> raw = read_raw_option({o.raw, o.dims, o.type, o.endian, o.aspect, ""});
 
     TargetConfig tc;
     tc.build = o.build;

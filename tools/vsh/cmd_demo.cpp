@@ -104,10 +104,12 @@ std::optional<Volume> read_raw_option(const RawVolumeArgs &a)
         gradient_weights(aspect, "--aspect");
         progress("reading " + a.raw);
         const std::string stem = std::filesystem::path(a.raw).stem().string();
-        return read_raw(a.raw, "raw_" + stem, dims, type, order, aspect);
+        const uint64_t header = a.header_bytes.empty() ? 0 : parse_header_bytes(a.header_bytes, "--header-bytes");
+        return read_raw(a.raw, "raw_" + stem, dims, type, order, aspect, header);
     }
-    if (!a.dims.empty() || !a.type.empty())
-        throw Error(a.dims.empty() ? "--type" : "--dims", "only means something with --raw FILE");
+    if (!a.dims.empty() || !a.type.empty() || !a.header_bytes.empty())
+        throw Error(!a.header_bytes.empty() ? "--header-bytes" : a.dims.empty() ? "--type" : "--dims",
+                    "only means something with --raw FILE");
     return std::nullopt;
 }
 
@@ -147,7 +149,7 @@ void run_demo(const DemoOptions &o)
     const Selection wanted = parse_selection(o.volumes);
 
     // The --raw volume is read (and its size checked) before any long step starts.
-    std::optional<Volume> raw = read_raw_option({o.raw, o.dims, o.type, o.endian, o.aspect});
+    std::optional<Volume> raw = read_raw_option({o.raw, o.dims, o.type, o.endian, o.aspect, ""});
 
     const std::filesystem::path out_dir = o.out_dir;
     std::error_code ec;

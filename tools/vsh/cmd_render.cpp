@@ -57,7 +57,7 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
     o.app = r;
     r->add_option("volume", o.inputs,
                   "VOLUME: a built-in (sphere, phantom, cthead, flat, planes_pole, planes_seam, noise, checkerboard), "
-                  "a raw file (with --dims --type), *.nrrd, *.nhdr, *.vshn, a DICOM file or series folder, slice images "
+                  "a raw file (with --dims --type [--header-bytes]), *.nrrd, *.nhdr, *.nii, *.nii.gz, *.vshn, a DICOM file or series folder, slice images "
                   "or a folder of them; or SCENE: a *.json scene file (scene_json.hpp, e.g. tools/scenes/cthead.json): its "
                   "volume, materials, lights and view, each overridden by the option given")
         ->required();
@@ -77,6 +77,7 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
     r->add_option("--dims", o.dims, "raw volume dimensions NXxNYxNZ");
     r->add_option("--type", o.type, "raw sample type: u8, s8, u16, s16");
     r->add_option("--endian", o.endian, "raw byte order: little or big")->capture_default_str();
+    r->add_option("--header-bytes", o.header_bytes, "raw: N bytes of header skipped before the samples (default 0)");
     r->add_option("--aspect", o.aspect, "voxel spacing X:Y:Z (overrides the file's; raw default 1:1:1)");
     r->add_option("--shared", o.shared_dir, "shared folder holding data/cthead/ (default: $VSH_SHARED_DIR, else ../shared)");
     r->add_option("--write-vshn", o.write_vshn, "also write the normalized voxels rendered (.vshn, big-endian)");
@@ -122,6 +123,8 @@ RenderInput slab_input(const RenderOptions &o, RenderScene &scene)
         throw Error("--slab", "needs a raw volume: give --dims NXxNYxNZ and --type");
     if (!o.write_vshn.empty())
         throw Error("--write-vshn", "needs the whole normalized volume, which --slab never holds");
+    if (!o.header_bytes.empty())
+        throw Error("--header-bytes", "is not read with --slab (give the whole-volume render, or an .nhdr with byte skip)");
     SlabInput in;
     in.path = o.inputs[0];
     in.name = std::filesystem::path(in.path).filename().string();
@@ -169,7 +172,7 @@ void run_render(const RenderOptions &o)
 
     // SCENE: a scene file (scene_json.hpp) gives the volume, materials, lights and view.
     std::optional<SceneFile> file;
-    VolumeArgs va{o.inputs, o.dims, o.type, o.endian, o.aspect, o.shared_dir};
+    VolumeArgs va{o.inputs, o.dims, o.type, o.endian, o.aspect, o.shared_dir, o.header_bytes};
     if (o.inputs.size() == 1 && is_scene_file_name(o.inputs[0])) {
         file = read_scene(o.inputs[0]);
         if (given("--dims") || given("--type") || given("--preset"))

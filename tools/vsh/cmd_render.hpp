@@ -25,6 +25,7 @@ struct RenderOptions {
     double ert = 0.95;
     int gain = 32;
     std::string dims, type, endian = "little", aspect, shared_dir;
+    std::string header_bytes;        // raw: --header-bytes N
     std::string write_vshn;
     uint32_t slab = 0;               // --slab N: stream a raw volume N slices at a time (0: whole volume)
     bool no_progress = false;

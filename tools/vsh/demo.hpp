@@ -34,6 +34,7 @@ Volume read_cthead(const std::filesystem::path &file);
 // --raw FILE --dims --type --endian --aspect, as the option strings.
 struct RawVolumeArgs {
     std::string raw, dims, type, endian, aspect;
+    std::string header_bytes; // --header-bytes N: skipped before the samples (empty: 0)
 };
 // The --raw volume (checked and read), nothing without --raw; throws Error naming the option at fault.
 std::optional<Volume> read_raw_option(const RawVolumeArgs &args);

@@ -106,6 +106,16 @@ uint64_t parse_max_voxels(const std::string &text, const std::string &option)
     return v;
 }
 
+uint64_t parse_header_bytes(const std::string &text, const std::string &option)
+{
+    if (text.empty() || text.size() > 13 || text.find_first_not_of("0123456789") != std::string::npos)
+        throw Error(option, "expected a whole number of bytes 0 .. 2^40, got '" + text + "'");
+    const uint64_t v = std::stoull(text);
+    if (v > (uint64_t(1) << 40))
+        throw Error(option, "expected a whole number of bytes 0 .. 2^40, got '" + text + "'");
+    return v;
+}
+
 uint64_t check_voxel_count(const std::string &subject, uint64_t nx, uint64_t ny, uint64_t nz, uint64_t bytes_per)
 {
     const std::string dims = std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz);

@@ -16,6 +16,7 @@ vsh_scalar parse_scalar(const std::string &text, const std::string &option);    
 ByteOrder parse_byte_order(const std::string &text, const std::string &option);          // little | big
 std::array<double, 3> parse_aspect(const std::string &text, const std::string &option);  // "1:1:2"
 std::array<double, 3> parse_vector(const std::string &text, const std::string &option);  // "0.3,0.5,0.81"
+uint64_t parse_header_bytes(const std::string &text, const std::string &option);          // 0 .. 2^40, digits only
 
 // The most voxels a reader accepts from any input file (raw, NRRD, .vshn, slice stacks, DICOM):
 // --max-voxels N where a command has it, else $VSH_MAX_VOXELS, else 2^30 (1024^3).  Checked

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <system_error>
 #include <utility>
 
@@ -22,7 +23,7 @@ void swap_pairs(std::vector<uint8_t> &bytes)
 } // namespace
 
 Volume read_raw(const std::string &path, const std::string &name, const std::array<uint32_t, 3> &dims,
-                vsh_scalar type, ByteOrder order, const std::array<double, 3> &aspect)
+                vsh_scalar type, ByteOrder order, const std::array<double, 3> &aspect, uint64_t header_bytes)
 {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
@@ -36,18 +37,23 @@ Volume read_raw(const std::string &path, const std::string &name, const std::arr
         throw Error(path, "unknown sample type");
     // Sizes first, allocation after: dimensions that lie must not reach the allocator.
     const uint64_t voxels = check_voxel_count(path, dims[0], dims[1], dims[2], bytes_per);
-    const uint64_t want = voxels * bytes_per;
+    const uint64_t samples = voxels * bytes_per;
+    if (header_bytes > std::numeric_limits<uint64_t>::max() - samples)
+        throw Error(path, "--header-bytes " + std::to_string(header_bytes) + " is too large");
+    const uint64_t want = header_bytes + samples;
+    const std::string header = header_bytes ? " after a " + std::to_string(header_bytes) + "-byte header" : "";
     if (size != want)
         throw Error(path, "file is " + std::to_string(size) + " bytes, but " + std::to_string(dims[0]) + "x"
-                              + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " " + scalar_name(type)
+                              + std::to_string(dims[1]) + "x" + std::to_string(dims[2]) + " " + scalar_name(type) + header
                               + " needs exactly " + std::to_string(want) + " bytes (" + std::to_string(voxels)
-                              + " voxels x " + std::to_string(bytes_per) + ")"
+                              + " voxels x " + std::to_string(bytes_per) + (header_bytes ? " + the header" : "") + ")"
                               + (size < want ? ": truncated, or the dimensions are wrong" : ""));
     Volume volume(name, dims[0], dims[1], dims[2], type, aspect);
 
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw Error(path, "cannot open for reading");
+    in.seekg(static_cast<std::streamoff>(header_bytes));
     in.read(reinterpret_cast<char *>(volume.bytes.data()), static_cast<std::streamsize>(volume.bytes.size()));
     if (static_cast<size_t>(in.gcount()) != volume.bytes.size())
         throw Error(path, "short read: got " + std::to_string(in.gcount()) + " of "

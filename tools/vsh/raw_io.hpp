@@ -10,10 +10,11 @@
 
 namespace vsh {
 
-// Reads path as nx*ny*nz samples of `type` in `order`; the file size must equal the byte count
-// exactly.  Throws Error(path, ...) saying what is wrong.
+// Reads path as nx*ny*nz samples of `type` in `order` after header_bytes bytes that are skipped;
+// the file size must equal header_bytes + the byte count exactly.  Throws Error(path, ...)
+// saying what is wrong.
 Volume read_raw(const std::string &path, const std::string &name, const std::array<uint32_t, 3> &dims,
-                vsh_scalar type, ByteOrder order, const std::array<double, 3> &aspect);
+                vsh_scalar type, ByteOrder order, const std::array<double, 3> &aspect, uint64_t header_bytes = 0);
 
 // Writes the samples in `order` to a temporary file beside path, renamed to path when complete.
 void write_raw(const Volume &volume, const std::string &path, ByteOrder order);

@@ -10,6 +10,7 @@
 #include "dicom_io.hpp"
 #include "error.hpp"
 #include "generate.hpp"
+#include "nifti_io.hpp"
 #include "nrrd_io.hpp"
 #include "parse.hpp"
 #include "progress.hpp"
@@ -59,7 +60,7 @@ std::string LoadedVolume::description() const
         s = volume->name + ": " + kind + " " + volume->dims_string() + " " + scalar_name(volume->type);
     else if (words)
         s = words->name + ": " + kind + " " + words->dims_string() + " normalized voxels";
-    return s + ", spacing " + sp.str();
+    return s + ", spacing " + sp.str() + (note.empty() ? "" : "; " + note);
 }
 
 LoadedVolume load_volume(const VolumeArgs &a)
@@ -67,6 +68,8 @@ LoadedVolume load_volume(const VolumeArgs &a)
     if (a.inputs.empty())
         throw Error("VOLUME", "no volume given");
     const bool raw_args = !a.dims.empty() || !a.type.empty();
+    if (!a.header_bytes.empty() && !raw_args)
+        throw Error("--header-bytes", "only means something with a raw file (--dims and --type)");
     LoadedVolume out;
     bool aspect_given_to_reader = false;
     const std::string &first = a.inputs.front();
@@ -89,7 +92,8 @@ LoadedVolume load_volume(const VolumeArgs &a)
     } else if (raw_args) {
         if (a.inputs.size() != 1)
             throw Error("--dims", "a raw volume is one file; got " + std::to_string(a.inputs.size()));
-        std::optional<Volume> v = read_raw_option({first, a.dims, a.type, a.endian, a.aspect.empty() ? "1:1:1" : a.aspect});
+        std::optional<Volume> v =
+            read_raw_option({first, a.dims, a.type, a.endian, a.aspect.empty() ? "1:1:1" : a.aspect, a.header_bytes});
         out.volume = std::move(*v);
         out.kind = "raw";
         aspect_given_to_reader = true;
@@ -114,6 +118,11 @@ LoadedVolume load_volume(const VolumeArgs &a)
         if (is_nrrd_name(first)) {
             out.volume = read_nrrd(first);
             out.kind = "NRRD";
+        } else if (is_nifti_name(first)) {
+            NiftiVolume n = read_nifti(first);
+            out.volume = std::move(n.volume);
+            out.kind = n.format;
+            out.note = n.note;
         } else if (ext == ".vshn") {
             out.words = read_nvol(first);
             out.kind = ".vshn";
@@ -127,8 +136,8 @@ LoadedVolume load_volume(const VolumeArgs &a)
             out.volume = read_slice_stack({first}, stem_of(first), {1, 1, 1});
             out.kind = "image";
         } else {
-            throw Error(first, "unknown kind of volume (known: .raw with --dims/--type, .nrrd, .nhdr, .vshn, DICOM, "
-                               "images, folders of them)");
+            throw Error(first, "unknown kind of volume (known: .raw with --dims/--type, .nrrd, .nhdr, .nii, .nii.gz, "
+                               ".vshn, DICOM, images, folders of them)");
         }
     } else {
         const bool all_dicom = std::all_of(a.inputs.begin(), a.inputs.end(), [](const std::string &f) {

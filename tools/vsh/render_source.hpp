@@ -15,12 +15,14 @@ struct VolumeArgs {
     std::string dims, type, endian = "little"; // raw only
     std::string aspect;               // empty: the file's own spacing (raw, stacks: 1:1:1)
     std::string shared_dir;           // for "cthead"; empty: $VSH_SHARED_DIR, else ../shared
+    std::string header_bytes;         // raw only: --header-bytes N, bytes before the samples
 };
 
 struct LoadedVolume {
     std::optional<Volume> volume;          // scalar samples ...
     std::optional<NormalizedVolume> words; // ... or only normalized voxels (.vshn)
-    std::string kind;                      // "built-in", "raw", "NRRD", "slice stack", "DICOM series", ".vshn"
+    std::string kind;                      // "built-in", "raw", "NRRD", "NIfTI-1", "NIfTI-2", "slice stack", "DICOM series", ".vshn"
+    std::string note;                      // what the reader had to decide (NIfTI scaling), or empty
     std::array<double, 3> aspect{1, 1, 1}; // the spacing in use
 
     std::string description() const; // "cthead: raw 256x256x113 s16, spacing 1:1:2"

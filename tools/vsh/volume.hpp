@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct Volume {
     uint32_t nx = 0, ny = 0, nz = 0;
     vsh_scalar type = VSH_SCALAR_U8;
     std::array<double, 3> aspect{1.0, 1.0, 1.0}; // voxel spacing x : y : z
+    std::optional<std::array<std::array<double, 3>, 3>> patient_axes; // column a: unit direction of index axis a in LPS patient space (x left, y posterior, z superior); unset: unknown
     std::vector<uint8_t> bytes;                  // samples, x fastest, native byte order
 
     Volume() = default;

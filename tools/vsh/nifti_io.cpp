@@ -1,0 +1,215 @@
+// nifti_io.cpp - reading NIfTI-1/2 files with nifti2_io: header checks before any allocation, value scaling onto the tool's integer types, spacing and LPS axes.
+#include "nifti_io.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <system_error>
+#include <vector>
+
+#include <nifti2_io.h>
+
+#include "error.hpp"
+#include "parse.hpp"
+#include "text_table.hpp"
+
+namespace vsh {
+namespace {
+
+struct ImageFree {
+    void operator()(nifti_image *p) const { nifti_image_free(p); }
+};
+using Image = std::unique_ptr<nifti_image, ImageFree>;
+
+std::string lower(std::string s)
+{
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+
+bool ends_with(const std::string &s, const std::string &tail)
+{
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// The stored value of voxel i as a double, for the datatypes read.
+double stored_value(const nifti_image &im, size_t i)
+{
+    const void *d = im.data;
+    switch (im.datatype) {
+    case DT_UINT8: return static_cast<const uint8_t *>(d)[i];
+    case DT_INT8: return static_cast<const int8_t *>(d)[i];
+    case DT_UINT16: return static_cast<const uint16_t *>(d)[i];
+    case DT_INT16: return static_cast<const int16_t *>(d)[i];
+    case DT_UINT32: return static_cast<const uint32_t *>(d)[i];
+    case DT_INT32: return static_cast<const int32_t *>(d)[i];
+    case DT_FLOAT32: return static_cast<const float *>(d)[i];
+    case DT_FLOAT64: return static_cast<const double *>(d)[i];
+    default: return 0.0;
+    }
+}
+
+bool datatype_read(int datatype)
+{
+    switch (datatype) {
+    case DT_UINT8: case DT_INT8: case DT_UINT16: case DT_INT16:
+    case DT_UINT32: case DT_INT32: case DT_FLOAT32: case DT_FLOAT64: return true;
+    default: return false;
+    }
+}
+
+vsh_scalar direct_type(int datatype)
+{
+    switch (datatype) {
+    case DT_UINT8: return VSH_SCALAR_U8;
+    case DT_INT8: return VSH_SCALAR_S8;
+    case DT_UINT16: return VSH_SCALAR_U16;
+    default: return VSH_SCALAR_S16;
+    }
+}
+
+// Millimetres per unit of xyz_units (unknown: taken as millimetres).
+double millimetres_per_unit(int xyz_units)
+{
+    switch (XYZT_TO_SPACE(xyz_units)) {
+    case NIFTI_UNITS_METER: return 1000.0;
+    case NIFTI_UNITS_MICRON: return 0.001;
+    default: return 1.0;
+    }
+}
+
+std::optional<std::array<std::array<double, 3>, 3>> lps_axes(const nifti_image &im)
+{
+    const nifti_dmat44 *m = im.sform_code > 0 ? &im.sto_xyz : im.qform_code > 0 ? &im.qto_xyz : nullptr;
+    if (!m)
+        return std::nullopt;
+    std::array<std::array<double, 3>, 3> axes{};
+    for (int a = 0; a < 3; ++a) {
+        const double x = m->m[0][a], y = m->m[1][a], z = m->m[2][a];
+        const double n = std::sqrt(x * x + y * y + z * z);
+        if (!(n > 0.0) || !std::isfinite(n))
+            return std::nullopt;
+        // Row r of the result is the LPS component r; column a the index axis a.
+        axes[0][a] = -x / n; // RAS +x is right, LPS +x left
+        axes[1][a] = -y / n; // RAS +y is anterior, LPS +y posterior
+        axes[2][a] = z / n;  // superior in both
+    }
+    return axes;
+}
+
+} // namespace
+
+bool is_nifti_name(const std::string &path)
+{
+    const std::string p = lower(path);
+    return ends_with(p, ".nii") || ends_with(p, ".nii.gz");
+}
+
+NiftiVolume read_nifti(const std::string &path)
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(path, ec ? ec.message() : "no such regular file");
+    nifti_set_debug_level(0); // every failure becomes one Error line here
+    Image header(nifti_image_read(path.c_str(), 0));
+    if (!header)
+        throw Error(path, "not a NIfTI-1 or NIfTI-2 file the NIfTI library reads (bad magic or header sizes, "
+                          "inconsistent dimensions, or damaged gzip data)");
+    const nifti_image &h = *header;
+    if (h.nifti_type != NIFTI_FTYPE_NIFTI1_1 && h.nifti_type != NIFTI_FTYPE_NIFTI2_1)
+        throw Error(path, "not a single-file NIfTI (.nii): an ANALYZE or .hdr/.img pair is not read");
+    if (!datatype_read(h.datatype))
+        throw Error(path, std::string("datatype ") + nifti_datatype_to_string(h.datatype) + " (" + std::to_string(h.datatype)
+                              + ") is not read (u8, s8, u16, s16, u32, s32, float32, float64 are)");
+    for (int d = 1; d <= 3; ++d)
+        if (h.dim[d] < 1 || h.dim[d] > int64_t(std::numeric_limits<uint32_t>::max()))
+            throw Error(path, "dimension " + std::to_string(d) + " is " + std::to_string(h.dim[d]));
+    int64_t beyond = 1;
+    for (int d = 4; d <= 7 && d <= h.dim[0]; ++d)
+        beyond *= std::max<int64_t>(h.dim[d], 1);
+    if (beyond > 1)
+        throw Error(path, "holds " + std::to_string(beyond) + " volumes (4-D or more); only a 3-D volume is read");
+    const uint32_t nx = static_cast<uint32_t>(h.dim[1]), ny = static_cast<uint32_t>(h.dim[2]),
+                   nz = static_cast<uint32_t>(h.dim[3]);
+    // Sizes first, the data after: dimensions that lie must not reach the allocator.
+    check_voxel_count(path, nx, ny, nz, static_cast<uint64_t>(h.nbyper));
+    if (nifti_image_load(header.get()) != 0 || !header->data)
+        throw Error(path, "cannot read the voxel data (the file is shorter than its header says, or its gzip "
+                          "data is damaged)");
+
+    const size_t n = static_cast<size_t>(nx) * ny * nz;
+    const bool scaled = h.scl_slope != 0.0 && std::isfinite(h.scl_slope) && !(h.scl_slope == 1.0 && h.scl_inter == 0.0);
+    if (scaled && !std::isfinite(h.scl_inter))
+        throw Error(path, "scl_inter is not a finite number");
+    const double slope = scaled ? h.scl_slope : 1.0, inter = scaled ? h.scl_inter : 0.0;
+
+    NiftiVolume out;
+    // The image's nifti_type says NIfTI-1 for a NIfTI-2 file too; the header's version does not.
+    int version = 0;
+    std::free(nifti_read_header(path.c_str(), &version, 0));
+    out.format = version == 2 ? "NIfTI-2" : "NIfTI-1";
+    std::array<double, 3> spacing{};
+    const double mm = millimetres_per_unit(h.xyz_units);
+    for (int a = 0; a < 3; ++a) {
+        const double p = std::fabs(h.pixdim[a + 1]) * mm;
+        if (!(p > 0.0) || !std::isfinite(p)) {
+            std::cerr << "vsh: " << path << ": warning: pixdim[" << a + 1 << "] is " << h.pixdim[a + 1]
+                      << ", not a spacing; 1 assumed (give --aspect)\n";
+            spacing[static_cast<size_t>(a)] = 1.0;
+        } else {
+            spacing[static_cast<size_t>(a)] = p;
+        }
+    }
+    const std::string name = std::filesystem::path(path).filename().string();
+    const std::string stem = name.substr(0, lower(name).rfind(".nii"));
+
+    const bool small_integer = h.datatype == DT_UINT8 || h.datatype == DT_INT8 || h.datatype == DT_UINT16
+                            || h.datatype == DT_INT16;
+    if (small_integer && !scaled) {
+        out.volume = Volume(stem, nx, ny, nz, direct_type(h.datatype), spacing);
+        std::copy_n(static_cast<const uint8_t *>(header->data), out.volume.bytes.size(), out.volume.bytes.begin());
+    } else {
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        bool integral = true;
+        for (size_t i = 0; i < n; ++i) {
+            const double v = slope * stored_value(h, i) + inter;
+            if (!std::isfinite(v))
+                throw Error(path, "voxel " + std::to_string(i) + " is not a finite number after scaling");
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+            integral = integral && v == std::nearbyint(v);
+        }
+        const double rlo = std::nearbyint(lo), rhi = std::nearbyint(hi);
+        const vsh_scalar types[] = {VSH_SCALAR_U8, VSH_SCALAR_S8, VSH_SCALAR_U16, VSH_SCALAR_S16};
+        std::optional<vsh_scalar> fit;
+        if (integral || hi - lo >= 256.0)
+            for (vsh_scalar t : types)
+                if (!fit && rlo >= scalar_min(t) && rhi <= scalar_max(t))
+                    fit = t;
+        const std::string how = scaled ? "scl_slope " + fixed(slope, 6) + ", scl_inter " + fixed(inter, 6) : "unscaled";
+        if (fit) {
+            out.volume = Volume(stem, nx, ny, nz, *fit, spacing);
+            for (size_t i = 0; i < n; ++i)
+                out.volume.set(i, static_cast<int32_t>(std::nearbyint(slope * stored_value(h, i) + inter)));
+            out.note = std::string(nifti_datatype_to_string(h.datatype)) + ", " + how + ": values " + fixed(lo, 3) + " .. "
+                     + fixed(hi, 3) + (integral ? " (integers)" : " rounded to integers") + ", held as "
+                     + scalar_name(*fit);
+        } else {
+            out.volume = Volume(stem, nx, ny, nz, VSH_SCALAR_U16, spacing);
+            const double span = hi > lo ? hi - lo : 1.0;
+            for (size_t i = 0; i < n; ++i)
+                out.volume.set(i, static_cast<int32_t>(std::lround((slope * stored_value(h, i) + inter - lo) / span * 65535.0)));
+            out.note = std::string(nifti_datatype_to_string(h.datatype)) + ", " + how + ": values " + fixed(lo, 6) + " .. "
+                     + fixed(hi, 6) + " mapped linearly onto u16 0 .. 65535 (transfer function values are in those units)";
+        }
+    }
+    out.volume.patient_axes = lps_axes(h);
+    return out;
+}
+
+} // namespace vsh
