@@ -160,3 +160,26 @@ for i, z in enumerate([0.0, 2.0, 6.0, 8.0]):  # 4.0 is missing
 for i, z in enumerate([0.0, 2.0, 4.0]):
     dicom("dicom_mixed/im%d.dcm" % (i + 1), 4, 4 if i < 2 else 5, z, 20 + i)
 put("dicom_garbage.dcm", b"\0" * 128 + b"DICM" + b"\xff" * 40)
+
+
+# ---- NIfTI-1 (.nii): a 348-byte header, 4 extension bytes, the data at vox_offset 352
+def nifti1(dims, datatype=2, bitpix=8, data=b"", magic=b"n+1\0", slope=0.0, inter=0.0, vox_offset=352.0):
+    h = bytearray(348)
+    struct.pack_into("<i", h, 0, 348)
+    struct.pack_into("<8h", h, 40, len(dims), *(list(dims) + [1] * (7 - len(dims))))
+    struct.pack_into("<hh", h, 70, datatype, bitpix)
+    struct.pack_into("<8f", h, 76, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0)
+    struct.pack_into("<fff", h, 108, vox_offset, slope, inter)
+    h[344:348] = magic
+    return bytes(h) + b"\0" * 4 + data
+
+
+put("nifti_truncated.nii", nifti1((8, 8, 8), data=b"x" * 10))
+put("nifti_lies_huge.nii", nifti1((30000, 30000, 30000), data=b"x" * 16))
+put("nifti_4d.nii", nifti1((2, 2, 2, 3), data=b"x" * 24))
+put("nifti_rgb.nii", nifti1((2, 2, 2), datatype=128, bitpix=24, data=b"x" * 24))
+put("nifti_bad_magic.nii", nifti1((2, 2, 2), data=b"x" * 8, magic=b"x+1\0"))
+put("nifti_short_header.nii", nifti1((2, 2, 2))[:100])
+put("nifti_inf_inter.nii", nifti1((2, 2, 2), data=b"x" * 8, slope=2.0, inter=float("inf")))
+put("nifti_bad_gzip.nii.gz", b"\x1f\x8b\x08\x00" + b"not gzip data at all")
+put("nifti_zero_dim.nii", nifti1((2, 0, 2), data=b"x" * 8))

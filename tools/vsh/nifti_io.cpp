@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -102,6 +103,55 @@ std::optional<std::array<std::array<double, 3>, 3>> lps_axes(const nifti_image &
     return axes;
 }
 
+template <typename T> T byte_swapped(T v)
+{
+    uint8_t b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    std::reverse(b, b + sizeof(T));
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+}
+
+// What nifti_image_read forgives, checked on the header as stored: the magic (else the library
+// reads the file as ANALYZE 7.5), dimensions of 0 (it makes them 1), a scl_inter that is not a
+// finite number.  Returns the NIfTI version, 1 or 2.
+template <typename Header> void check_header_fields(const std::string &path, const Header &stored, bool swap)
+{
+    const auto get = [&](auto v) { return swap ? byte_swapped(v) : v; };
+    const int64_t ndim = get(stored.dim[0]);
+    for (int64_t d = 1; d <= ndim && d <= 7; ++d)
+        if (get(stored.dim[d]) < 1)
+            throw Error(path, "dimension " + std::to_string(d) + " is " + std::to_string(get(stored.dim[d]))
+                                  + " (every dimension must be at least 1)");
+    const double slope = get(stored.scl_slope), inter = get(stored.scl_inter);
+    if (slope != 0.0 && std::isfinite(slope) && !std::isfinite(inter))
+        throw Error(path, "scl_inter is not a finite number");
+}
+
+int check_raw_header(const std::string &path)
+{
+    int version = 0;
+    std::unique_ptr<void, void (*)(void *)> raw(nifti_read_header(path.c_str(), &version, 0), std::free);
+    if (!raw)
+        throw Error(path, "not a NIfTI-1 or NIfTI-2 file the NIfTI library reads (bad magic or header sizes, "
+                          "inconsistent dimensions, or damaged gzip data)");
+    if (version == 1) {
+        const auto &h = *static_cast<const nifti_1_header *>(raw.get());
+        if (std::memcmp(h.magic, "n+1", 4) != 0)
+            throw Error(path, "no NIfTI-1 magic \"n+1\" (an ANALYZE 7.5 file, or a .hdr/.img pair, is not read)");
+        check_header_fields(path, h, h.sizeof_hdr != 348);
+    } else if (version == 2) {
+        const auto &h = *static_cast<const nifti_2_header *>(raw.get());
+        if (std::memcmp(h.magic, "n+2", 4) != 0)
+            throw Error(path, "no NIfTI-2 magic \"n+2\" (a .hdr/.img pair is not read)");
+        check_header_fields(path, h, h.sizeof_hdr != 540);
+    } else {
+        throw Error(path, "not a NIfTI-1 or NIfTI-2 file: no \"n+1\" or \"n+2\" magic (ANALYZE 7.5 files and .hdr/.img "
+                          "pairs are not read)");
+    }
+    return version;
+}
+
 } // namespace
 
 bool is_nifti_name(const std::string &path)
@@ -116,6 +166,7 @@ NiftiVolume read_nifti(const std::string &path)
     if (!std::filesystem::is_regular_file(path, ec))
         throw Error(path, ec ? ec.message() : "no such regular file");
     nifti_set_debug_level(0); // every failure becomes one Error line here
+    const int version = check_raw_header(path);
     Image header(nifti_image_read(path.c_str(), 0));
     if (!header)
         throw Error(path, "not a NIfTI-1 or NIfTI-2 file the NIfTI library reads (bad magic or header sizes, "
@@ -149,9 +200,6 @@ NiftiVolume read_nifti(const std::string &path)
     const double slope = scaled ? h.scl_slope : 1.0, inter = scaled ? h.scl_inter : 0.0;
 
     NiftiVolume out;
-    // The image's nifti_type says NIfTI-1 for a NIfTI-2 file too; the header's version does not.
-    int version = 0;
-    std::free(nifti_read_header(path.c_str(), &version, 0));
     out.format = version == 2 ? "NIfTI-2" : "NIfTI-1";
     std::array<double, 3> spacing{};
     const double mm = millimetres_per_unit(h.xyz_units);
