@@ -184,7 +184,7 @@ void test_ct_ramp_trad_against_plan(void **)
 {
     Volume head = small_head();
     const RenderScene scene = make_render_scene(head, "auto");
-    assert_string_equal(scene.preset.c_str(), "ct");
+    assert_string_equal(scene.preset.c_str(), "cthead");
     assert_true(scene.has_ramp());
 
     // The tool's opacity rule (for the traditional renders) is the plan's, entry for entry.
@@ -221,7 +221,7 @@ void test_ct_ramp_trad_against_plan(void **)
 
     RenderInput in(std::move(head), scene);
     for (const char *view : {"front", "oblique", "top"}) {
-        RenderSettings s = settings(RenderMethod::trad, view, "auto", 96, "ct");
+        RenderSettings s = settings(RenderMethod::trad, view, "auto", 96, "cthead");
         const RenderResult trad = render_volume(in, s);
         s.method = RenderMethod::quarter;
         const RenderResult table = render_volume(in, s);
@@ -232,7 +232,7 @@ void test_ct_ramp_trad_against_plan(void **)
         assert_true(d.within2_percent() >= 99.0);
         assert_true(lit_pixels(table.image) > 96 * 96 / 10);
     }
-    RenderSettings s = settings(RenderMethod::lut, "front", "auto", 32, "ct");
+    RenderSettings s = settings(RenderMethod::lut, "front", "auto", 32, "cthead");
     expect_error([&] { render_volume(in, s); }, "--method");
 }
 
@@ -285,7 +285,7 @@ void test_views_and_options(void **)
     expect_error([] { make_render_scene(VSH_SCALAR_U8, {1, 1, 1}, "glass", "x"); }, "--preset");
 
     // Spacing that is not an integer ratio is rounded, and said so.
-    const RenderScene odd = make_render_scene(VSH_SCALAR_S16, {0.49, 0.49, 2.5}, "ct", "odd");
+    const RenderScene odd = make_render_scene(VSH_SCALAR_S16, {0.49, 0.49, 2.5}, "cthead", "odd");
     assert_int_equal(odd.spacing[2], 5);
     assert_int_equal(odd.weights[0], 5);
     assert_false(odd.spacing_note.empty());

@@ -173,6 +173,75 @@ void test_demo_labels_by_data(void **)
     assert_true(h.material_names[1] == "soft tissue" && h.material_names[2] == "bone");
 }
 
+// ---- presets by units -------------------------------------------------------------------------------
+
+// A head-like ball in Hounsfield units: air -1000, soft tissue 40 inside radius 20, a bone shell
+// of 700 between radius 14 and 17.
+Volume hu_ball()
+{
+    Volume v("hu_ball", 48, 48, 48, VSH_SCALAR_S16, {1, 1, 1});
+    for (uint32_t z = 0; z < 48; ++z)
+        for (uint32_t y = 0; y < 48; ++y)
+            for (uint32_t x = 0; x < 48; ++x) {
+                const double r = std::sqrt((x - 23.5) * (x - 23.5) + (y - 23.5) * (y - 23.5) + (z - 23.5) * (z - 23.5));
+                v.set(v.index(x, y, z), r > 20 ? -1000 : r > 17 ? 40 : r > 14 ? 700 : 40);
+            }
+    return v;
+}
+
+size_t lit(const RgbImage &img)
+{
+    size_t n = 0;
+    for (size_t i = 0; i + 2 < img.rgb.size(); i += 3)
+        n += (img.rgb[i] | img.rgb[i + 1] | img.rgb[i + 2]) != 0;
+    return n;
+}
+
+void test_presets_by_units(void **)
+{
+    const Volume ball = hu_ball();
+    const RenderScene picked = make_render_scene(ball, "auto");
+    std::printf("  %s\n", picked.classification.c_str());
+    assert_string_equal(picked.preset.c_str(), "ct-hu");
+    assert_true(picked.classification.find("auto picked ct-hu") != std::string::npos);
+    assert_true(picked.classification.find("-1000") != std::string::npos);
+
+    // The CT head's own numbers start at 0: cthead.
+    Volume raw("ctlike", 8, 8, 8, VSH_SCALAR_S16, {1, 1, 2});
+    for (size_t i = 0; i < raw.voxels(); ++i)
+        raw.set(i, static_cast<int32_t>(i * 5));
+    assert_string_equal(make_render_scene(raw, "auto").preset.c_str(), "cthead");
+    // "ct" is cthead's old name: the same map.
+    const RenderScene old = make_render_scene(raw, "ct"), now = make_render_scene(raw, "cthead");
+    assert_string_equal(old.preset.c_str(), "cthead");
+    assert_true(old.classify == now.classify);
+
+    // On HU data ct-hu shows skin and an opaque bone shell; cthead's raw thresholds (512 / 1360)
+    // see only air and translucent skin there.
+    RenderSettings s;
+    s.progress = false;
+    s.width = s.height = 64;
+    s.method = RenderMethod::quarter;
+    s.view = parse_view("front", "", "ct-hu");
+    s.light = resolve_light("auto", s.view);
+    RenderInput with_hu(hu_ball(), picked);
+    RenderInput with_cthead(hu_ball(), make_render_scene(ball, "cthead"));
+    const RgbImage a = render_volume(with_hu, s).image, b = render_volume(with_cthead, s).image;
+    std::printf("  lit pixels: ct-hu %zu, cthead %zu of %d\n", lit(a), lit(b), 64 * 64);
+    assert_true(lit(a) > 1000 && lit(a) > lit(b));
+    // Soft tissue (40 HU) is skin and the shell (700 HU) bone under ct-hu; under cthead the
+    // tissue is air and the bone translucent skin.
+    const RenderScene wrong = make_render_scene(ball, "cthead");
+    const auto material = [](const RenderScene &sc, int32_t v) {
+        return sc.classify[static_cast<size_t>(v - scalar_min(VSH_SCALAR_S16)) >> sc.classify_shift];
+    };
+    assert_int_equal(material(picked, 40), 1);
+    assert_int_equal(material(picked, 700), 2);
+    assert_int_equal(material(picked, -1000), 0);
+    assert_int_equal(material(wrong, 40), 0);
+    assert_int_equal(material(wrong, 700), 1);
+}
+
 } // namespace
 
 int main()
@@ -183,6 +252,7 @@ int main()
         cmocka_unit_test(test_crosscheck_no_target_summary),
         cmocka_unit_test(test_crosscheck_build_hint),
         cmocka_unit_test(test_demo_labels_by_data),
+        cmocka_unit_test(test_presets_by_units),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

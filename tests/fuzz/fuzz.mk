@@ -11,6 +11,7 @@
 # parts they reach (FUZZ_TOOL_PARTS), built into $(BUILD)/fuzz/ and archived; the tool's own
 # objects stay g++'s.  Seeds: tests/fuzz/corpus/<target>/ (read only; new inputs go to the build folder).
 
+# nifti (fuzz_nifti.cpp, NIfTI seeds) is written but not yet built or run: add it here once it is.
 FUZZ_TARGETS       := raw nrrd nvol scene stack api
 FUZZ_SECONDS       ?= 600
 FUZZ_SMOKE_SECONDS ?= 60
@@ -21,6 +22,7 @@ FUZZ_SMOKE_RUNS_nvol  ?= 25000
 FUZZ_SMOKE_RUNS_scene ?= 50000
 FUZZ_SMOKE_RUNS_stack ?= 600
 FUZZ_SMOKE_RUNS_api   ?= 12000
+FUZZ_SMOKE_RUNS_nifti ?= 20000
 FUZZ_OUT           := $(BUILD)/fuzz
 FUZZ_CC            ?= clang
 FUZZ_CXX           ?= clang++
@@ -44,7 +46,7 @@ FUZZ_LIB_OBJ := $(patsubst src/%.c,$(FUZZ_OUT)/obj/lib/%.o,$(CORE_SRC) $(HOSTONL
 # The tool parts the readers reach (the scene reader's NRRD header and built-in volumes pull in
 # the demo's volumes and the renderer); add a part here when a link says a symbol is missing.
 FUZZ_TOOL_PARTS := atomic_file cmd_demo demo dicom_io figures generate heatmap image_out kernel_table kernel_trad \
-                   kernels layout_tables light_setup nrrd_io nvol_io parse plan_volume raw_io raw_slab_reader \
+                   kernels layout_tables light_setup nifti_io nrrd_io nvol_io parse plan_volume raw_io raw_slab_reader \
                    reference render_png render_progress render_run render_scene scene scene_json stack_io stats \
                    text_table volume
 FUZZ_TOOL_OBJ := $(patsubst %,$(FUZZ_OUT)/obj/vsh/%.o,$(FUZZ_TOOL_PARTS))

@@ -98,3 +98,24 @@ put("stack", "twice_4x3.png", b"\x08" + png(4, 3, grey))
 put("api", "u8_4x4x4", bytes([0, 1, 3, 3, 3, 0, 1, 1, 1, 0]) + bytes((i * 29) & 0xFF for i in range(64)) + bytes(300))
 put("api", "s16_3x2x5", bytes([0, 4, 2, 1, 4, 4, 2, 2, 1, 3]) + bytes((i * 53) & 0xFF for i in range(60)) + bytes(400))
 put("api", "huge_dims", bytes([1, 3]) + b"\xff\xff\xff\xff" * 3)
+
+# nifti: single-file NIfTI-1 (348-byte header, 4 extension bytes, data at 352); gzip-compressed too
+def nifti1(dims, datatype, bitpix, data, slope=0.0, inter=0.0, sform=False):
+    h = bytearray(348)
+    struct.pack_into("<i", h, 0, 348)
+    struct.pack_into("<8h", h, 40, len(dims), *(list(dims) + [1] * (7 - len(dims))))
+    struct.pack_into("<hh", h, 70, datatype, bitpix)
+    struct.pack_into("<8f", h, 76, 1.0, 0.9, 0.9, 1.5, 1.0, 1.0, 1.0, 1.0)
+    struct.pack_into("<fff", h, 108, 352.0, slope, inter)
+    h[123] = 2  # millimetres
+    if sform:
+        struct.pack_into("<hh", h, 252, 0, 1)
+        struct.pack_into("<12f", h, 280, -0.9, 0, 0, 1, 0, -0.9, 0, 2, 0, 0, 1.5, 3)
+    h[344:348] = b"n+1\0"
+    return bytes(h) + b"\0" * 4 + data
+
+
+put("nifti", "u8_2x2x2.nii", nifti1((2, 2, 2), 2, 8, bytes(range(0, 80, 10))))
+put("nifti", "s16_scaled_sform.nii", nifti1((3, 2, 2), 4, 16, struct.pack("<12h", *range(-6, 6)), 1.0, -1024.0, True))
+put("nifti", "f32.nii", nifti1((2, 2, 1), 16, 32, struct.pack("<4f", 0.0, 0.25, 0.5, 1.0)))
+put("nifti", "u8_gz.nii.gz", gzip.compress(nifti1((2, 2, 2), 2, 8, bytes(8)), mtime=0))

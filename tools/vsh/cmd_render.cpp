@@ -46,7 +46,7 @@ std::string preset_for_words(const NormalizedVolume &w, const std::string &prese
     uint32_t top = 0;
     for (uint32_t v : w.words)
         top = std::max(top, vsh_voxel_material(v));
-    return top <= 2 ? "ct" : "value";
+    return top <= 2 ? "cthead" : "value";
 }
 
 } // namespace
@@ -70,7 +70,9 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
         ->capture_default_str();
     r->add_option("--up", o.up, "up on the screen, X,Y,Z (default: the view's own)");
     r->add_option("--size", o.size, "image size, N or WxH")->capture_default_str();
-    r->add_option("--preset", o.preset, "materials: auto, value (opacity = value, white), ct (air, skin, bone)")->capture_default_str();
+    r->add_option("--preset", o.preset, "materials: auto (8-bit: value; 16-bit: ct-hu if values go below -500, else cthead; says why), value (opacity = "
+                  "value, white), cthead (air, skin, bone at the CT head's raw 512 / 1360; ct is its old name), ct-hu (the "
+                  "same at -400 / 304 Hounsfield units)")->capture_default_str();
     r->add_flag("--two-sided", o.two_sided, "two-sided lighting |N.L|");
     r->add_option("--ert", o.ert, "opacity that ends a ray, 0 .. 1")->capture_default_str();
     r->add_option("--gain", o.gain, "heat map amplification of --compare (levels x gain)")->capture_default_str();
@@ -207,7 +209,7 @@ void run_render(const RenderOptions &o)
             scene = make_render_scene(*loaded->volume, o.preset);
         } else {
             const std::string p = preset_for_words(*loaded->words, o.preset);
-            scene = make_render_scene(p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
+            scene = make_render_scene(p == "cthead" || p == "ct-hu" || p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
         }
         aspect = loaded->aspect;
         std::cout << "vsh render: " << loaded->description() << "\n";

@@ -171,10 +171,10 @@ bool write_figures(const FigureSet &set, std::ostream &out)
     const bool have_ct = std::filesystem::exists(ct, ec);
     progress(have_ct ? "fig. 6: the CT head, table method" : "fig. 6: no CT head; the phantom, table method");
     Volume head = have_ct ? read_cthead(ct) : make_phantom();
-    RenderScene head_scene = make_render_scene(head, "ct");
+    RenderScene head_scene = make_render_scene(head, "cthead");
     RenderInput head_in(std::move(head), head_scene);
     RenderSettings h;
-    h.view = parse_view("oblique", "", "ct");
+    h.view = parse_view("oblique", "", "cthead");
     h.light = resolve_light("auto", h.view);
     h.width = h.height = 512;
     h.progress = set.progress;

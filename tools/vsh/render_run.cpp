@@ -457,7 +457,7 @@ ViewSpec parse_view(const std::string &view, const std::string &up, const std::s
     v.name = view;
     const std::array<double, 3> head_up{0, 0, -1}; // the CT head's slice 0 is the top of the skull
     if (view == "auto")
-        return parse_view(preset == "ct" ? "front" : "down", up, preset);
+        return parse_view(preset == "ct" || preset == "cthead" || preset == "ct-hu" ? "front" : "down", up, preset);
     if (view == "front") v.dir = {0, 1, 0}, v.up = head_up;
     else if (view == "back") v.dir = {0, -1, 0}, v.up = head_up;
     else if (view == "left") v.dir = {1, 0, 0}, v.up = head_up;

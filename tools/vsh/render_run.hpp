@@ -37,7 +37,7 @@ struct ViewSpec {
     std::string name;
 };
 // "front" (+y, up -z: the CT head's face), "back", "left" (+x), "right", "top" (+z, up -y),
-// "bottom", "oblique" (0.55, 1, 0.4; up -z), "auto" (front for the ct preset, else a slightly
+// "bottom", "oblique" (0.55, 1, 0.4; up -z), "auto" (front for the cthead and ct-hu presets, else a slightly
 // oblique view down -z with up +y), or "X,Y,Z".  up_text: "" for the view's own up, else "X,Y,Z".
 ViewSpec parse_view(const std::string &view_text, const std::string &up_text, const std::string &preset);
 

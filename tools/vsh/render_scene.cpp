@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "error.hpp"
 #include "text_table.hpp"
@@ -13,9 +14,16 @@ namespace {
 vsh_uq15 uq15(double k) { return static_cast<vsh_uq15>(std::lround(std::clamp(k, 0.0, 1.0) * VSH_UQ15_ONE)); }
 
 // CT numbers of the CT head: air and noise below ~500, skin, brain and soft tissue 900..1200,
-// bone from ~1300 up (the demo's scene uses the same thresholds).
+// bone from ~1300 up (the demo's scene uses the same thresholds).  Preset "cthead".
 constexpr int32_t ct_soft_from = 512;
 constexpr int32_t ct_bone_from = 1360;
+// Hounsfield units: air -1000, fat about -100, soft tissue 20..80, bone from about 300 (cortical
+// above 1000).  Preset "ct-hu"; both on 16-value bin edges of a 16-bit map (shift 4).
+constexpr int32_t hu_soft_from = -400;
+constexpr int32_t hu_bone_from = 304;
+// Below this an s16 volume is taken for Hounsfield units by "auto" (air is -1000 HU there; raw
+// CT numbers like the CT head's start at 0).
+constexpr int32_t hu_evidence_below = -500;
 
 void set_spacing(RenderScene &s, const std::array<double, 3> &aspect, const std::string &subject)
 {
@@ -109,7 +117,12 @@ RenderScene make_render_scene(vsh_scalar type, const std::array<double, 3> &aspe
 {
     const bool wide = scalar_bytes(type) == 2;
     RenderScene s;
-    s.preset = preset == "auto" ? (wide ? "ct" : "value") : preset;
+    s.preset = preset == "auto" ? (wide ? "cthead" : "value") : preset;
+    if (s.preset == "ct") {
+        std::cerr << "vsh: --preset: 'ct' is now called 'cthead' (the CT head's raw thresholds 512 / 1360); for "
+                     "Hounsfield units use ct-hu\n";
+        s.preset = "cthead";
+    }
     set_spacing(s, aspect, subject);
     if (scalar_bytes(type) == 0)
         throw Error(subject, "unknown scalar type");
@@ -128,7 +141,9 @@ RenderScene make_render_scene(vsh_scalar type, const std::array<double, 3> &aspe
             s.classify[i] = static_cast<uint8_t>(i);
         s.classification = std::string("256 materials by ") + (wide ? "the top byte of the value" : "value")
                          + " from the type's minimum, white, opacity = that byte (0: air)";
-    } else if (s.preset == "ct") {
+    } else if (s.preset == "cthead" || s.preset == "ct-hu") {
+        const bool hu = s.preset == "ct-hu";
+        const int32_t soft_from = hu ? hu_soft_from : ct_soft_from, bone_from = hu ? hu_bone_from : ct_bone_from;
         s.classify_shift = wide ? 4u : 0u;
         s.mag_shift = wide ? 4 : 0;
         s.classify.assign(vsh_classify_map_length(type, s.classify_shift), 0);
@@ -137,19 +152,31 @@ RenderScene make_render_scene(vsh_scalar type, const std::array<double, 3> &aspe
         s.materials.push_back(material("bone", 0.1, 0.9, 255, 248, 230, 255, 0, 0));
         for (size_t i = 0; i < s.classify.size(); ++i) {
             const int32_t v = lowest + static_cast<int32_t>(i << s.classify_shift);
-            s.classify[i] = static_cast<uint8_t>(v < ct_soft_from ? 0 : v < ct_bone_from ? 1 : 2);
+            s.classify[i] = static_cast<uint8_t>(v < soft_from ? 0 : v < bone_from ? 1 : 2);
         }
-        s.classification = "value < " + std::to_string(ct_soft_from) + " air, < " + std::to_string(ct_bone_from)
+        s.classification = std::string(hu ? "Hounsfield units: " : "the CT head's raw CT numbers: ") + "value < "
+                         + std::to_string(soft_from) + " air, < " + std::to_string(bone_from)
                          + " skin (alpha 100 where the gradient magnitude code is 40 or more, ramp from 6), else bone (opaque)";
     } else {
-        throw Error("--preset", "unknown preset '" + preset + "' (known: auto, value, ct)");
+        throw Error("--preset", "unknown preset '" + preset + "' (known: auto, value, cthead, ct-hu; ct is cthead's old name)");
     }
     return s;
 }
 
 RenderScene make_render_scene(const Volume &volume, const std::string &preset)
 {
-    return make_render_scene(volume.type, volume.aspect, preset, volume.name);
+    if (preset != "auto" || scalar_bytes(volume.type) != 2)
+        return make_render_scene(volume.type, volume.aspect, preset, volume.name);
+    // 16-bit: Hounsfield units when the values reach well below 0, else raw CT numbers.
+    int32_t lowest = scalar_max(volume.type);
+    for (size_t i = 0; i < volume.voxels(); ++i)
+        lowest = std::min(lowest, volume.get(i));
+    const bool hu = lowest < hu_evidence_below;
+    RenderScene s = make_render_scene(volume.type, volume.aspect, hu ? "ct-hu" : "cthead", volume.name);
+    s.classification = "auto picked " + s.preset + " (16-bit, lowest value " + std::to_string(lowest)
+                     + (hu ? ", below " : ", not below ") + std::to_string(hu_evidence_below)
+                     + (hu ? ": Hounsfield units" : ": raw CT numbers") + "); " + s.classification;
+    return s;
 }
 
 } // namespace vsh

@@ -22,7 +22,7 @@ struct RenderMaterial {
 };
 
 struct RenderScene {
-    std::string preset;                // "value", "ct", or the scene file's name
+    std::string preset;                // "value", "cthead", "ct-hu", or the scene file's name
     std::string classification;        // one line, for the report
     uint32_t classify_shift = 0;
     std::vector<uint8_t> classify;     // vsh_classify_map_length entries
@@ -41,13 +41,16 @@ struct RenderScene {
     uint8_t alpha(uint32_t material, uint32_t magnitude) const;
 };
 
-// "auto" picks "value" for 8-bit volumes and "ct" for 16-bit ones.
+// "auto" picks "value" for 8-bit volumes; for 16-bit ones "ct-hu" when a sample is below -500
+// (Hounsfield units), else "cthead", and says why in `classification` (without samples, as for a
+// .vshn file: "cthead").  "ct" is cthead's old name: it still works, with a warning on stderr.
 //   value: 256 white materials (Ka 0.1, Kd 0.9), one per value for 8-bit types (per top byte
 //          for 16-bit ones, from the type's minimum), opacity equal to it: value 0 is air, and
 //          the sphere's soft edge shows as a smooth ball.  mag_shift 0 (8-bit), 4 (16-bit).
-//   ct:    air below 512, skin and soft tissue below 1360 (alpha 100, and only where the
+//   cthead: air below 512, skin and soft tissue below 1360 (alpha 100, and only where the
 //          gradient is strong: a ramp over magnitude codes 6 .. 40), bone (opaque) above;
 //          map entries of 16 values (8-bit: of 1), mag_shift 4 (8-bit: 0).
+//   ct-hu: the same materials at -400 and 304 Hounsfield units.
 // Gradient weights and render spacing come from the volume's aspect, rounded to the integer
 // ratios the library takes (1 .. 16; spacing_note says when rounding changed them).
 RenderScene make_render_scene(const Volume &volume, const std::string &preset);
