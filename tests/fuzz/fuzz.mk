@@ -11,8 +11,7 @@
 # parts they reach (FUZZ_TOOL_PARTS), built into $(BUILD)/fuzz/ and archived; the tool's own
 # objects stay g++'s.  Seeds: tests/fuzz/corpus/<target>/ (read only; new inputs go to the build folder).
 
-# nifti (fuzz_nifti.cpp, NIfTI seeds) is written but not yet built or run: add it here once it is.
-FUZZ_TARGETS       := raw nrrd nvol scene stack api
+FUZZ_TARGETS       := raw nrrd nvol scene stack api nifti
 FUZZ_SECONDS       ?= 600
 FUZZ_SMOKE_SECONDS ?= 60
 FUZZ_SMOKE_SEED    ?= 1
