@@ -11,7 +11,7 @@
 # parts they reach (FUZZ_TOOL_PARTS), built into $(BUILD)/fuzz/ and archived; the tool's own
 # objects stay g++'s.  Seeds: tests/fuzz/corpus/<target>/ (read only; new inputs go to the build folder).
 
-FUZZ_TARGETS       := raw nrrd nvol scene stack api
+FUZZ_TARGETS       := raw nrrd nvol scene stack api nifti
 FUZZ_SECONDS       ?= 600
 FUZZ_SMOKE_SECONDS ?= 60
 FUZZ_SMOKE_SEED    ?= 1
@@ -21,6 +21,7 @@ FUZZ_SMOKE_RUNS_nvol  ?= 25000
 FUZZ_SMOKE_RUNS_scene ?= 50000
 FUZZ_SMOKE_RUNS_stack ?= 600
 FUZZ_SMOKE_RUNS_api   ?= 12000
+FUZZ_SMOKE_RUNS_nifti ?= 20000
 FUZZ_OUT           := $(BUILD)/fuzz
 FUZZ_CC            ?= clang
 FUZZ_CXX           ?= clang++
@@ -28,7 +29,7 @@ FUZZ_SAN      := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-
 FUZZ_INSTR    := $(FUZZ_SAN) -fsanitize=fuzzer-no-link
 FUZZ_INC      := -Iinclude -Iport -Iport/posix
 FUZZ_LIB_CFLAGS := -std=c99 -Wall -Wextra $(FUZZ_INC) -DVSH_OPT_ROM_TABLES=1 $(VSH_DEFS) $(FUZZ_INSTR)
-FUZZ_CXXFLAGS   := -std=c++17 -Wall -Wextra $(FUZZ_INC) -Itools/vsh $(OIIO_CFLAGS) $(FUZZ_INSTR)
+FUZZ_CXXFLAGS   := -std=c++17 -Wall -Wextra $(FUZZ_INC) -Itools/vsh $(OIIO_CFLAGS) $(NIFTI_CFLAGS) $(FUZZ_INSTR)
 # libFuzzer's own limits: an input may take 20 s (a hang beyond), 2 GB of memory in all.
 FUZZ_RUN_FLAGS := -timeout=20 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1
 # Teem 1.12 leaks on several error paths (its gzip state, airArrays of failed parses); it is
@@ -46,7 +47,7 @@ FUZZ_LIB_OBJ := $(patsubst src/%.c,$(FUZZ_OUT)/obj/lib/%.o,$(CORE_SRC) $(HOSTONL
 # The tool parts the readers reach (the scene reader's NRRD header and built-in volumes pull in
 # the demo's volumes and the renderer); add a part here when a link says a symbol is missing.
 FUZZ_TOOL_PARTS := atomic_file cmd_demo demo dicom_io dicom_nesting figures generate heatmap image_out kernel_table kernel_trad \
-                   kernels layout_tables light_setup nrrd_header_check nrrd_io nvol_io parse plan_volume raw_io raw_slab_reader \
+                   kernels layout_tables light_setup nifti_io nrrd_header_check nrrd_io nvol_io parse plan_volume raw_io raw_slab_reader \
                    reference render_png render_progress render_run render_scene scene scene_json stack_io stats \
                    sys_io text_table volume
 FUZZ_TOOL_OBJ := $(patsubst %,$(FUZZ_OUT)/obj/vsh/%.o,$(FUZZ_TOOL_PARTS))

@@ -48,7 +48,7 @@ std::string preset_for_words(const NormalizedVolume &w, const std::string &prese
     uint32_t top = 0;
     for (uint32_t v : w.words)
         top = std::max(top, vsh_voxel_material(v));
-    return top <= 2 ? "ct" : "value";
+    return top <= 2 ? "cthead" : "value";
 }
 
 } // namespace
@@ -59,7 +59,7 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
     o.app = r;
     r->add_option("volume", o.inputs,
                   "VOLUME: a built-in (sphere, phantom, cthead, flat, planes_pole, planes_seam, noise, checkerboard), "
-                  "a raw file (with --dims --type), *.nrrd, *.nhdr, *.vshn, a DICOM file or series folder, slice images "
+                  "a raw file (with --dims --type [--header-bytes]), *.nrrd, *.nhdr, *.nii, *.nii.gz, *.vshn, a DICOM file or series folder, slice images "
                   "or a folder of them; or SCENE: a *.json scene file (scene_json.hpp, e.g. tools/scenes/cthead.json): its "
                   "volume, materials, lights and view, each overridden by the option given")
         ->required();
@@ -72,13 +72,16 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
         ->capture_default_str();
     r->add_option("--up", o.up, "up on the screen, X,Y,Z (default: the view's own)");
     r->add_option("--size", o.size, "image size, N or WxH")->capture_default_str();
-    r->add_option("--preset", o.preset, "materials: auto, value (opacity = value, white), ct (air, skin, bone)")->capture_default_str();
+    r->add_option("--preset", o.preset, "materials: auto (8-bit: value; 16-bit: ct-hu if values go below -500, else cthead; says why), value (opacity = "
+                  "value, white), cthead (air, skin, bone at the CT head's raw 512 / 1360; ct is its old name), ct-hu (the "
+                  "same at -400 / 304 Hounsfield units)")->capture_default_str();
     r->add_flag("--two-sided", o.two_sided, "two-sided lighting |N.L|");
     r->add_option("--ert", o.ert, "opacity that ends a ray, 0 .. 1")->capture_default_str();
     r->add_option("--gain", o.gain, "heat map amplification of --compare (levels x gain)")->capture_default_str();
     r->add_option("--dims", o.dims, "raw volume dimensions NXxNYxNZ");
     r->add_option("--type", o.type, "raw sample type: u8, s8, u16, s16");
     r->add_option("--endian", o.endian, "raw byte order: little or big")->capture_default_str();
+    r->add_option("--header-bytes", o.header_bytes, "raw: N bytes of header skipped before the samples (default 0)");
     r->add_option("--aspect", o.aspect, "voxel spacing X:Y:Z (overrides the file's; raw default 1:1:1)");
     r->add_option("--shared", o.shared_dir, "shared folder holding data/cthead/ (default: $VSH_SHARED_DIR, else ../shared)");
     r->add_option("--write-vshn", o.write_vshn, "also write the normalized voxels rendered (.vshn, big-endian)");
@@ -134,6 +137,8 @@ RenderInput slab_input(const RenderOptions &o, RenderScene &scene)
         throw Error("--slab", "needs a raw volume: give --dims NXxNYxNZ and --type");
     if (!o.write_vshn.empty())
         throw Error("--write-vshn", "needs the whole normalized volume, which --slab never holds");
+    if (!o.header_bytes.empty())
+        throw Error("--header-bytes", "is not read with --slab (give the whole-volume render, or an .nhdr with byte skip)");
     SlabInput in;
     in.path = o.inputs[0];
     in.name = std::filesystem::path(in.path).filename().string();
@@ -151,6 +156,18 @@ RenderInput slab_input(const RenderOptions &o, RenderScene &scene)
 }
 
 } // namespace
+
+NormalizedVolume vshn_of_render(RenderInput &input, const std::array<double, 3> &aspect)
+{
+    NormalizedVolume n;
+    n.name = input.name();
+    n.nx = input.dims()[0];
+    n.ny = input.dims()[1];
+    n.nz = input.dims()[2];
+    n.words = input.packed();
+    n.aspect = aspect;
+    return n;
+}
 
 void run_render(const RenderOptions &o)
 {
@@ -184,7 +201,7 @@ void run_render(const RenderOptions &o)
 
     // SCENE: a scene file (scene_json.hpp) gives the volume, materials, lights and view.
     std::optional<SceneFile> file;
-    VolumeArgs va{o.inputs, o.dims, o.type, o.endian, o.aspect, o.shared_dir};
+    VolumeArgs va{o.inputs, o.dims, o.type, o.endian, o.aspect, o.shared_dir, o.header_bytes};
     if (o.inputs.size() == 1 && is_scene_file_name(o.inputs[0])) {
         file = read_scene(o.inputs[0]);
         if (given("--dims") || given("--type") || given("--preset"))
@@ -199,6 +216,7 @@ void run_render(const RenderOptions &o)
     }
 
     RenderScene scene;
+    std::array<double, 3> aspect{1, 1, 1}; // the spacing rendered, for --write-vshn
     std::optional<RenderInput> streamed, held;
     if (o.slab > 0) {
         if (file)
@@ -218,8 +236,9 @@ void run_render(const RenderOptions &o)
             scene = make_render_scene(*loaded->volume, o.preset);
         } else {
             const std::string p = preset_for_words(*loaded->words, o.preset);
-            scene = make_render_scene(p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
+            scene = make_render_scene(p == "cthead" || p == "ct-hu" || p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
         }
+        aspect = loaded->aspect;
         std::cout << "vsh render: " << loaded->description() << "\n";
         if (loaded->volume)
             held.emplace(std::move(*loaded->volume), scene);
@@ -232,10 +251,11 @@ void run_render(const RenderOptions &o)
 
     RenderSettings s;
     s.method = method;
-    s.view = parse_view(o.view, o.up, scene.preset);
+    if (!file || given("--view"))
+        s.view = parse_view(o.view, o.up, scene.preset);
     s.sides = o.two_sided ? VSH_TWO_SIDED : VSH_ONE_SIDED;
     if (file)
-        apply_scene_lighting(*file, {given("--light"), given("--view") || given("--up"), given("--two-sided")}, s);
+        apply_scene_lighting(*file, {given("--light"), given("--view"), given("--two-sided"), given("--up") ? o.up : ""}, s);
     s.light = resolve_light(o.light, s.view);
     s.width = size[0];
     s.height = size[1];
@@ -327,14 +347,7 @@ void run_render(const RenderOptions &o)
         write_png(r.image, o.output);
     }
     if (!o.write_vshn.empty()) {
-        NormalizedVolume n;
-        n.name = input.name();
-        n.nx = input.dims()[0];
-        n.ny = input.dims()[1];
-        n.nz = input.dims()[2];
-        n.words = input.packed();
-        n.aspect = std::array<double, 3>{scene.spacing[0] / 256.0, scene.spacing[1] / 256.0, scene.spacing[2] / 256.0};
-        write_nvol(n, o.write_vshn);
+        write_nvol(vshn_of_render(input, aspect), o.write_vshn);
         std::cout << "   wrote " << o.write_vshn << " (normalized voxels)\n";
     }
     std::cout << "   wrote " << o.output << "\n";
