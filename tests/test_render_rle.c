@@ -58,7 +58,7 @@ static void vol_make(vol *v, int kind, const uint32_t n[3], tu_rng *r)
     memset(&p, 0, sizeof p);
     p.classify = map;
     p.classify_shift = 0;
-    p.weight[0] = p.weight[1] = p.weight[2] = 1;
+    p.weight_q8[0] = p.weight_q8[1] = p.weight_q8[2] = 256; /* 1.0 in UQ8.8 */
     p.mag_shift = 0;
     memcpy(v->n, n, sizeof v->n);
     v->words = tu_alloc(count * 4u);
@@ -92,7 +92,7 @@ static void params_of(vsh_render_params *p, const uint32_t n[3], const int dir[3
     p->ny = n[1];
     p->nz = n[2];
     for (int a = 0; a < 3; a++) {
-        p->spacing[a] = (uint8_t)sp[a];
+        p->spacing[a] = (uint16_t)(sp[a] * 256u); /* UQ8.8 */
         p->dir[a] = dir[a];
         p->up[a] = up[a];
     }

@@ -176,8 +176,9 @@ void VolshadeFrames::set_camera(const FrameCamera &c)
     p.nx = vol.nx;
     p.ny = vol.ny;
     p.nz = vol.nz;
+    const std::array<uint16_t, 3> spacing = render_spacing(vol.aspect, v_.label);
     for (int a = 0; a < 3; ++a) {
-        p.spacing[a] = uint8_t(std::lround(vol.aspect[size_t(a)]));
+        p.spacing[a] = spacing[size_t(a)];
         p.dir[a] = c.dir[size_t(a)];
         p.up[a] = c.up[size_t(a)];
     }

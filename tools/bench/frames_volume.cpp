@@ -25,13 +25,13 @@ void normalize(FrameVolume &f)
     std::vector<uint8_t> identity(256);
     for (int i = 0; i < 256; ++i)
         identity[size_t(i)] = uint8_t(i);
-    const std::array<uint8_t, 3> w = gradient_weights(v.aspect, f.label);
+    const std::array<uint16_t, 3> w = gradient_weights(v.aspect, f.label);
     vsh_normalize_params p{};
     p.classify = identity.data();
     p.classify_shift = 0;
-    p.weight[0] = w[0];
-    p.weight[1] = w[1];
-    p.weight[2] = w[2];
+    p.weight_q8[0] = w[0];
+    p.weight_q8[1] = w[1];
+    p.weight_q8[2] = w[2];
     p.mag_shift = 0;
     const vsh_volume view = v.view();
     progress_line(f.label + ": vsh_normalize (material = value, magnitude code, normal codes)");

@@ -67,7 +67,7 @@ static void build_volume(vsh_rle_volume *rle)
     vol.nx = vol.ny = vol.nz = XC_FRAME_N;
     np.classify = map;
     np.classify_shift = 0;
-    np.weight[0] = np.weight[1] = np.weight[2] = 1;
+    np.weight_q8[0] = np.weight_q8[1] = np.weight_q8[2] = 256; /* 1.0 in UQ8.8 */
     np.mag_shift = 0;
     require(vsh_normalize(&vol, &np, words, XC_FRAME_VOXELS), "vsh_normalize");
     xc_report_hex("sphere_fnv", fnv_bytes(samples, XC_FRAME_VOXELS));

@@ -104,7 +104,7 @@ static inline void xc_frame_materials(vsh_material *m)
 static inline void xc_frame_view_params(vsh_render_params *p)
 {
     p->nx = p->ny = p->nz = XC_FRAME_N;
-    p->spacing[0] = p->spacing[1] = p->spacing[2] = 1;
+    p->spacing[0] = p->spacing[1] = p->spacing[2] = 256; /* 1.0 in UQ8.8 */
     p->dir[0] = 3;
     p->dir[1] = 2;
     p->dir[2] = 8;

@@ -160,7 +160,7 @@ FrameReference render_frame_reference()
     vsh_volume vol{samples.data(), VSH_SCALAR_U8, XC_FRAME_N, XC_FRAME_N, XC_FRAME_N};
     vsh_normalize_params np{};
     np.classify = map;
-    np.weight[0] = np.weight[1] = np.weight[2] = 1;
+    np.weight_q8[0] = np.weight_q8[1] = np.weight_q8[2] = 256; // 1.0 in UQ8.8
     std::vector<uint32_t> words(XC_FRAME_VOXELS);
     check(vsh_normalize(&vol, &np, words.data(), words.size()), "vsh_normalize", "the frame's sphere");
     r.words_fnv = vsh_fnv1a_words(VSH_FNV_OFFSET, words.data(), words.size());
