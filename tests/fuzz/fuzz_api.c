@@ -2,7 +2,7 @@
  *
  * One run: a small scalar volume (or huge dimensions, for the size checks alone) through
  * vsh_volume_voxels and vsh_normalize(_slab); tables of a random layout; a material table;
- * a shader of a random kernel, sides and light; vsh_shade; and the shear-warp renderer with a
+ * a shader of a random kernel, sides and light; vsh_shade; and the shear-warp renderer (both paths) with a
  * random view.  Findings: a crash or sanitizer report, a buffer guard overwritten, a status
  * that contradicts the header's contract, or an RGBA word that is not in its material's row.
  */
@@ -268,6 +268,42 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     violated("vsh_render wrote past its workspace");
                 if (image[img] != 0x5A)
                     violated("vsh_render wrote past its image");
+                /* The run-length path (rle.h) over the same view: classified by the shader's own
+                 * per-material alpha (every material byte, through its mask), it must give the
+                 * same image and the same samples, within its own workspace. */
+                {
+                    static uint8_t opacity[256 * 256];
+                    uint32_t m, g;
+                    size_t rb = 0, rws = 0;
+                    vsh_rle_volume rle;
+                    vsh_rle_stats rs;
+                    for (m = 0; m < 256u; ++m)
+                        for (g = 0; g < 256u; ++g)
+                            opacity[m * 256u + g] = (uint8_t)(mtable[(size_t)(m & shader.material_mask) * VSH_NL_LEVELS] >> 24);
+                    if (vsh_rle_measure(words, voxels, vol.nx, vol.ny, vol.nz, opacity, 256, VSH_RLE_BOTH, &rb) != VSH_OK)
+                        violated("vsh_rle_measure refused a valid volume");
+                    if (vsh_render_rle_workspace_size(&view, &rws) != VSH_OK)
+                        violated("a view from vsh_render_view_init has no run-length workspace size");
+                    if (rws <= (64u << 20)) {
+                        uint32_t *runs = malloc(rb + 4u), *rwork = malloc(rws + 4u);
+                        uint8_t *rimage = malloc(img + 1u);
+                        ((uint8_t *)rwork)[rws] = 0x5A;
+                        rimage[img] = 0x5A;
+                        if (vsh_rle_build(&rle, words, voxels, vol.nx, vol.ny, vol.nz, opacity, 256, VSH_RLE_BOTH, runs,
+                                          rb) != VSH_OK)
+                            violated("vsh_rle_build failed with the bytes vsh_rle_measure gave");
+                        if (vsh_render_rle(&view, &rle, vsh_rle_span_shader, &shader, rwork, rws, rimage, img, &rs)
+                            != VSH_OK)
+                            violated("vsh_render_rle failed on a valid view, workspace and shader");
+                        if (((uint8_t *)rwork)[rws] != 0x5A || rimage[img] != 0x5A)
+                            violated("vsh_render_rle wrote past its workspace or image");
+                        if (memcmp(image, rimage, img) != 0 || rs.samples != stats.samples)
+                            violated("vsh_render_rle's image or samples differ from vsh_render's");
+                        free(runs);
+                        free(rwork);
+                        free(rimage);
+                    }
+                }
                 free(work);
                 free(image);
             }

@@ -36,7 +36,7 @@ FRAMES_OBJ     := $(patsubst tools/bench/%.cpp,$(BENCH_DIR)/obj/%.o,$(FRAMES_SRC
                   $(patsubst %,$(BENCH_DIR)/obj/%.o,machine bench_volume json_file)
 FRAMES_BIN     := $(BENCH_DIR)/frames
 FRAMES_ARGS    ?=
-BENCH_VSH_PARTS := $(patsubst %,$(HOST)/obj/vsh/%.o,reference scene volume generate raw_io atomic_file stats \
+BENCH_VSH_PARTS := $(patsubst %,$(HOST)/obj/vsh/%.o,reference scene volume generate raw_io atomic_file sys_io stats \
                    layout_tables light_setup text_table parse)
 BENCH_SIMD     := $(BENCH_DIR)/trad_float_simd.txt
 BENCH_JSON     := $(BENCH_DIR)/results.json

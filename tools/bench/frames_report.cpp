@@ -146,6 +146,16 @@ void merge_frames_json(const std::filesystem::path &path, const std::vector<Fram
                          {"volumes", info.volume_notes},
                          {"volshade_ms_is", "the plan shading (material = value); volshade_table_ms the table "
                                             "kernel on material = classified opacity"}};
+    // The R3000 frame of `make framecost` (docs/r3000-frame.md), when it has been measured.
+    const std::filesystem::path r3000 = path.parent_path().parent_path() / "framecost" / "frames_r3000.json";
+    if (std::filesystem::exists(r3000, ec)) {
+        std::ifstream in(r3000);
+        std::stringstream text;
+        text << in.rdbuf();
+        const json r = json::parse(text.str(), nullptr, false);
+        if (r.is_object() && r.contains("frames_r3000"))
+            j["frames_r3000"] = r["frames_r3000"];
+    }
     write_json_file(path, j);
 }
 

@@ -38,12 +38,14 @@ const PartEntry kParts[] = {
     {"vsh_render_rle", FramePart::traversal},
     {"vsh_render_rle_composite", FramePart::traversal},
     {"composite_slice", FramePart::traversal},
-    {"shade_row", FramePart::traversal},
+    {"gather_row", FramePart::traversal},  /* which voxels a slice needs, copied for one kernel call */
+    {"scatter_row", FramePart::traversal}, /* their colours into the scanline buffers */
     {"clear_row", FramePart::traversal},
     {"sample_row", FramePart::traversal},
     {"cursor_init", FramePart::traversal},
     {"cursor_next", FramePart::traversal},
     {"next_open", FramePart::traversal},
+    {"next_open_slow", FramePart::traversal},
     {"open_at", FramePart::traversal},
     {"lines_for", FramePart::traversal},
     {"rle_ok", FramePart::traversal},
@@ -62,6 +64,7 @@ const PartEntry kParts[] = {
     {"warp_pixel", FramePart::warp},
     {"lerp_q15", FramePart::warp},
     {"inter_at", FramePart::warp},
+    {"warp_inside", FramePart::warp},
 };
 
 uint32_t report_u32(const FrameTrace &t, const std::string &key)
