@@ -103,20 +103,20 @@ void test_write_vshn_passes_spacing(void **)
     const RenderScene scene = make_render_scene(v, "ct");
     RenderInput in(std::move(v), scene);
     const NormalizedVolume n = vshn_of_render(in, {1.0, 1.0, 2.0});
-    assert_true(n.aspect[0] == 1.0 && n.aspect[1] == 1.0 && n.aspect[2] == 2.0);
+    assert_true(n.aspect.has_value());
+    assert_true((*n.aspect)[0] == 1.0 && (*n.aspect)[1] == 1.0 && (*n.aspect)[2] == 2.0);
     assert_int_equal(n.words.size(), size_t(256) * 256 * 113);
 
-    // A written file renders like the volume it came from, unsquashed: once the .vshn format
-    // carries the spacing (the version bump of issue 16's geometry half).
+    // A written file renders like the volume it came from, unsquashed: .vshn version 2 keeps the
+    // spacing's ratios (UQ8.8).
     TempDir dir("messages");
     render_output({"phantom", "-o", dir.file("direct.png"), "--size", "96", "--no-progress", "--view", "front",
                    "--write-vshn", dir.file("p.vshn")});
     const NormalizedVolume back = read_nvol(dir.file("p.vshn"));
-    if (back.aspect[2] != 2.0) {
-        std::printf("  SKIPPED the round trip: this .vshn version does not carry the spacing (read back %g:%g:%g)\n",
-                    back.aspect[0], back.aspect[1], back.aspect[2]);
-        skip();
-    }
+    assert_true(back.aspect.has_value());
+    const std::array<double, 3> a3 = *back.aspect;
+    std::printf("  read back spacing %g:%g:%g\n", a3[0], a3[1], a3[2]);
+    assert_true(std::fabs(a3[2] / a3[0] - 2.0) < 1e-3 && std::fabs(a3[1] / a3[0] - 1.0) < 1e-3);
     render_output({dir.file("p.vshn"), "--preset", "ct", "-o", dir.file("again.png"), "--size", "96", "--no-progress",
                    "--view", "front"});
     std::ifstream a(dir.file("direct.png"), std::ios::binary), b(dir.file("again.png"), std::ios::binary);
