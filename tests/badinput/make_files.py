@@ -81,7 +81,9 @@ put("vshn_payload_order_wrong.vshn",
 put("vshn_le_header.vshn", vshn_header(2, 1, 1, fnv1a_words(two), dims_fmt="<III") + ok_payload)
 put("vshn_zero_dim.vshn", vshn_header(2, 0, 1, 0))
 put("vshn_overflow.vshn", vshn_header(0xFFFFFFFF, 0xFFFFFFFF, 0xFFFFFFFF, 0) + bytes(8))
-put("vshn_version_2.vshn", vshn_header(2, 1, 1, fnv1a_words(two), version=2) + ok_payload)
+put("vshn_version_3.vshn", vshn_header(2, 1, 1, fnv1a_words(two), version=3) + ok_payload)
+# version 2 with its spacing bytes left zero
+put("vshn_v2_zero_spacing.vshn", vshn_header(2, 1, 1, fnv1a_words(two), version=2) + ok_payload)
 put("vshn_reserved.vshn", vshn_header(2, 1, 1, fnv1a_words(two), reserved=7) + ok_payload)
 put("vshn_format_9.vshn", vshn_header(2, 1, 1, fnv1a_words(two), fmt=9) + ok_payload)
 
