@@ -368,9 +368,10 @@ int vshi_render_view_ok(const vsh_render_view *v)
     }
     {
         /* The warp (Q24, render_warp.c): u = u0 + py du_dy + px du_dx in int64.  Positions
-         * within 2^40 (2^16 intermediate pixels) and steps within 2^38 (2^14 pixels per output
-         * pixel) keep |u| below 2^40 + 2 * 4096 * 2^38 < 2^52: no sum can overflow. */
-        const int64_t pos_max = (int64_t)1 << 40, step_max = (int64_t)1 << 38;
+         * within 2^50 and steps within 2^49 (2^25 intermediate pixels per output pixel, which
+         * a spacing ratio up to 65535 can need) keep |u| below 2^50 + 2 * 4096 * 2^49 < 2^63:
+         * no sum can overflow. */
+        const int64_t pos_max = (int64_t)1 << 50, step_max = (int64_t)1 << 49;
         if (v->warp_u0 < -pos_max || v->warp_u0 > pos_max || v->warp_v0 < -pos_max || v->warp_v0 > pos_max)
             return 0;
         if (v->warp_du_dx < -step_max || v->warp_du_dx > step_max || v->warp_dv_dx < -step_max
