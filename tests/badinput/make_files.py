@@ -170,14 +170,16 @@ nrrd_u8 = "NRRD0004\ntype: uchar\ndimension: 3\n"
 put("nrrd_data_file_two_spaces.nhdr", nrrd_u8 + "sizes: 64 64 64\nencoding: raw\ndata file:  /dev/zero\n")
 put("nrrd_data_file_tab.nhdr", nrrd_u8 + "sizes: 64 64 64\nencoding: raw\ndatafile:\t/dev/zero\n")
 put("nrrd_data_file_stdin.nhdr", nrrd_u8 + "sizes: 2 2 2\nencoding: raw\ndata file: -\n")
-put("nrrd_padded_data_file.nhdr", "NRRD0004\n" + "# " + "p" * 70000 + "\ntype: uchar\ndimension: 3\nsizes: 64 64 64\n"
+put("nrrd_padded_data_file.nhdr", "NRRD0004\n" + ("# " + "p" * 600 + "\n") * 120 + "type: uchar\ndimension: 3\nsizes: 64 64 64\n"
     "encoding: raw\ndata file: /dev/zero\n")
-put("nrrd_padded_sizes.nrrd", "NRRD0004\n" + "# " + "p" * 70000 + "\ntype: uchar\ndimension: 3\n"
+put("nrrd_padded_sizes.nrrd", "NRRD0004\n" + ("# " + "p" * 600 + "\n") * 120 + "type: uchar\ndimension: 3\n"
     "sizes: 2048 2048 2048\nencoding: raw\n\n" + "x" * 16)
 put("nrrd_cr_lines.nrrd", "NRRD0004\rtype: uchar\rdimension: 3\rsizes: 100000 100000 100000\rencoding: raw\r\rxxxx")
 put("nrrd_sizes_no_space.nrrd", nrrd_u8 + "sizes:100000 100000 100000\nencoding: raw\n\nxxxx")
 put("nrrd_key_values.nrrd", "NRRD0004\n" + "k:=v\n" * 5000 + "type: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n" + "x" * 8)
-put("nrrd_header_endless.nrrd", "NRRD0004\ntype: uchar\n" + ("# " + "e" * 1000 + "\n") * 300)
+put("nrrd_header_endless.nrrd", "NRRD0004\ntype: uchar\n" + ("# " + "e" * 600 + "\n") * 500)
+# one line longer than Teem's 1 KiB message buffer can quote
+put("nrrd_long_line.nrrd", "NRRD0004\ntype: uchar\n# " + "p" * 2000 + "\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n" + "x" * 8)
 put("nrrd_sizes_plus_word.nrrd", nrrd_u8 + "sizes: 8 8 8x\nencoding: raw\n\n" + "x" * 512)
 put("nrrd_pnm_inside.nrrd", "P5\n100000 100000\n255\n" + "x" * 16)
 put("nrrd_huge_space_direction.nrrd", nrrd_u8 + "sizes: 2 2 2\nspace dimension: 3\n"

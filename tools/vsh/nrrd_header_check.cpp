@@ -38,6 +38,9 @@ HeaderLines split_header(const std::string &path)
         const char c = head[i];
         if (c != '\n' && c != '\r') {
             line += c;
+            if (line.size() > nrrd_header_max_line)
+                throw Error(path, "a NRRD header line is longer than " + std::to_string(nrrd_header_max_line)
+                                      + " bytes (not read: Teem 1.12 formats its messages into a fixed 1 KiB buffer)");
             continue;
         }
         if (c == '\r' && i + 1 < got && head[i + 1] == '\n')
