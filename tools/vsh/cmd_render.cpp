@@ -100,7 +100,9 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
                   "prints ms per frame (median, min, max) and the voxels visited, shaded and samples composited; "
                   "frame 0 is written")
         ->check(CLI::Range(1u, 3600u));
-    r->add_option("--orbit", o.orbit, "with --frames: light or view")->capture_default_str();
+    r->add_option("--orbit", o.orbit, "with --frames: light or view")
+        ->capture_default_str()
+        ->each([&o](const std::string &) { o.orbit_given = true; });
     r->add_option_function<std::string>(
         "--max-voxels", [](const std::string &t) { set_max_voxels(parse_max_voxels(t, "--max-voxels")); },
         "most voxels an input volume may have (default: $VSH_MAX_VOXELS, else 1073741824 = 1024^3)");
@@ -196,7 +198,7 @@ void run_render(const RenderOptions &o)
     const Orbit orbit = parse_orbit(o.orbit, "--orbit");
     if (o.frames > 0 && pair)
         throw Error("--frames", "renders one method; --compare renders two");
-    if (given("--orbit") && o.frames == 0)
+    if (o.orbit_given && o.frames == 0)
         throw Error("--orbit", "needs --frames N");
 
     // SCENE: a scene file (scene_json.hpp) gives the volume, materials, lights and view.

@@ -32,6 +32,8 @@ struct RenderOptions {
     std::string renderer = "runs";   // runs (rle.h) or slices (render.h's every-voxel path)
     uint32_t frames = 0;             // --frames N: N frames of an orbit (0: one render)
     std::string orbit = "light";     // what goes round: light or view
+    bool orbit_given = false;        // --orbit was on the command line (set by the parser; no CLI
+                                     // look-up after parsing, which cannot fail cleanly on no memory)
     // The subcommand, to tell an option given on the command line (it overrides a scene file's
     // value) from its default; null: none counts as given.
     CLI::App *app = nullptr;
