@@ -258,6 +258,18 @@ static void test_normalize(void **state)
     assert_int_equal(vsh_volume_voxels(&v, &count), VSH_OK);
     assert_int_equal(count, NV);
 
+    {
+        const int32_t big[3] = {1 << 30, 0, 0}, ok[3] = {-300, 5, 1 << 20};
+        int32_t enc[3];
+        uint32_t shift = 7u;
+        BAD(VSH_ERR_NULL, enc, sizeof enc, vsh_gradient_encoder_input(NULL, 0, enc, &shift));
+        BAD(VSH_ERR_NULL, &shift, sizeof shift, vsh_gradient_encoder_input(ok, 0, NULL, &shift));
+        BAD(VSH_ERR_NULL, enc, sizeof enc, vsh_gradient_encoder_input(ok, 0, enc, NULL));
+        BAD(VSH_ERR_RANGE, enc, sizeof enc, vsh_gradient_encoder_input(ok, 25, enc, &shift));
+        BAD(VSH_ERR_RANGE, enc, sizeof enc, vsh_gradient_encoder_input(big, 0, enc, &shift));
+        assert_int_equal(vsh_gradient_encoder_input(ok, 4, enc, &shift), VSH_OK);
+        assert_true(shift <= 24u);
+    }
     BAD(VSH_ERR_NULL, g, sizeof g, vsh_gradient(NULL, p.weight_q8, 0, 0, 0, g));
     BAD(VSH_ERR_NULL, g, sizeof g, vsh_gradient(&v, NULL, 0, 0, 0, g));
     assert_int_equal(vsh_gradient(&v, p.weight_q8, 0, 0, 0, NULL), VSH_ERR_NULL);
@@ -558,6 +570,14 @@ static void test_nvol(void **state)
     assert_int_equal(vsh_nvol_make_header(1, 2, 3, 0, words, NULL), VSH_ERR_NULL);
     BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header(1, 2, 3, 2, words, header));
     BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header(0, 2, 3, 0, words, header));
+    {
+        const uint16_t spacing[3] = {256, 256, 512}, zero[3] = {256, 0, 256};
+        BAD(VSH_ERR_NULL, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, NULL, words, header));
+        BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, zero, words, header));
+        BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header_spaced(0, 2, 3, 0, spacing, words, header));
+        BAD(VSH_ERR_NULL, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, spacing, NULL, header));
+        assert_int_equal(vsh_nvol_make_header_spaced(1, 2, 3, 0, spacing, words, header), VSH_OK);
+    }
     if (sizeof(size_t) <= 8u)
         BAD(VSH_ERR_OVERFLOW, header, sizeof header,
             vsh_nvol_make_header(UINT32_MAX, UINT32_MAX, UINT32_MAX, 0, words, header));
