@@ -10,8 +10,8 @@
  * a build error naming the port file.  R3000 (64 KiB): quarter.  MIPS32
  * 4Kc (16 KiB): none fits, so port/mips32 budgets its tables against the
  * 64 KiB a typical board's L2 or SRAM gives.  The measured trade-off
- * (misses and cycles per voxel by layout and cache) is in README.md,
- * "Cache budget".
+ * (misses and cycles per voxel by layout and cache) is in
+ * docs/cache-budget.md.
  */
 #ifndef VSH_BUDGET_H
 #define VSH_BUDGET_H

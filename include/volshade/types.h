@@ -21,7 +21,7 @@ typedef uint16_t vsh_uq15;
 typedef int16_t vsh_q15;
 
 /* Every public entry point that can fail returns one of these: 0 is success,
- * every error is negative.  README.md lists when each is returned. */
+ * every error is negative.  docs/api.md lists when each is returned. */
 typedef enum vsh_status {
     VSH_OK = 0,
     VSH_ERR_NULL = -1,      /* a required pointer argument is NULL */
