@@ -55,6 +55,7 @@ vsh_status vsh_render_composite(const vsh_render_view *view, vsh_render_slice_fn
     uint32_t *slice_base, *slice, k, left;
     uint64_t visited = 0;
     vsh_render_stats st = {0, 0, 0, 0};
+    vsh_status st_ws;
     if (view == NULL || shade_slice == NULL || workspace == NULL)
         return VSH_ERR_NULL;
     if (!vshi_render_view_ok(view))
@@ -62,12 +63,9 @@ vsh_status vsh_render_composite(const vsh_render_view *view, vsh_render_slice_fn
     if (!vshi_slice_offsets_ok(view))
         return VSH_ERR_RANGE;
     need = vshi_render_bytes(view->inter_w, view->inter_h, view->ni, view->nj, &inter_bytes);
-    if (need == 0u)
-        return VSH_ERR_OVERFLOW;
-    if (workspace_bytes < need)
-        return VSH_ERR_SIZE;
-    if (!VSH_IS_ALIGNED(workspace, 4))
-        return VSH_ERR_ALIGN;
+    st_ws = vshi_workspace_check(need, workspace, workspace_bytes);
+    if (st_ws != VSH_OK)
+        return st_ws;
     inter = (uint16_t *)workspace;
     words = inter_bytes / sizeof(uint16_t);
     for (i = 0; i < words; ++i)

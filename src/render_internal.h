@@ -20,6 +20,18 @@ size_t vshi_render_bytes(uint32_t w, uint32_t h, uint32_t ni, uint32_t nj, size_
  * workspace.  1 if it passes. */
 int vshi_render_view_ok(const vsh_render_view *v);
 
+/* The checks vsh_render and vsh_render_rle make before compositing, in
+ * their documented order: NULL view or image, the view, an image smaller than
+ * width x height x 3, an image over the workspace (a NULL workspace is left
+ * for the compositor to report). */
+vsh_status vshi_render_image_check(const vsh_render_view *v, const void *workspace, size_t workspace_bytes,
+                                   const uint8_t *image, size_t image_bytes);
+
+/* A compositor's workspace of `need` bytes (0: its size overflowed size_t):
+ * OVERFLOW, then SIZE when the caller gave fewer bytes, then ALIGN when it is
+ * not 4-byte aligned. */
+vsh_status vshi_workspace_check(size_t need, const void *workspace, size_t workspace_bytes);
+
 /* The warp's work, after every check: the intermediate image (inter_w x
  * inter_h pixels, render.h's layout) into the width x height RGB8 image. */
 void vshi_render_warp_image(const vsh_render_view *v, const uint16_t *inter, uint8_t *image);

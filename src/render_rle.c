@@ -324,6 +324,7 @@ vsh_status vsh_render_rle_composite(const vsh_render_view *view, const vsh_rle_v
     rle_frame f;
     uint32_t k, left, k_scale = 0, step = 0;
     const vsh_rle_lines *lines;
+    vsh_status st_ws;
     if (view == NULL || rle == NULL || span == NULL || workspace == NULL)
         return VSH_ERR_NULL;
     if (!vshi_render_view_ok(view) || !vshi_slice_offsets_ok(view))
@@ -332,12 +333,9 @@ vsh_status vsh_render_rle_composite(const vsh_render_view *view, const vsh_rle_v
     if (!rle_ok(view, rle, lines))
         return VSH_ERR_RANGE;
     need = rle_workspace_bytes(view, &inter_bytes, &link_bytes);
-    if (need == 0u)
-        return VSH_ERR_OVERFLOW;
-    if (workspace_bytes < need)
-        return VSH_ERR_SIZE;
-    if (!VSH_IS_ALIGNED(workspace, 4))
-        return VSH_ERR_ALIGN;
+    st_ws = vshi_workspace_check(need, workspace, workspace_bytes);
+    if (st_ws != VSH_OK)
+        return st_ws;
     f.v = view;
     f.inter = (uint16_t *)workspace;
     f.links = (uint16_t *)(void *)((unsigned char *)workspace + inter_bytes);
@@ -375,15 +373,9 @@ vsh_status vsh_render_rle(const vsh_render_view *view, const vsh_rle_volume *rle
                           void *workspace, size_t workspace_bytes, uint8_t *image, size_t image_bytes,
                           vsh_rle_stats *stats)
 {
-    vsh_status s;
-    if (view == NULL || image == NULL)
-        return VSH_ERR_NULL;
-    if (!vshi_render_view_ok(view))
-        return VSH_ERR_RANGE;
-    if (image_bytes / 3u / view->width < view->height)
-        return VSH_ERR_SIZE;
-    if (workspace != NULL && vshi_bytes_overlap(workspace, workspace_bytes, image, image_bytes))
-        return VSH_ERR_RANGE;
+    vsh_status s = vshi_render_image_check(view, workspace, workspace_bytes, image, image_bytes);
+    if (s != VSH_OK)
+        return s;
     s = vsh_render_rle_composite(view, rle, span, ctx, workspace, workspace_bytes, stats);
     if (s != VSH_OK)
         return s;

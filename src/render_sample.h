@@ -6,6 +6,12 @@
  * sample that changes a pixel.  Formats are render.h's: corner weights Q16
  * (summing to 65536), alpha9 Q8 (0..256), q_c Q24, A_s Q16, C_s Q8, the
  * pixel's R, G, B Q8 and A Q16 in uint16.
+ *
+ * Overflow: none in uint32.  q_c = w_c * alpha9 and the four sum to at most
+ * 2^24, so sum(q_c * colour) <= 2^24 * 255 < 2^32 and C_s (alpha-weighted,
+ * Q8) <= 65280; (1 - A) <= 2^16, so (1 - A) * C_s + 2^15 < 2^32; A <= 65535
+ * and A_s <= 65536, so A * A_s + 2^15 < 2^32.  Each stored channel saturates
+ * at 65535.  Rounding: half up at every shift.
  */
 #ifndef VSH_RENDER_SAMPLE_H
 #define VSH_RENDER_SAMPLE_H

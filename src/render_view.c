@@ -333,6 +333,31 @@ size_t vshi_render_bytes(uint32_t w, uint32_t h, uint32_t ni, uint32_t nj, size_
     return inter + slice;
 }
 
+vsh_status vshi_render_image_check(const vsh_render_view *v, const void *workspace, size_t workspace_bytes,
+                                   const uint8_t *image, size_t image_bytes)
+{
+    if (v == NULL || image == NULL)
+        return VSH_ERR_NULL;
+    if (!vshi_render_view_ok(v))
+        return VSH_ERR_RANGE;
+    if (image_bytes / 3u / v->width < v->height) /* before the work, not after */
+        return VSH_ERR_SIZE;
+    if (workspace != NULL && vshi_bytes_overlap(workspace, workspace_bytes, image, image_bytes))
+        return VSH_ERR_RANGE;
+    return VSH_OK;
+}
+
+vsh_status vshi_workspace_check(size_t need, const void *workspace, size_t workspace_bytes)
+{
+    if (need == 0u)
+        return VSH_ERR_OVERFLOW;
+    if (workspace_bytes < need)
+        return VSH_ERR_SIZE;
+    if (!VSH_IS_ALIGNED(workspace, 4))
+        return VSH_ERR_ALIGN;
+    return VSH_OK;
+}
+
 int vshi_render_view_ok(const vsh_render_view *v)
 {
     uint32_t ni, nj;

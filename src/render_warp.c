@@ -114,15 +114,9 @@ vsh_status vsh_render(const vsh_render_view *view, vsh_render_slice_fn shade_sli
                       void *workspace, size_t workspace_bytes, uint8_t *image, size_t image_bytes,
                       vsh_render_stats *stats)
 {
-    vsh_status s;
-    if (view == NULL || image == NULL)
-        return VSH_ERR_NULL;
-    if (!vshi_render_view_ok(view))
-        return VSH_ERR_RANGE;
-    if (image_bytes / 3u / view->width < view->height) /* before the work, not after */
-        return VSH_ERR_SIZE;
-    if (workspace != NULL && vshi_bytes_overlap(workspace, workspace_bytes, image, image_bytes))
-        return VSH_ERR_RANGE;
+    vsh_status s = vshi_render_image_check(view, workspace, workspace_bytes, image, image_bytes);
+    if (s != VSH_OK)
+        return s;
     s = vsh_render_composite(view, shade_slice, ctx, workspace, workspace_bytes, stats);
     if (s != VSH_OK)
         return s;
