@@ -41,6 +41,8 @@ endif
 WARN    := -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
 OPT     ?= -O2
 VSH_DEFS ?=
+# Every object also writes its header dependencies (NAME.d, included below).
+DEPFLAGS := -MMD -MP
 CORE_CFLAGS := -std=c99 $(OPT) $(WARN) -ffreestanding -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
 HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
 TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(VSH_DEFS) $(SAN_FLAGS)
@@ -84,7 +86,9 @@ TEST_BIN := $(patsubst tests/%.c,$(HOST)/tests/%,$(TEST_SRC))
 TEST_CXX_SRC := $(wildcard tests/test_*.cpp)
 TEST_CXX_BIN := $(patsubst tests/%.cpp,$(HOST)/tests/%,$(TEST_CXX_SRC))
 TOOL_PART_OBJ = $(filter-out $(HOST)/obj/vsh/main.o,$(TOOL_OBJ))
-TEST_SUPPORT := $(wildcard tests/support/*.c)
+TEST_SUPPORT_SRC := $(wildcard tests/support/*.c)
+# The test oracles, compiled once and linked into every C test.
+TEST_SUPPORT := $(patsubst tests/support/%.c,$(HOST)/obj/support/%.o,$(TEST_SUPPORT_SRC))
 
 .PHONY: all lib tools deps check test demo install clean firmware cross intcheck target-test size
 ifeq ($(TARGET),host)
@@ -104,19 +108,19 @@ tools: $(VSH)
 # ---- host library -------------------------------------------------------
 $(HOST)/obj/%.o: src/%.c
 	@mkdir -p $(@D)
-	$(CC) $(CORE_CFLAGS) -DVSH_OPT_ROM_TABLES=1 -c $< -o $@
+	$(CC) $(CORE_CFLAGS) $(DEPFLAGS) -DVSH_OPT_ROM_TABLES=1 -c $< -o $@
 
 $(HOST)/obj/host/%.o: src/host/%.c
 	@mkdir -p $(@D)
-	$(CC) $(HOST_CFLAGS) -c $< -o $@
+	$(CC) $(HOST_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(HOST)/obj-counted/%.o: src/%.c
 	@mkdir -p $(@D)
-	$(CC) $(HOST_CFLAGS) -DVSH_COUNT_MULS -c $< -o $@
+	$(CC) $(HOST_CFLAGS) $(DEPFLAGS) -DVSH_COUNT_MULS -c $< -o $@
 
 $(HOST)/obj-traced/%.o: src/%.c
 	@mkdir -p $(@D)
-	$(CC) $(HOST_CFLAGS) -DVSH_TRACE_MEM -c $< -o $@
+	$(CC) $(HOST_CFLAGS) $(DEPFLAGS) -DVSH_TRACE_MEM -c $< -o $@
 
 $(GENTABLES): $(GENTABLES_SRC) $(wildcard include/volshade/*.h) $(wildcard src/*.h)
 	@mkdir -p $(@D)
@@ -128,26 +132,44 @@ $(ROM_C): $(GENTABLES)
 
 $(ROM_OBJ): $(ROM_C)
 	@mkdir -p $(@D)
-	$(CC) $(CORE_CFLAGS) -DVSH_OPT_ROM_TABLES=1 -c $< -o $@
+	$(CC) $(CORE_CFLAGS) $(DEPFLAGS) -DVSH_OPT_ROM_TABLES=1 -c $< -o $@
 
 $(HOST_LIB): $(CORE_OBJ) $(HOSTONLY_OBJ) $(COUNTED_OBJ) $(TRACED_OBJ) $(ROM_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
-$(CORE_OBJ) $(HOSTONLY_OBJ) $(COUNTED_OBJ) $(TRACED_OBJ): $(wildcard include/volshade/*.h include/*.h src/*.h port/*.h port/posix/*.h)
+# Header dependencies: each object's NAME.d (-MMD -MP).  An object built
+# before its .d existed is rebuilt once, so no stale object survives.  Every
+# object also depends on $(HOST)/.flags, rewritten only when the compilers or
+# flags change (SAN, OPT, VSH_DEFS), so a change of options rebuilds.
+HOST_DEP_OBJ := $(CORE_OBJ) $(HOSTONLY_OBJ) $(COUNTED_OBJ) $(TRACED_OBJ) $(ROM_OBJ) $(TOOL_OBJ) $(TEST_SUPPORT)
+-include $(HOST_DEP_OBJ:.o=.d) $(addsuffix .d,$(TEST_BIN) $(TEST_CXX_BIN))
+$(foreach o,$(HOST_DEP_OBJ),$(if $(wildcard $(o:.o=.d)),,$(eval $(o): FORCE)))
+$(HOST_DEP_OBJ): $(HOST)/.flags
+HOST_FLAGS_NOW := $(CC) | $(CXX) | $(CORE_CFLAGS) | $(HOST_CFLAGS) | $(TEST_CFLAGS) | $(CXXFLAGS_TOOL)
+ifneq ($(HOST_FLAGS_NOW),$(file <$(HOST)/.flags))
+$(shell mkdir -p $(HOST))
+$(file >$(HOST)/.flags,$(HOST_FLAGS_NOW))
+endif
+.PHONY: FORCE
+FORCE:
 
 # ---- host tool ----------------------------------------------------------
-$(HOST)/obj/vsh/%.o: tools/vsh/%.cpp $(wildcard tools/vsh/*.hpp) $(wildcard include/volshade/*.h)
+$(HOST)/obj/vsh/%.o: tools/vsh/%.cpp
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) -c $< -o $@
+	$(CXX) $(CXXFLAGS_TOOL) $(DEPFLAGS) $(OIIO_CFLAGS) -c $< -o $@
 
 $(VSH): $(TOOL_OBJ) $(HOST_LIB)
 	$(CXX) $(SAN_FLAGS) $(TOOL_OBJ) $(HOST_LIB) $(TOOL_LIBS) -o $@
 
 # ---- tests --------------------------------------------------------------
+$(HOST)/obj/support/%.o: tests/support/%.c
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) $(DEPFLAGS) -c $< -o $@
+
 $(HOST)/tests/%: tests/%.c $(TEST_SUPPORT) $(HOST_LIB) $(wildcard tests/support/*.h tests/support/*.hpp)
 	@mkdir -p $(@D)
-	$(CC) $(TEST_CFLAGS) $< $(TEST_SUPPORT) $(HOST_LIB) -lcmocka -lm -o $@
+	$(CC) $(TEST_CFLAGS) $(DEPFLAGS) -MF $@.d -MT $@ $< $(TEST_SUPPORT) $(HOST_LIB) -lcmocka -lm -o $@
 
 EXAMPLE := $(HOST)/examples/shade_span
 $(EXAMPLE): tools/examples/shade_span.c $(HOST_LIB)
@@ -156,7 +178,7 @@ $(EXAMPLE): tools/examples/shade_span.c $(HOST_LIB)
 
 $(HOST)/tests/%: tests/%.cpp $(TOOL_PART_OBJ) $(HOST_LIB) $(wildcard tests/support/*.h tests/support/*.hpp)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) -Itests $< $(TOOL_PART_OBJ) $(HOST_LIB) $(TOOL_LIBS) -lcmocka -o $@
+	$(CXX) $(CXXFLAGS_TOOL) $(DEPFLAGS) -MF $@.d -MT $@ $(OIIO_CFLAGS) -Itests $< $(TOOL_PART_OBJ) $(HOST_LIB) $(TOOL_LIBS) -lcmocka -o $@
 
 test: $(TEST_BIN) $(TEST_CXX_BIN) $(EXAMPLE)
 	@sh tools/check-readme-example.sh
@@ -167,17 +189,26 @@ test: $(TEST_BIN) $(TEST_CXX_BIN) $(EXAMPLE)
 	done; \
 	if [ $$failed -ne 0 ]; then echo "make check: FAILED"; exit 1; fi
 
+# make check builds in parallel (JOBS, default: every CPU; CHECK_J= for a
+# serial run) and runs its steps in order, then prints its wall time.
+JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
+CHECK_J ?= -j$(JOBS)
+CHECK_MAKE = $(MAKE) --no-print-directory $(CHECK_J)
 check: deps
-	@$(MAKE) --no-print-directory all
-	@$(MAKE) --no-print-directory test
-	@echo "== the same tests under AddressSanitizer + UndefinedBehaviorSanitizer (build/host-san)"
-	@$(MAKE) --no-print-directory SAN=1 test
-	@$(MAKE) --no-print-directory intcheck
-	@sh tools/check-budget.sh
-	@$(MAKE) --no-print-directory target-test
-	@$(MAKE) --no-print-directory crosscheck-selftest
-	@$(MAKE) --no-print-directory plan-proof
-	@for step in $(CHECK_STEPS); do $(MAKE) --no-print-directory $$step || exit 1; done
+	@start=$$(date +%s); \
+	elapsed() { echo "$$(( $$(date +%s) - start )) s"; }; \
+	step() { "$$@" || { echo "make check: FAILED at '$$*' after $$(elapsed)"; exit 1; }; }; \
+	step $(CHECK_MAKE) all; \
+	step $(CHECK_MAKE) test; \
+	echo "== the same tests under AddressSanitizer + UndefinedBehaviorSanitizer (build/host-san)"; \
+	step $(CHECK_MAKE) SAN=1 test; \
+	step $(CHECK_MAKE) intcheck; \
+	step sh tools/check-budget.sh; \
+	step $(CHECK_MAKE) target-test; \
+	step $(CHECK_MAKE) crosscheck-selftest; \
+	step $(CHECK_MAKE) plan-proof; \
+	for s in $(CHECK_STEPS); do step $(CHECK_MAKE) $$s; done; \
+	echo "make check: every step passed in $$(elapsed) (JOBS=$(JOBS))"
 
 demo: deps
 	@$(MAKE) --no-print-directory all
@@ -197,6 +228,15 @@ FW_CC     := $(CROSS_COMPILE)gcc
 FW_CFLAGS := -std=c99 $(OPT) $(WARN) $(FW_ARCH) -Iinclude -Iport -Iport/$(FW_PORT) -DVSH_OPT_ROM_TABLES=1 $(VSH_DEFS)
 FW_OBJ    := $(patsubst src/%.c,$(FW)/obj/%.o,$(CORE_SRC)) $(FW)/obj/gen/vsh_rom_tables.o
 FW_LIB    := $(FW)/libvolshade.a
+ifneq ($(TARGET),host)
+-include $(FW_OBJ:.o=.d)
+$(foreach o,$(FW_OBJ),$(if $(wildcard $(o:.o=.d)),,$(eval $(o): FORCE)))
+FW_FLAGS_NOW := $(FW_CC) | $(FW_CFLAGS)
+ifneq ($(FW_FLAGS_NOW),$(file <$(FW)/.flags))
+$(shell mkdir -p $(FW))
+$(file >$(FW)/.flags,$(FW_FLAGS_NOW))
+endif
+endif
 SELFTEST  := $(FW)/selftest
 GOLDEN_C  := $(HOST)/gen/golden_vectors.c
 GOLDEN_NVOL := $(HOST)/gen/golden_norm.vshn
@@ -205,13 +245,13 @@ GEN_GOLDEN := $(HOST)/gen_golden
 ifneq ($(TARGET),host)
 firmware: $(FW_LIB)
 
-$(FW)/obj/%.o: src/%.c $(wildcard include/volshade/*.h src/*.h port/*.h port/$(FW_PORT)/*.h)
+$(FW)/obj/%.o: src/%.c $(wildcard include/volshade/*.h src/*.h port/*.h port/$(FW_PORT)/*.h) $(FW)/.flags
 	@mkdir -p $(@D)
-	$(FW_CC) $(FW_CFLAGS) -c $< -o $@
+	$(FW_CC) $(FW_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
-$(FW)/obj/gen/vsh_rom_tables.o: $(ROM_C)
+$(FW)/obj/gen/vsh_rom_tables.o: $(ROM_C) $(FW)/.flags
 	@mkdir -p $(@D)
-	$(FW_CC) $(FW_CFLAGS) -c $< -o $@
+	$(FW_CC) $(FW_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(FW_LIB): $(FW_OBJ)
 	@rm -f $@
