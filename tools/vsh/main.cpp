@@ -8,6 +8,7 @@
 #include "cmd_framecost.hpp"
 #include "cmd_plan_cost.hpp"
 #include "cmd_render.hpp"
+#include "cmd_rings.hpp"
 #include "cmd_tables.hpp"
 #include "commands.hpp"
 #include "error.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char **argv)
         vsh::CacheprofOptions cacheprof_options;
         vsh::PlanCostOptions plan_cost_options;
         vsh::RenderOptions render_options;
+        vsh::RingsOptions rings_options;
         vsh::TablesOptions tables_options;
         vsh::TradeoffOptions tradeoff_options;
         vsh::FrameCostOptions framecost_options;
@@ -34,6 +36,7 @@ int main(int argc, char **argv)
         CLI::App *cacheprof = vsh::add_cacheprof_command(app, cacheprof_options);
         CLI::App *plan_cost = vsh::add_plan_cost_command(app, plan_cost_options);
         CLI::App *render = vsh::add_render_command(app, render_options);
+        CLI::App *rings = vsh::add_rings_command(app, rings_options);
         CLI::App *tables = vsh::add_tables_command(app, tables_options);
         CLI::App *tradeoff = vsh::add_tradeoff_command(app, tradeoff_options);
         CLI::App *framecost = vsh::add_framecost_command(app, framecost_options);
@@ -57,6 +60,8 @@ int main(int argc, char **argv)
             vsh::run_plan_cost(plan_cost_options);
         else if (render->parsed())
             vsh::run_render(render_options);
+        else if (rings->parsed())
+            vsh::run_rings(rings_options);
         else if (tables->parsed())
             vsh::run_tables(tables_options);
         else if (tradeoff->parsed())
