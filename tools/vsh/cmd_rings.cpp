@@ -30,7 +30,7 @@ Rgb8 read_rgb8(const std::string &file)
         throw Error(file, "cannot read the image: " + OIIO::geterror());
     const OIIO::ImageSpec &spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels < 3 || spec.depth != 1)
-        throw Error(file, "not an RGB image");
+        throw Error(file, "not an 8-bit RGB image");
     Rgb8 img;
     img.width = static_cast<uint32_t>(spec.width);
     img.height = static_cast<uint32_t>(spec.height);
@@ -66,9 +66,13 @@ void run_rings(const RingsOptions &o)
     for (const std::string &file : o.images) {
         const Rgb8 img = read_rgb8(file);
         if (!o.reference.empty() && (img.width != ref.width || img.height != ref.height))
-            throw Error(file, "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", the reference "
+            throw Error(file, "is " + std::to_string(img.width) + "x" + std::to_string(img.height) + " but the reference is "
                                   + std::to_string(ref.width) + "x" + std::to_string(ref.height));
         const RingMetric m = measure_rings(img.rgb, img.width, img.height, o.reference.empty() ? nullptr : &ref.rgb);
+        if (m.pixels == 0) {
+            std::cout << file << ": nothing to measure (no pixel has a 13x13 neighbourhood that is all object)\n";
+            continue;
+        }
         char line[160];
         std::snprintf(line, sizeof line, "ring %.3f levels (90th percentile of |detail|), RMS %.3f, over %zu pixels", m.ring_p90,
                       m.ring_rms, m.pixels);
