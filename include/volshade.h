@@ -20,6 +20,7 @@
 #include "volshade/render.h"
 #include "volshade/rle.h"
 #include "volshade/octa.h"
+#include "volshade/transfer.h"
 
 #define VSH_VERSION_MAJOR 0
 #define VSH_VERSION_MINOR 1

@@ -1040,6 +1040,56 @@ static void test_voxel_words(void **state)
     assert_int_equal(vsh_rgba_a(c), 4);
 }
 
+/* ---- transfer.h ---------------------------------------------------------------------------- */
+
+static void test_transfer(void **state)
+{
+    const vsh_tf_point ramp[] = {{10, 0}, {20, 32768}};
+    const vsh_tf_point unsorted[] = {{20, 0}, {10, 32768}};
+    const vsh_tf_colour_point colour[] = {{0, 0, 0, 0}, {255, 255, 128, 1}};
+    const uint8_t alpha[3] = {0, 128, 255};
+    static uint8_t map[256], table[4 * 256];
+    static vsh_tf_class mats[256];
+    vsh_uq15 level;
+    uint8_t rgb[3];
+    (void)state;
+    BAD(VSH_ERR_NULL, &level, sizeof level, vsh_tf_eval(NULL, 2, 0, &level));
+    assert_int_equal(vsh_tf_eval(ramp, 2, 0, NULL), VSH_ERR_NULL);
+    BAD(VSH_ERR_RANGE, &level, sizeof level, vsh_tf_eval(ramp, 0, 0, &level));
+    BAD(VSH_ERR_RANGE, &level, sizeof level, vsh_tf_eval(unsorted, 2, 0, &level));
+    BAD(VSH_ERR_RANGE, &level, sizeof level, vsh_tf_eval(ramp, 2, VSH_TF_VALUE_MIN - 1, &level));
+    assert_int_equal(vsh_tf_eval(ramp, 2, 15, &level), VSH_OK);
+    assert_int_equal(level, 16384);
+
+    BAD(VSH_ERR_NULL, rgb, sizeof rgb, vsh_tf_colour_eval(NULL, 2, 0, rgb));
+    assert_int_equal(vsh_tf_colour_eval(colour, 2, 0, NULL), VSH_ERR_NULL);
+    BAD(VSH_ERR_RANGE, rgb, sizeof rgb, vsh_tf_colour_eval(colour, VSH_TF_MAX_POINTS + 1u, 0, rgb));
+    BAD(VSH_ERR_RANGE, rgb, sizeof rgb, vsh_tf_colour_eval(colour, 2, VSH_TF_VALUE_MAX + 1, rgb));
+    assert_int_equal(vsh_tf_colour_eval(colour, 2, 255, rgb), VSH_OK);
+    assert_int_equal(rgb[1], 128);
+
+    BAD(VSH_ERR_NULL, map, sizeof map, vsh_tf_classify(NULL, 2, NULL, 0, VSH_SCALAR_U8, 0, map, 256, mats, 256));
+    BAD(VSH_ERR_NULL, mats, sizeof mats, vsh_tf_classify(ramp, 2, NULL, 2, VSH_SCALAR_U8, 0, map, 256, mats, 256));
+    BAD(VSH_ERR_RANGE, map, sizeof map, vsh_tf_classify(unsorted, 2, colour, 2, VSH_SCALAR_U8, 0, map, 256, mats, 256));
+    BAD(VSH_ERR_RANGE, map, sizeof map, vsh_tf_classify(ramp, 2, colour, 2, VSH_SCALAR_U8, 0, map, 256, mats, 1));
+    BAD(VSH_ERR_RANGE, map, sizeof map, vsh_tf_classify(ramp, 2, colour, 2, (vsh_scalar)0, 0, map, 256, mats, 256));
+    BAD(VSH_ERR_SIZE, map, sizeof map, vsh_tf_classify(ramp, 2, colour, 2, VSH_SCALAR_U8, 0, map, 255, mats, 256));
+    assert_int_equal(vsh_tf_classify(ramp, 2, colour, 2, VSH_SCALAR_U8, 0, map, 256, mats, 256), VSH_OK);
+    assert_int_equal(mats[map[255]].a, 255);
+    assert_int_equal(mats[map[0]].a, 0);
+
+    assert_int_equal(vsh_tf_opacity_table_size(3), 4u * 256u);
+    assert_int_equal(vsh_tf_opacity_table_size(0), 0);
+    BAD(VSH_ERR_NULL, table, sizeof table, vsh_tf_opacity_table(NULL, 3, NULL, 0, table, sizeof table));
+    BAD(VSH_ERR_NULL, table, sizeof table, vsh_tf_opacity_table(alpha, 3, NULL, 2, table, sizeof table));
+    BAD(VSH_ERR_RANGE, table, sizeof table, vsh_tf_opacity_table(alpha, 257, NULL, 0, table, sizeof table));
+    BAD(VSH_ERR_RANGE, table, sizeof table, vsh_tf_opacity_table(alpha, 3, unsorted, 2, table, sizeof table));
+    BAD(VSH_ERR_SIZE, table, sizeof table, vsh_tf_opacity_table(alpha, 3, ramp, 2, table, sizeof table - 1u));
+    assert_int_equal(vsh_tf_opacity_table(alpha, 3, ramp, 2, table, sizeof table), VSH_OK);
+    assert_int_equal(table[2 * 256 + 15], 128);
+    assert_int_equal(table[3 * 256 + 100], 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1056,6 +1106,7 @@ int main(void)
         cmocka_unit_test(test_render_shade_voxels),
         cmocka_unit_test(test_rle),
         cmocka_unit_test(test_voxel_words),
+        cmocka_unit_test(test_transfer),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
