@@ -38,17 +38,7 @@ std::string render_output(const std::vector<std::string> &args)
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<std::string> reversed(argv.rbegin(), argv.rend());
     app.parse(reversed);
-    std::ostringstream captured;
-    std::streambuf *old = std::cout.rdbuf(captured.rdbuf());
-    try {
-        run_render(o);
-    } catch (...) {
-        std::cout.rdbuf(old);
-        throw;
-    }
-    std::cout.rdbuf(old);
-    std::printf("%s", captured.str().c_str());
-    return captured.str();
+    return vsh_test::captured_stdout([&] { run_render(o); });
 }
 
 std::string line_with(const std::string &text, const std::string &start)

@@ -6,9 +6,12 @@
 #include <cstdarg>
 #include <cstddef>
 #include <csetjmp>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -55,5 +58,23 @@ struct TempDir {
         return out;
     }
 };
+
+// Runs f with std::cout captured and returns what it printed (echoed to stdout for the log);
+// an exception from f is rethrown after std::cout is restored.
+template <typename F> std::string captured_stdout(F f)
+{
+    std::ostringstream captured;
+    std::streambuf *old = std::cout.rdbuf(captured.rdbuf());
+    try {
+        f();
+    } catch (...) {
+        std::cout.rdbuf(old);
+        std::printf("%s", captured.str().c_str());
+        throw;
+    }
+    std::cout.rdbuf(old);
+    std::printf("%s", captured.str().c_str());
+    return captured.str();
+}
 
 } // namespace vsh_test

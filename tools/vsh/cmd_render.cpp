@@ -20,6 +20,9 @@
 #include "scene_json.hpp"
 #include "render_source.hpp"
 #include "text_table.hpp"
+#include "exit_status.hpp"
+#include "transfer_cli.hpp"
+#include "visibility.hpp"
 
 namespace vsh {
 namespace {
@@ -72,9 +75,24 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
         ->capture_default_str();
     r->add_option("--up", o.up, "up on the screen, X,Y,Z (default: the view's own)");
     r->add_option("--size", o.size, "image size, N or WxH")->capture_default_str();
-    r->add_option("--preset", o.preset, "materials: auto (8-bit: value; 16-bit: ct-hu if values go below -500, else cthead; says why), value (opacity = "
+    r->add_option("--preset", o.preset, "materials: auto (16-bit: ct-hu if values go below -500, else cthead, or mri if "
+                  "the 99th percentile is below 512; 8-bit: value for the built-ins, else mri; says why), value (opacity = "
                   "value, white), cthead (air, skin, bone at the CT head's raw 512 / 1360; ct is its old name), ct-hu (the "
-                  "same at -400 / 304 Hounsfield units)")->capture_default_str();
+                  "same at -400 / 304 Hounsfield units), mri (a surface at Otsu's threshold, with a gradient ramp); "
+                  "--opacity/--window replace its classification (docs/transfer.md)")->capture_default_str();
+    r->add_option("--opacity", o.transfer.opacity,
+                  "V:A,V:A,...: opacity piecewise linear over the value in the file's units (e.g. HU), A 0 .. 1, values "
+                  "in increasing order (equal values: a step); replaces the preset's classification");
+    r->add_option("--gradient-opacity", o.transfer.gradient_opacity,
+                  "LO:0,HI:A: opacity multiplied by a ramp over the gradient magnitude (value units per voxel): 0 up to "
+                  "LO, rising to A at HI (the renderer's ramp, plan.h)");
+    r->add_option("--color", o.transfer.colour, "V:#RRGGBB,...: colour piecewise linear over the value (with --opacity or --window)");
+    r->add_option("--colormap", o.transfer.colormap,
+                  "gray, bone, hot or viridis: colour over --window's range, else over --opacity's (instead of --color)");
+    r->add_option("--window", o.transfer.window,
+                  "CENTRE,WIDTH: opacity 0 at CENTRE - WIDTH/2 rising to 1 at CENTRE + WIDTH/2 (unless --opacity), "
+                  "and the range --colormap spans");
+    r->add_flag("--strict", o.strict, "exit with status 2 when nothing is visible in the image (still written)");
     r->add_flag("--two-sided", o.two_sided, "two-sided lighting |N.L|");
     r->add_option("--ert", o.ert, "opacity that ends a ray, 0 .. 1")->capture_default_str();
     r->add_option("--gain", o.gain, "heat map amplification of --compare (levels x gain)")->capture_default_str();
@@ -130,7 +148,7 @@ unsigned long peak_rss_kib()
 }
 
 // --slab: a raw file given by --dims and --type, read slab by slab, never whole.
-RenderInput slab_input(const RenderOptions &o, RenderScene &scene)
+RenderInput slab_input(const RenderOptions &o, const TransferSpec &transfer, RenderScene &scene)
 {
     if (o.inputs.size() != 1 || is_scene_file_name(o.inputs[0]))
         throw Error("--slab", "streams one raw volume file (with --dims and --type); got "
@@ -151,7 +169,8 @@ RenderInput slab_input(const RenderOptions &o, RenderScene &scene)
     const std::filesystem::path out(o.output);
     in.temp_folder = out.has_parent_path() ? out.parent_path().string() : ".";
     const std::array<double, 3> aspect = o.aspect.empty() ? std::array<double, 3>{1, 1, 1} : parse_aspect(o.aspect, "--aspect");
-    scene = make_render_scene(in.type, aspect, o.preset, in.path);
+    scene = make_render_scene(in.type, aspect, transfer.classifies() && o.preset == "mri" ? "value" : o.preset, in.path);
+    apply_transfer(scene, in.type, transfer);
     std::cout << "vsh render: " << in.name << ": raw " << o.dims << " " << o.type << ", streamed in slabs of " << in.slab
               << " slices (+1 of halo each side)\n";
     return RenderInput(std::move(in), scene);
@@ -200,6 +219,7 @@ void run_render(const RenderOptions &o)
         throw Error("--frames", "renders one method; --compare renders two");
     if (o.orbit_given && o.frames == 0)
         throw Error("--orbit", "needs --frames N");
+    TransferSpec transfer = parse_transfer(o.transfer);
 
     // SCENE: a scene file (scene_json.hpp) gives the volume, materials, lights and view.
     std::optional<SceneFile> file;
@@ -212,6 +232,15 @@ void run_render(const RenderOptions &o)
         va = scene_volume_args(*file, o.shared_dir);
         if (given("--aspect"))
             va.aspect = o.aspect;
+        // The scene's "transfer" keys, each unless the command line gives it.
+        TransferText merged = o.transfer;
+        const TransferText &ft = file->transfer;
+        if (merged.opacity.empty()) merged.opacity = ft.opacity, merged.opacity_subject = ft.opacity_subject;
+        if (merged.gradient_opacity.empty()) merged.gradient_opacity = ft.gradient_opacity, merged.gradient_subject = ft.gradient_subject;
+        if (merged.colour.empty()) merged.colour = ft.colour, merged.colour_subject = ft.colour_subject;
+        if (merged.colormap.empty()) merged.colormap = ft.colormap, merged.colormap_subject = ft.colormap_subject;
+        if (merged.window.empty()) merged.window = ft.window, merged.window_subject = ft.window_subject;
+        transfer = parse_transfer(merged);
         if (!given("--method")) // the scene's layout
             method = file->layout == VSH_LAYOUT_PAPER768 ? RenderMethod::paper768
                    : file->layout == VSH_LAYOUT_PAPER128 ? RenderMethod::paper128 : RenderMethod::quarter;
@@ -223,7 +252,7 @@ void run_render(const RenderOptions &o)
     if (o.slab > 0) {
         if (file)
             throw Error("--slab", "streams a raw volume file given with --dims and --type, not a scene file");
-        streamed.emplace(slab_input(o, scene));
+        streamed.emplace(slab_input(o, transfer, scene));
     } else {
         std::optional<LoadedVolume> loaded;
         try {
@@ -235,11 +264,17 @@ void run_render(const RenderOptions &o)
         if (file) {
             scene = render_scene_of(*file, loaded->aspect);
         } else if (loaded->volume) {
-            scene = make_render_scene(*loaded->volume, o.preset);
+            // A ramp replaces the classification: the preset gives only the shading, so "auto"
+            // and "mri" need not look at the samples.
+            scene = make_render_scene(*loaded->volume, transfer.classifies() && (o.preset == "auto" || o.preset == "mri") ? "value" : o.preset);
         } else {
+            if (transfer.classifies())
+                throw Error(!o.transfer.opacity.empty() || o.transfer.window.empty() ? "--opacity" : "--window",
+                            "a .vshn file holds material indices, not values: a ramp needs the volume itself");
             const std::string p = preset_for_words(*loaded->words, o.preset);
             scene = make_render_scene(p == "cthead" || p == "ct-hu" || p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
         }
+        apply_transfer(scene, loaded->volume ? loaded->volume->type : VSH_SCALAR_U8, transfer);
         aspect = loaded->aspect;
         std::cout << "vsh render: " << loaded->description() << "\n";
         if (loaded->volume)
@@ -283,19 +318,18 @@ void run_render(const RenderOptions &o)
             std::cout << "; " << r.rle_stats.slices << " slices, " << r.rle_stats.visited << " voxels visited, "
                       << r.rle_stats.shaded << " shaded, " << r.rle_stats.samples << " samples, "
                       << fixed(r.seconds * 1e3, 2) << " ms\n";
-            if (r.rle_kept == 0)
-                std::cout << "vsh render: warning: the classification (" << scene.preset
-                          << ") leaves nothing visible: the image is black; try another --preset, or a scene file's "
-                             "materials\n";
             return;
         }
         std::cout << "   " << r.shading << ": " << r.stats.slices << " slices, " << r.stats.samples << " samples ("
                   << r.stats.transparent << " skipped transparent, " << r.stats.terminated << " terminated), "
                   << fixed(r.seconds, 3) << " s\n";
-        if (r.stats.samples == 0)
-            std::cout << "vsh render: warning: the classification (" << scene.preset
-                      << ") leaves nothing visible: the image is black; try another --preset, or a scene file's "
-                         "materials\n";
+    };
+    bool nothing_visible = false;
+    auto check_visible = [&](const RgbImage &image) {
+        if (image_shows_anything(image))
+            return;
+        nothing_visible = true;
+        std::cout << "vsh: " << o.output << ": " << nothing_visible_advice(input) << "\n";
     };
     auto report_view = [&](const RenderResult &r) {
         const vsh_render_view &v = r.view;
@@ -314,6 +348,7 @@ void run_render(const RenderOptions &o)
         report_view(ra);
         report(ra);
         report(rb);
+        check_visible(ra.image);
         const ImageDiff d = compare_images(ra.image, rb.image, o.output);
         const RgbImage heat = heat_map(ra.image, rb.image, o.gain);
         const RgbImage out = side_by_side({&ra.image, &rb.image, &heat},
@@ -328,6 +363,7 @@ void run_render(const RenderOptions &o)
         const FrameSeries f = render_frames(input, s, o.frames, orbit);
         report_view(f.first);
         report(f.first);
+        check_visible(f.first.image);
         auto stats = [](std::vector<double> v) {
             std::sort(v.begin(), v.end());
             const double median = v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
@@ -346,6 +382,7 @@ void run_render(const RenderOptions &o)
         const RenderResult r = render_volume(input, s);
         report_view(r);
         report(r);
+        check_visible(r.image);
         write_png(r.image, o.output);
     }
     if (!o.write_vshn.empty()) {
@@ -354,6 +391,8 @@ void run_render(const RenderOptions &o)
     }
     std::cout << "   wrote " << o.output << "\n";
     std::cout << "   peak memory: " << fixed(peak_rss_kib() / 1024.0, 1) << " MiB resident (VmHWM)\n";
+    if (nothing_visible && o.strict)
+        throw ExitStatus{2};
 }
 
 } // namespace vsh

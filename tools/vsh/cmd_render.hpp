@@ -9,6 +9,7 @@
 
 #include "nvol_io.hpp"
 #include "render_run.hpp"
+#include "transfer_text.hpp"
 
 namespace vsh {
 
@@ -21,6 +22,8 @@ struct RenderOptions {
     std::string view = "auto", up;
     std::string size = "512";
     std::string preset = "auto";
+    TransferText transfer;           // --opacity, --gradient-opacity, --color, --colormap, --window (docs/transfer.md)
+    bool strict = false;             // --strict: exit 2 when nothing is visible
     bool two_sided = false;
     double ert = 0.95;
     int gain = 32;

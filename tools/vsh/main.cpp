@@ -6,11 +6,13 @@
 
 #include "cmd_cacheprof.hpp"
 #include "cmd_framecost.hpp"
+#include "cmd_info.hpp"
 #include "cmd_plan_cost.hpp"
 #include "cmd_render.hpp"
 #include "cmd_tables.hpp"
 #include "commands.hpp"
 #include "error.hpp"
+#include "exit_status.hpp"
 #include "sys_io.hpp"
 
 int main(int argc, char **argv)
@@ -28,6 +30,7 @@ int main(int argc, char **argv)
         vsh::TablesOptions tables_options;
         vsh::TradeoffOptions tradeoff_options;
         vsh::FrameCostOptions framecost_options;
+        vsh::InfoOptions info_options;
         CLI::App *gen = vsh::add_gen_command(app, gen_options);
         CLI::App *demo = vsh::add_demo_command(app, demo_options);
         CLI::App *crosscheck = vsh::add_crosscheck_command(app, crosscheck_options);
@@ -37,6 +40,7 @@ int main(int argc, char **argv)
         CLI::App *tables = vsh::add_tables_command(app, tables_options);
         CLI::App *tradeoff = vsh::add_tradeoff_command(app, tradeoff_options);
         CLI::App *framecost = vsh::add_framecost_command(app, framecost_options);
+        CLI::App *info = vsh::add_info_command(app, info_options);
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError &e) {
@@ -63,7 +67,11 @@ int main(int argc, char **argv)
             vsh::run_tradeoff(tradeoff_options);
         else if (framecost->parsed())
             vsh::run_framecost(framecost_options);
+        else if (info->parsed())
+            vsh::run_info(info_options);
         return 0;
+    } catch (const vsh::ExitStatus &e) {
+        return e.code; // the command wrote its output and said why
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";
     } catch (const std::bad_alloc &) {

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "error.hpp"
+#include "preset_data.hpp"
 #include "text_table.hpp"
 
 namespace vsh {
@@ -21,9 +22,6 @@ constexpr int32_t ct_bone_from = 1360;
 // above 1000).  Preset "ct-hu"; both on 16-value bin edges of a 16-bit map (shift 4).
 constexpr int32_t hu_soft_from = -400;
 constexpr int32_t hu_bone_from = 304;
-// Below this an s16 volume is taken for Hounsfield units by "auto" (air is -1000 HU there; raw
-// CT numbers like the CT head's start at 0).
-constexpr int32_t hu_evidence_below = -500;
 
 void set_spacing(RenderScene &s, const std::array<double, 3> &aspect, const std::string &subject)
 {
@@ -140,25 +138,25 @@ RenderScene make_render_scene(vsh_scalar type, const std::array<double, 3> &aspe
         s.classification = std::string(hu ? "Hounsfield units: " : "the CT head's raw CT numbers: ") + "value < "
                          + std::to_string(soft_from) + " air, < " + std::to_string(bone_from)
                          + " skin (alpha 100 where the gradient magnitude code is 40 or more, ramp from 6), else bone (opaque)";
+    } else if (s.preset == "mri") {
+        throw Error("--preset", "mri sets its threshold from the samples (Otsu), which " + subject
+                                    + " does not give here (a .vshn file, or --slab): give --opacity instead");
     } else {
-        throw Error("--preset", "unknown preset '" + preset + "' (known: auto, value, cthead, ct-hu; ct is cthead's old name)");
+        throw Error("--preset", "unknown preset '" + preset + "' (known: auto, value, cthead, ct-hu, mri; ct is cthead's old name)");
     }
     return s;
 }
 
 RenderScene make_render_scene(const Volume &volume, const std::string &preset)
 {
-    if (preset != "auto" || scalar_bytes(volume.type) != 2)
+    if (preset == "mri")
+        return make_mri_scene(volume);
+    if (preset != "auto")
         return make_render_scene(volume.type, volume.aspect, preset, volume.name);
-    // 16-bit: Hounsfield units when the values reach well below 0, else raw CT numbers.
-    int32_t lowest = scalar_max(volume.type);
-    for (size_t i = 0; i < volume.voxels(); ++i)
-        lowest = std::min(lowest, volume.get(i));
-    const bool hu = lowest < hu_evidence_below;
-    RenderScene s = make_render_scene(volume.type, volume.aspect, hu ? "ct-hu" : "cthead", volume.name);
-    s.classification = "auto picked " + s.preset + " (16-bit, lowest value " + std::to_string(lowest)
-                     + (hu ? ", below " : ", not below ") + std::to_string(hu_evidence_below)
-                     + (hu ? ": Hounsfield units" : ": raw CT numbers") + "); " + s.classification;
+    std::string why;
+    const std::string picked = auto_preset(volume, why);
+    RenderScene s = picked == "mri" ? make_mri_scene(volume) : make_render_scene(volume.type, volume.aspect, picked, volume.name);
+    s.classification = "auto picked " + s.preset + " (" + why + "); " + s.classification;
     return s;
 }
 

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "error.hpp"
+#include "transfer_cli.hpp"
 #include "plan_volume.hpp"
 #include "volume.hpp"
 
@@ -554,13 +555,35 @@ std::vector<uint8_t> SceneFile::classify_map() const
     return map;
 }
 
+// "transfer": the flags' strings, each checked by the flags' own parser (transfer_cli.hpp).
+void read_transfer(const Node &n, SceneFile &s)
+{
+    n.object({"opacity", "gradient_opacity", "color", "colormap", "window"});
+    TransferText &t = s.transfer;
+    const std::pair<const char *, std::pair<std::string *, std::string *>> keys[] = {
+        {"opacity", {&t.opacity, &t.opacity_subject}},
+        {"gradient_opacity", {&t.gradient_opacity, &t.gradient_subject}},
+        {"color", {&t.colour, &t.colour_subject}},
+        {"colormap", {&t.colormap, &t.colormap_subject}},
+        {"window", {&t.window, &t.window_subject}}};
+    for (const auto &[key, field] : keys) {
+        *field.second = s.file.string() + ": " + n.pointer() + "/" + key;
+        if (n.has(key)) {
+            *field.first = n.child(key).string();
+            if (field.first->empty())
+                n.child(key).fail("must not be empty");
+        }
+    }
+    (void)parse_transfer(t); // every error now, naming the file and key
+}
+
 SceneFile parse_scene(const std::string &text, const std::filesystem::path &file)
 {
     const std::string name = file.string();
     const json doc = parse_strict(text, name);
     const Node root(name, doc, "");
     root.object({"description", "name", "volume", "classification", "materials", "lights", "view", "ambient", "sides",
-                 "effects", "depth_cue", "layout"});
+                 "effects", "depth_cue", "layout", "transfer"});
     SceneFile s;
     s.file = file;
     s.description = root.has("description") ? root.child("description").string() : std::string();
@@ -579,6 +602,8 @@ SceneFile parse_scene(const std::string &text, const std::filesystem::path &file
     }
     read_materials(root.at("materials"), s);
     read_classification(root.at("classification"), s);
+    if (root.has("transfer"))
+        read_transfer(root.child("transfer"), s);
     if (root.has("lights"))
         read_lights(root.child("lights"), s);
     if (root.has("view")) {

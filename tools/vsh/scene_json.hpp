@@ -31,6 +31,10 @@
 //                     an effect is used when its switch is on and the scene needs it, plan.h)
 //   "depth_cue"       {"front": 0 .. 1, "back": 0 .. 1} (default 1 and 1: no attenuation)
 //   "layout"          "paper768" | "paper128" | "quarter" (default "quarter", the R3000 port's)
+//   "transfer"        {"opacity", "gradient_opacity", "color", "colormap", "window"}: strings in the
+//                     syntax of vsh render's flags of those names (docs/transfer.md); a ramp or
+//                     window replaces "classification" and "materials", a gradient ramp alone is
+//                     multiplied into the materials.  Flags given on the command line win, key by key.
 //
 // Every error names the file and the JSON pointer of the value at fault and says what is wrong:
 // "FILE: /materials/2/ks: must be in [0, 1], got 1.5".  Unknown keys, duplicate keys, wrong types,
@@ -45,6 +49,7 @@
 #include <glm/glm.hpp>
 
 #include "byte_order.hpp"
+#include "transfer_text.hpp"
 #include "vsh_api.hpp"
 
 namespace vsh {
@@ -84,6 +89,7 @@ struct SceneFile {
     uint32_t effects = VSH_EFFECTS_ALL;
     vsh_uq15 depth_front = VSH_UQ15_ONE, depth_back = VSH_UQ15_ONE;
     vsh_layout layout = VSH_LAYOUT_QUARTER;
+    TransferText transfer;                    // "transfer", checked; subjects name the file and key
 
     // The material of a scalar value by the ranges (the reference's own classification).
     uint32_t material_of(int32_t value) const;
