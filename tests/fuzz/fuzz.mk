@@ -11,7 +11,7 @@
 # parts they reach (FUZZ_TOOL_PARTS), built into $(BUILD)/fuzz/ and archived; the tool's own
 # objects stay g++'s.  Seeds: tests/fuzz/corpus/<target>/ (read only; new inputs go to the build folder).
 
-FUZZ_TARGETS       := raw nrrd nvol scene stack api nifti
+FUZZ_TARGETS       := raw nrrd nvol scene stack api nifti transfer
 FUZZ_SECONDS       ?= 600
 FUZZ_SMOKE_SECONDS ?= 60
 FUZZ_SMOKE_SEED    ?= 1
@@ -22,6 +22,7 @@ FUZZ_SMOKE_RUNS_scene ?= 50000
 FUZZ_SMOKE_RUNS_stack ?= 600
 FUZZ_SMOKE_RUNS_api   ?= 12000
 FUZZ_SMOKE_RUNS_nifti ?= 20000
+FUZZ_SMOKE_RUNS_transfer ?= 20000
 FUZZ_OUT           := $(BUILD)/fuzz
 FUZZ_CC            ?= clang
 FUZZ_CXX           ?= clang++
@@ -48,8 +49,8 @@ FUZZ_LIB_OBJ := $(patsubst src/%.c,$(FUZZ_OUT)/obj/lib/%.o,$(CORE_SRC) $(HOSTONL
 # the demo's volumes and the renderer); add a part here when a link says a symbol is missing.
 FUZZ_TOOL_PARTS := atomic_file cmd_demo demo dicom_io dicom_nesting figures generate heatmap image_out kernel_table kernel_trad \
                    kernels layout_tables light_setup nifti_io nrrd_header_check nrrd_io nvol_io parse plan_volume raw_io raw_slab_reader \
-                   reference render_png render_progress render_run render_scene scene scene_json stack_io stats \
-                   sys_io text_table volume
+                   preset_data reference render_png render_progress render_run render_scene scene scene_json stack_io stats \
+                   sys_io text_table transfer_cli volume volume_stats
 FUZZ_TOOL_OBJ := $(patsubst %,$(FUZZ_OUT)/obj/vsh/%.o,$(FUZZ_TOOL_PARTS))
 FUZZ_ARCHIVE  := $(FUZZ_OUT)/libvsh_fuzz.a
 FUZZ_BINS     := $(addprefix $(FUZZ_OUT)/fuzz_,$(FUZZ_TARGETS))
