@@ -9,10 +9,12 @@
 #include <iostream>
 #include <optional>
 
+#include "anatomical_view.hpp"
 #include "atomic_file.hpp"
 #include "error.hpp"
 #include "heatmap.hpp"
 #include "nvol_io.hpp"
+#include "orientation.hpp"
 #include "parse.hpp"
 #include "render_frames.hpp"
 #include "render_run.hpp"
@@ -70,6 +72,11 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
     r->add_option("--light", o.light, "towards the light, X,Y,Z; auto: up and left of the eye")->capture_default_str();
     r->add_option("--view", o.view, "front, back, left, right, top, bottom, oblique, down, auto, or X,Y,Z from the eye into the volume")
         ->capture_default_str();
+    r->add_option("--orient", o.orient,
+                  "XYZ: the patient directions the x, y, z indices grow towards, one each of R/L, A/P, S/I (e.g. RAS, "
+                  "LPS); overrides the file's own axes (NRRD space directions, NIfTI sform/qform, DICOM orientation). "
+                  "Default for raw data, built-ins and files without axes: RPI (the CT head: x right, face towards -y, "
+                  "slice 0 at the top). front/back/left/right/top/bottom/oblique are anatomical through it");
     r->add_option("--up", o.up, "up on the screen, X,Y,Z (default: the view's own)");
     r->add_option("--size", o.size, "image size, N or WxH")->capture_default_str();
     r->add_option("--preset", o.preset, "materials: auto (8-bit: value; 16-bit: ct-hu if values go below -500, else cthead; says why), value (opacity = "
@@ -200,6 +207,8 @@ void run_render(const RenderOptions &o)
         throw Error("--frames", "renders one method; --compare renders two");
     if (o.orbit_given && o.frames == 0)
         throw Error("--orbit", "needs --frames N");
+    if (!o.orient.empty())
+        axes_of_code(o.orient, "--orient");
 
     // SCENE: a scene file (scene_json.hpp) gives the volume, materials, lights and view.
     std::optional<SceneFile> file;
@@ -220,10 +229,12 @@ void run_render(const RenderOptions &o)
     RenderScene scene;
     std::array<double, 3> aspect{1, 1, 1}; // the spacing rendered, for --write-vshn
     std::optional<RenderInput> streamed, held;
+    Orientation orientation; // the volume's patient axes as the named views use them
     if (o.slab > 0) {
         if (file)
             throw Error("--slab", "streams a raw volume file given with --dims and --type, not a scene file");
         streamed.emplace(slab_input(o, scene));
+        orientation = resolve_orientation(std::nullopt, "raw", o.orient);
     } else {
         std::optional<LoadedVolume> loaded;
         try {
@@ -241,6 +252,8 @@ void run_render(const RenderOptions &o)
             scene = make_render_scene(p == "cthead" || p == "ct-hu" || p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
         }
         aspect = loaded->aspect;
+        orientation = resolve_orientation(loaded->volume ? loaded->volume->patient_axes : std::nullopt, loaded->kind,
+                                          o.orient);
         std::cout << "vsh render: " << loaded->description() << "\n";
         if (loaded->volume)
             held.emplace(std::move(*loaded->volume), scene);
@@ -250,11 +263,12 @@ void run_render(const RenderOptions &o)
     RenderInput &input = streamed ? *streamed : *held;
     std::cout << "   materials: " << (file ? "" : "preset ") << scene.preset << ": " << scene.classification
               << "; gradient weights " << q8_triple(scene.weights) << ", mag_shift " << int(scene.mag_shift) << "\n";
+    std::cout << "   orientation: " << orientation.line() << "\n";
 
     RenderSettings s;
     s.method = method;
     if (!file || given("--view"))
-        s.view = parse_view(o.view, o.up, scene.preset);
+        s.view = oriented_view(o.view, o.up, scene.preset, orientation);
     s.sides = o.two_sided ? VSH_TWO_SIDED : VSH_ONE_SIDED;
     if (file)
         apply_scene_lighting(*file, {given("--light"), given("--view"), given("--two-sided"), given("--up") ? o.up : ""}, s);

@@ -26,6 +26,7 @@ struct RenderOptions {
     int gain = 32;
     std::string dims, type, endian = "little", aspect, shared_dir;
     std::string header_bytes;        // raw: --header-bytes N
+    std::string orient;              // --orient XYZ (orientation.hpp); empty: the file's axes, else the raw default
     std::string write_vshn;
     uint32_t slab = 0;               // --slab N: stream a raw volume N slices at a time (0: whole volume)
     bool no_progress = false;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <system_error>
 
 #include <dcmtk/config/osconfig.h>
@@ -22,6 +23,7 @@
 
 #include "dicom_nesting.hpp"
 #include "error.hpp"
+#include "orientation.hpp"
 #include "parse.hpp"
 #include "progress.hpp"
 #include "stack_io.hpp"
@@ -64,6 +66,9 @@ struct Slice {
     SliceKey key;
     double pixel_spacing[2] = {0.0, 0.0}; // rows (y), columns (x)
     double thickness = 0.0, between = 0.0;
+    bool has_ipp = false, has_iop = false;
+    double ipp[3] = {0, 0, 0}; // ImagePositionPatient, LPS mm
+    double iop[6] = {0, 0, 0, 0, 0, 0}; // ImageOrientationPatient: row (x) then column (y) direction, LPS
 };
 
 std::unique_ptr<DcmFileFormat> load(const std::string &file)
@@ -87,16 +92,21 @@ Slice describe(const std::string &file, DcmDataset &ds)
     Slice s;
     s.file = file;
     s.key.file = file;
-    double ipp[3], iop[6], loc = 0.0;
+    double *ipp = s.ipp, *iop = s.iop, loc = 0.0;
+    s.has_iop = get_doubles(ds, DCM_ImageOrientationPatient, iop, 6);
+    // The slice normal, row x column.  Zero or parallel directions are refused here, before the
+    // normal orders the series (every position would be 0 and the slices look like duplicates).
+    const double n[3] = {iop[1] * iop[5] - iop[2] * iop[4], iop[2] * iop[3] - iop[0] * iop[5],
+                         iop[0] * iop[4] - iop[1] * iop[3]};
+    const double row_col = std::sqrt((iop[0] * iop[0] + iop[1] * iop[1] + iop[2] * iop[2])
+                                     * (iop[3] * iop[3] + iop[4] * iop[4] + iop[5] * iop[5]));
+    if (s.has_iop && !(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) > 1e-3 * row_col))
+        throw Error(file, "Image Orientation (Patient): the row and column directions are zero or parallel, so "
+                          "the patient's orientation is unknown");
     if (get_doubles(ds, DCM_ImagePositionPatient, ipp, 3)) {
         s.key.has_position = true;
-        if (get_doubles(ds, DCM_ImageOrientationPatient, iop, 6)) {
-            const double n[3] = {iop[1] * iop[5] - iop[2] * iop[4], iop[2] * iop[3] - iop[0] * iop[5],
-                                 iop[0] * iop[4] - iop[1] * iop[3]};
-            s.key.position = ipp[0] * n[0] + ipp[1] * n[1] + ipp[2] * n[2];
-        } else {
-            s.key.position = ipp[2];
-        }
+        s.has_ipp = true;
+        s.key.position = s.has_iop ? ipp[0] * n[0] + ipp[1] * n[1] + ipp[2] * n[2] : ipp[2];
     } else if (get_doubles(ds, DCM_SliceLocation, &loc, 1)) {
         s.key.has_position = true;
         s.key.position = loc;
@@ -216,6 +226,35 @@ std::vector<std::string> folder_files(const std::string &folder)
     return files;
 }
 
+// The series' patient axes: x along the rows (ImageOrientationPatient's first triple), y down
+// the columns (its second), z from the first slice's position to the last one's in read order
+// (one slice, or no positions: the normal row x column).  None without ImageOrientationPatient;
+// slices of different orientations, or degenerate directions, are errors.
+std::optional<PatientAxes> series_axes(const std::vector<Slice> &slices, const std::vector<size_t> &order)
+{
+    const Slice &first = slices[order.front()];
+    if (!first.has_iop)
+        return std::nullopt;
+    for (size_t i : order) {
+        const Slice &s = slices[i];
+        bool same = s.has_iop;
+        for (int k = 0; k < 6 && same; ++k)
+            same = std::fabs(s.iop[k] - first.iop[k]) <= 1e-4;
+        if (!same)
+            throw Error(s.file, "its Image Orientation (Patient) is not the one of " + first.file
+                                    + ": the files are not one series");
+    }
+    const double *r = first.iop, *c = first.iop + 3;
+    std::array<std::array<double, 3>, 3> direction{{{r[0], r[1], r[2]}, {c[0], c[1], c[2]},
+                                                    {r[1] * c[2] - r[2] * c[1], r[2] * c[0] - r[0] * c[2],
+                                                     r[0] * c[1] - r[1] * c[0]}}};
+    const Slice &last = slices[order.back()];
+    if (order.size() > 1 && first.has_ipp && last.has_ipp)
+        for (int k = 0; k < 3; ++k)
+            direction[2][static_cast<size_t>(k)] = last.ipp[k] - first.ipp[k];
+    return checked_axes(direction, first.file, "Image Orientation (Patient) and the slice positions");
+}
+
 } // namespace
 
 bool is_dicom_file(const std::string &path)
@@ -284,6 +323,7 @@ Volume read_dicom_series(const std::vector<std::string> &files, const std::strin
         keys.push_back(slices.back().key);
     }
     const std::vector<size_t> order = order_series(keys);
+    const std::optional<PatientAxes> axes = series_axes(slices, order);
 
     std::vector<Pixels> planes;
     unsigned long width = 0, height = 0;
@@ -361,6 +401,7 @@ Volume read_dicom_series(const std::vector<std::string> &files, const std::strin
     for (const Pixels &px : planes)
         for (int32_t value : px.values)
             v.set(i++, value);
+    v.patient_axes = axes;
     return v;
 }
 

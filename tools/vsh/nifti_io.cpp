@@ -10,12 +10,14 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <system_error>
 #include <vector>
 
 #include <nifti2_io.h>
 
 #include "error.hpp"
+#include "orientation.hpp"
 #include "parse.hpp"
 #include "text_table.hpp"
 
@@ -84,23 +86,21 @@ double millimetres_per_unit(int xyz_units)
     }
 }
 
-std::optional<std::array<std::array<double, 3>, 3>> lps_axes(const nifti_image &im)
+// The sform's axes (else the qform's) in LPS; none when both codes are 0.  A degenerate matrix
+// (a zero, non-finite or parallel column) is an error naming the form (checked_axes).
+std::optional<PatientAxes> lps_axes(const nifti_image &im, const std::string &path)
 {
-    const nifti_dmat44 *m = im.sform_code > 0 ? &im.sto_xyz : im.qform_code > 0 ? &im.qto_xyz : nullptr;
+    const bool sform = im.sform_code > 0;
+    const nifti_dmat44 *m = sform ? &im.sto_xyz : im.qform_code > 0 ? &im.qto_xyz : nullptr;
     if (!m)
         return std::nullopt;
-    std::array<std::array<double, 3>, 3> axes{};
+    std::array<std::array<double, 3>, 3> direction{};
     for (int a = 0; a < 3; ++a) {
-        const double x = m->m[0][a], y = m->m[1][a], z = m->m[2][a];
-        const double n = std::sqrt(x * x + y * y + z * z);
-        if (!(n > 0.0) || !std::isfinite(n))
-            return std::nullopt;
-        // Row r of the result is the LPS component r; column a the index axis a.
-        axes[0][a] = -x / n; // RAS +x is right, LPS +x left
-        axes[1][a] = -y / n; // RAS +y is anterior, LPS +y posterior
-        axes[2][a] = z / n;  // superior in both
+        direction[static_cast<size_t>(a)][0] = -m->m[0][a]; // RAS +x is right, LPS +x left
+        direction[static_cast<size_t>(a)][1] = -m->m[1][a]; // RAS +y is anterior, LPS +y posterior
+        direction[static_cast<size_t>(a)][2] = m->m[2][a];  // superior in both
     }
-    return axes;
+    return checked_axes(direction, path, sform ? "sform" : "qform");
 }
 
 template <typename T> T byte_swapped(T v)
@@ -256,7 +256,7 @@ NiftiVolume read_nifti(const std::string &path)
                      + fixed(hi, 6) + " mapped linearly onto u16 0 .. 65535 (transfer function values are in those units)";
         }
     }
-    out.volume.patient_axes = lps_axes(h);
+    out.volume.patient_axes = lps_axes(h, path);
     return out;
 }
 

@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 #include <memory>
+#include <optional>
 #include <system_error>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "atomic_file.hpp"
 #include "error.hpp"
 #include "nrrd_header_check.hpp"
+#include "orientation.hpp"
 #include "parse.hpp"
 
 namespace vsh {
@@ -116,6 +118,31 @@ unsigned first_volume_axis(const std::string &path, const Nrrd &n)
     return 0;
 }
 
+// The patient axes of a 3-D volume in one of the patient spaces (right-anterior-superior,
+// left-anterior-superior, left-posterior-superior, with or without time), turned into LPS; none
+// for other spaces (scanner-xyz, 3D-right-handed, ...: not the patient's) or without space
+// directions.  Degenerate directions are an error (checked_axes).
+std::optional<PatientAxes> nrrd_patient_axes(const std::string &path, const Nrrd &n, unsigned first, unsigned axes)
+{
+    std::array<double, 3> to_lps{1, 1, 1};
+    switch (n.space) {
+    case nrrdSpaceRightAnteriorSuperior:
+    case nrrdSpaceRightAnteriorSuperiorTime: to_lps = {-1, -1, 1}; break;
+    case nrrdSpaceLeftAnteriorSuperior:
+    case nrrdSpaceLeftAnteriorSuperiorTime: to_lps = {1, -1, 1}; break;
+    case nrrdSpaceLeftPosteriorSuperior:
+    case nrrdSpaceLeftPosteriorSuperiorTime: break;
+    default: return std::nullopt;
+    }
+    if (axes != 3 || n.spaceDim < 3)
+        return std::nullopt;
+    std::array<std::array<double, 3>, 3> direction{};
+    for (unsigned a = 0; a < 3; ++a)
+        for (unsigned r = 0; r < 3; ++r)
+            direction[a][r] = to_lps[r] * n.axis[first + a].spaceDirection[r];
+    return checked_axes(direction, path, "space directions");
+}
+
 } // namespace
 
 bool is_nrrd_name(const std::string &path)
@@ -168,6 +195,7 @@ Volume read_nrrd(const std::string &path)
         throw Error(path, "Teem's element count does not match the axes");
     // Teem has already converted the samples to this host's byte order.
     std::memcpy(v.bytes.data(), n->data, v.bytes.size());
+    v.patient_axes = nrrd_patient_axes(path, *n, first, axes);
     return v;
 }
 

@@ -450,6 +450,14 @@ private:
     std::string scratch_;
 };
 
+// Reverses every row of the image (ViewSpec::mirror).
+void mirror_left_right(RgbImage &image)
+{
+    for (uint32_t y = 0; y < image.height; ++y)
+        for (uint32_t x = 0; x < image.width / 2; ++x)
+            std::swap_ranges(image.at(x, y), image.at(x, y) + 3, image.at(image.width - 1 - x, y));
+}
+
 } // namespace
 
 bool plain_lighting(const RenderScene &scene, const RenderSettings &s)
@@ -877,6 +885,8 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
     }
     if (depth)
         result.shading += ", depth cue applied per slice (tool)";
+    if (s.view.mirror)
+        mirror_left_right(result.image);
     return result;
 }
 

@@ -35,6 +35,9 @@ struct ViewSpec {
     std::array<double, 3> dir{0, 0, -1};
     std::array<double, 3> up{0, 1, 0};
     std::string name;
+    // Flip the image left-right: set for left-handed patient axes (anatomical_view.hpp), whose
+    // index-space picture is the patient's mirror image.
+    bool mirror = false;
 };
 // "front" (+y, up -z: the CT head's face), "back", "left" (+x), "right", "top" (+z, up -y),
 // "bottom", "oblique" (0.55, 1, 0.4; up -z), "auto" (front for the cthead and ct-hu presets, else a slightly
