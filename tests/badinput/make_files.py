@@ -129,7 +129,7 @@ put("notes.xyz", "not a volume\n")
 put("zero_size.png", png(0, 0, b""))
 
 # ---- DICOM (dump2dcm from DCMTK): a series with a missing slice, mixed sizes, garbage
-def dicom(name, rows, cols, z, sop):
+def dicom(name, rows, cols, z, sop, iop="1\\0\\0\\0\\1\\0"):
     pixels = " ".join("%04x" % ((i * 11) & 0xFFFF) for i in range(rows * cols))
     dump = "\n".join([
         "(0008,0016) UI [1.2.840.10008.5.1.4.1.1.2]",
@@ -138,7 +138,7 @@ def dicom(name, rows, cols, z, sop):
         "(0020,000d) UI [1.2.3.4]",
         "(0020,000e) UI [1.2.3.4.1]",
         "(0020,0032) DS [0\\0\\%g]" % z,
-        "(0020,0037) DS [1\\0\\0\\0\\1\\0]",
+        "(0020,0037) DS [%s]" % iop,
         "(0028,0002) US 1",
         "(0028,0004) CS [MONOCHROME2]",
         "(0028,0010) US %d" % rows,
@@ -246,3 +246,24 @@ put("nifti_short_header.nii", nifti1((2, 2, 2))[:100])
 put("nifti_inf_inter.nii", nifti1((2, 2, 2), data=b"x" * 8, slope=2.0, inter=float("inf")))
 put("nifti_bad_gzip.nii.gz", b"\x1f\x8b\x08\x00" + b"not gzip data at all")
 put("nifti_zero_dim.nii", nifti1((2, 0, 2), data=b"x" * 8))
+
+# ---- orientation (issue 16): degenerate patient axes in NRRD, NIfTI and DICOM
+lps = nrrd_u8 + "sizes: 2 2 2\nspace: left-posterior-superior\n"
+put("nrrd_space_parallel.nrrd", lps + "space directions: (1,0,0) (2,0,0) (0,0,1)\nencoding: raw\n\n" + "x" * 8)
+put("nrrd_space_zero.nrrd", lps + "space directions: (1,0,0) (0,1,0) (0,0,0)\nencoding: raw\n\n" + "x" * 8)
+put("nrrd_space_flat.nrrd", lps + "space directions: (1,0,0) (0,1,0) (1,1,0)\nencoding: raw\n\n" + "x" * 8)
+
+
+def nifti1_sform(columns):
+    h = bytearray(nifti1((2, 2, 2), data=b"x" * 8))
+    struct.pack_into("<hh", h, 252, 0, 1)  # qform_code 0, sform_code 1 (scanner)
+    for row in range(3):
+        struct.pack_into("<4f", h, 280 + 16 * row, *[columns[c][row] for c in range(3)], 0.0)
+    return bytes(h)
+
+
+put("nifti_sform_zero_column.nii", nifti1_sform([(1, 0, 0), (0, 0, 0), (0, 0, 1)]))
+put("nifti_sform_parallel.nii", nifti1_sform([(1, 0, 0), (0, 1, 0), (0, 3, 0)]))
+for i, z in enumerate([0.0, 2.0]):
+    dicom("dicom_iop_parallel/im%d.dcm" % (i + 1), 4, 4, z, 40 + i, iop="1\\0\\0\\1\\0\\0")
+    dicom("dicom_iop_mixed/im%d.dcm" % (i + 1), 4, 4, z, 50 + i, iop="1\\0\\0\\0\\1\\0" if i == 0 else "0\\1\\0\\1\\0\\0")
