@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <string>
 #include <utility>
@@ -356,6 +357,8 @@ void test_nrrd_orientations(void **)
         const int space = code[1] == 'P' || code[0] == 'S' ? nrrdSpaceLeftPosteriorSuperior : nrrdSpaceRightAnteriorSuperior;
         const std::string path = dir.file(std::string(code) + ".nrrd");
         write_nrrd_file(path, g, space);
+        if (const char *keep = std::getenv("VSH_ORIENT_SAMPLES")) // for docs/orientation.md's pictures
+            write_nrrd_file(std::string(keep) + "/phantom_" + code + ".nrrd", g, space);
         const Volume v = read_nrrd(path);
         expect_axes(v, g, path);
         const Orientation o = resolve_orientation(v.patient_axes, "NRRD", "");
