@@ -188,7 +188,7 @@ demo: deps
 ifneq ($(TARGET),host)
 include port/targets.mk
 ifeq ($(FW_PORT),)
-$(error unknown TARGET=$(TARGET): use host or one of r3000-be r3000-le mips32-le (port/targets.mk))
+$(error unknown TARGET=$(TARGET): use host or one of r3000-be r3000-le mips32-le mips32-be (port/targets.mk))
 endif
 endif
 FW_TARGETS ?= r3000-be r3000-le mips32-le
@@ -276,6 +276,7 @@ CHECK_STEPS :=
 -include tests/fuzz/fuzz.mk
 -include tests/slab/slab.mk
 -include tests/fault/fault.mk
+-include tools/firmware/firmware.mk
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)

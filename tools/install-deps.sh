@@ -27,6 +27,8 @@ libcmocka-dev        C unit tests
 gcc-mips-linux-gnu   MIPS I big-endian cross compiler (R3000)
 gcc-mipsel-linux-gnu MIPS I little-endian cross compiler (R3000, MIPS32)
 qemu-user            runs the MIPS self-tests (qemu-mips, qemu-mipsel)
+gxemul               make baremetal-check: boots the R3000 demo firmware (testmips machine)
+qemu-system-mips     make baremetal-check: boots the MIPS32 demo firmware (Malta board, both byte orders)
 clang                make fuzz: libFuzzer targets (clang++ -fsanitize=fuzzer)
 libclang-rt-14-dev   make fuzz: the libFuzzer, ASan and UBSan runtimes of clang 14
 "
