@@ -1,6 +1,7 @@
 // fw_console.cpp - reads the bare-metal demo's console log line by line into FwConsole.
 #include "fw_console.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -60,6 +61,9 @@ void read_row(const std::string &path, FwConsole &c, std::istringstream &in, uin
 
 FwConsole read_fw_console(const std::string &path)
 {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw Error(path, "is a directory, not a console log");
     std::ifstream file(path);
     if (!file)
         throw Error(path, "cannot open the console log");

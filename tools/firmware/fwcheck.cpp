@@ -216,15 +216,13 @@ int main(int argc, char **argv)
     vsh::add_options(&app, options);
     try {
         app.parse(argc, argv);
-    } catch (const CLI::ParseError &e) {
-        if (e.get_exit_code() == 0)
-            return app.exit(e); // --help
-        std::cerr << "vsh: command line: " << e.what() << "\n";
-        return 1;
-    }
-    try {
         vsh::run_fwcheck(options);
         return 0;
+    } catch (const CLI::ParseError &e) {
+        // --help is a "parse error" whose exit code is 0: print it; any other is one line
+        if (e.get_exit_code() != 0)
+            std::cerr << "vsh: command line: " << e.what() << "\n";
+        return e.get_exit_code() == 0 ? app.exit(e) : 1;
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";
     } catch (const std::exception &e) {
