@@ -7,7 +7,7 @@
  * library a pointer into unmapped kuseg, which must end in the exception
  * handler.
  *
- * Console protocol, one item per line (`vsh fwcheck` reads it):
+ * Console protocol, one item per line (build/host/fwcheck reads it):
  *   demo <machine> tables=<rom|ram>
  *   volume N^3 kept=K rle_bytes=B workspace=W
  *   fault <what>: <status name> expected <status name>

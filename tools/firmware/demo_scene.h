@@ -1,4 +1,4 @@
-/* demo_scene.h - the bare-metal demo's scene, one definition for the firmware image (demo_main.c) and `vsh fwcheck`.
+/* demo_scene.h - the bare-metal demo's scene, one definition for the firmware image (demo_main.c) and the host checker (fwcheck.cpp).
  *
  * The scene is the R3000 frame's (tools/crosscheck/frame_scene.h) at half
  * the resolution: the soft sphere of frame_scene.h sampled at every other
