@@ -115,24 +115,17 @@ static inline vsh_status fw_demo_volume(const fw_demo_memory *m, vsh_rle_volume 
 static inline vsh_status fw_demo_shader(const fw_demo_memory *m, const vsh_q14 *tables, size_t table_bytes,
                                         vsh_shader *shader)
 {
+    /* In shade.h's field order (C99 and C++17 both, so no designators): kernel, layout, its
+     * tables, no LUT (a table kernel), the material table, one-sided. */
+    const vsh_shader_config config = { VSH_KERNEL_QUARTER, VSH_LAYOUT_QUARTER, tables, table_bytes, NULL, 0,
+                                       m->material_table, m->material_bytes, XC_FRAME_MATERIALS, VSH_ONE_SIDED };
     vsh_material materials[XC_FRAME_MATERIALS];
-    vsh_shader_config c;
     vsh_status st;
     xc_frame_materials(materials);
     st = vsh_material_table_build(materials, XC_FRAME_MATERIALS, m->material_table, m->material_bytes);
     if (st != VSH_OK)
         return st;
-    c.kernel = VSH_KERNEL_QUARTER;
-    c.layout = VSH_LAYOUT_QUARTER;
-    c.tables = tables;
-    c.table_bytes = table_bytes;
-    c.lut = NULL;
-    c.lut_bytes = 0;
-    c.materials = m->material_table;
-    c.material_bytes = m->material_bytes;
-    c.n_materials = XC_FRAME_MATERIALS;
-    c.sides = VSH_ONE_SIDED;
-    return vsh_shader_init(shader, &c);
+    return vsh_shader_init(shader, &config);
 }
 
 static inline vsh_status fw_demo_view(vsh_render_view *view)
