@@ -30,7 +30,7 @@
 #endif
 
 /* The sphere's runs and the view's workspace, with room: 64^3 needs 595,912 and 112,148
- * bytes, 128^3 4,332,208 and about 290 KB (the volume line prints them). */
+ * bytes, 128^3 4,332,208 and 446,996 (the volume line prints them). */
 #define FW_RLE_BYTES (FW_DEMO_N > 64u ? 6u << 20 : 1u << 20)
 #define FW_WORKSPACE_BYTES (FW_DEMO_N > 64u ? 1u << 20 : 256u << 10)
 #define FW_UNMAPPED_ADDRESS 0x00400000u /* kuseg, and no TLB entry maps it */
