@@ -1,8 +1,10 @@
 // main.cpp - the vsh host tool: CLI11 setup, dispatch to a subcommand, and the one place errors become exit status 1.
+#include <cerrno>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <new>
+#include <system_error>
 
 #include "cmd_cacheprof.hpp"
 #include "cmd_framecost.hpp"
@@ -11,10 +13,29 @@
 #include "cmd_tables.hpp"
 #include "commands.hpp"
 #include "error.hpp"
+#include "startup_limits.hpp"
 #include "sys_io.hpp"
+
+// Runs before any shared library's constructor (only an executable has a .preinit_array).
+__attribute__((section(".preinit_array"), used)) static void (*const vsh_preinit)(int, char **, char **) =
+    vsh::startup::before_libraries;
+
+namespace {
+
+// Leaves after out of memory without static destructors: a library that ran out of memory
+// mid-call may hold a lock its destructors assert on (OpenImageIO: found by the fault sweep);
+// the temporaries are already gone.
+[[noreturn]] void exit_out_of_memory(const char *what)
+{
+    std::cerr << "vsh: out of memory: " << what << std::endl;
+    std::_Exit(1);
+}
+
+} // namespace
 
 int main(int argc, char **argv)
 {
+    vsh::startup::entering_main();
     vsh::sys::start_counting_allocations(); // the fault-injection build's allocation count starts here
     try {
         CLI::App app{"vsh - host tool of volshade, fixed-point volume shading without multiplications"};
@@ -67,11 +88,12 @@ int main(int argc, char **argv)
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";
     } catch (const std::bad_alloc &) {
-        // A library that ran out of memory mid-call may hold a lock its static destructors
-        // assert on (OpenImageIO: found by the fault sweep): the temporaries are already gone,
-        // so leave without running them.
-        std::cerr << "vsh: memory: out of memory" << std::endl;
-        std::_Exit(1);
+        exit_out_of_memory("an allocation failed (is the address-space limit, ulimit -v, too small?)");
+    } catch (const std::system_error &e) {
+        const int code = e.code().value();
+        if (e.code().category() == std::generic_category() && (code == EAGAIN || code == ENOMEM))
+            exit_out_of_memory(e.what());
+        std::cerr << "vsh: internal error: " << e.what() << "\n";
     } catch (const std::exception &e) {
         std::cerr << "vsh: internal error: " << e.what() << "\n";
     }
