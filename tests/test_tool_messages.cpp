@@ -242,6 +242,24 @@ void test_presets_by_units(void **)
     assert_int_equal(material(wrong, 700), 1);
 }
 
+// --view with huge components is a direction like any other; only a given --up is blamed for
+// being parallel (issue 21: "--up: is parallel" was printed with no --up given).
+void test_huge_view_blames_no_absent_up(void **)
+{
+    const ViewSpec v = parse_view("1e308,1e308,1e308", "", "");
+    const double third = 1.0 / std::sqrt(3.0);
+    for (double c : v.dir)
+        assert_true(std::fabs(c - third) < 1e-12);
+    std::string subject;
+    try {
+        parse_view("1e308,1e308,1e308", "3e307,3e307,3e307", "");
+    } catch (const Error &e) {
+        subject = e.subject();
+        std::printf("  error line: vsh: %s: %s\n", e.subject().c_str(), e.what());
+    }
+    assert_string_equal(subject.c_str(), "--up");
+}
+
 } // namespace
 
 int main()
@@ -253,6 +271,7 @@ int main()
         cmocka_unit_test(test_crosscheck_build_hint),
         cmocka_unit_test(test_demo_labels_by_data),
         cmocka_unit_test(test_presets_by_units),
+        cmocka_unit_test(test_huge_view_blames_no_absent_up),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

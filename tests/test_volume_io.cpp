@@ -663,6 +663,39 @@ void test_load_volume_dispatch(void **)
 
 // ---- bad input (issue #11): sizes checked before allocation, the voxel limit, gaps ----------
 
+// vsh render's axis limit: every reader refuses a longer axis, naming the file and the axis, from
+// the header (the raw file here holds 64 bytes, not the 20,000 the dimensions claim).
+void test_axis_limit_before_reading(void **)
+{
+    TempDir dir("axis_limit");
+    const std::string small = dir.file("small.raw");
+    write_bytes(small, std::vector<uint8_t>(64, 7));
+    const std::string nrrd = dir.file("wide.nrrd");
+    std::ofstream(nrrd) << "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 4097 2\nencoding: raw\n\nxxxxxxxx";
+    // without a limit set, only the voxel count and the file size speak
+    expect_error_naming([&] { read_raw(small, "s", {5000, 2, 2}, VSH_SCALAR_U8, ByteOrder::little, {1, 1, 1}); }, small,
+                        "needs exactly 20000 bytes");
+    set_max_axis(VSH_RENDER_DIM_MAX);
+    expect_error_naming([&] { read_raw(small, "s", {5000, 2, 2}, VSH_SCALAR_U8, ByteOrder::little, {1, 1, 1}); }, small,
+                        "axis x is 5000 voxels long, over the renderer's limit of 4096 per axis");
+    expect_error_naming([&] { read_raw(small, "s", {2, 2, 4097}, VSH_SCALAR_U8, ByteOrder::little, {1, 1, 1}); }, small,
+                        "axis z is 4097 voxels long");
+    expect_error_naming([&] { read_nrrd(nrrd); }, nrrd, "4097 voxels along one axis, over the renderer's limit of 4096");
+    expect_error_naming([&] { check_voxel_count("f", 4096, 4097, 1, 1); }, "f", "axis y is 4097");
+    assert_int_equal(check_voxel_count("f", 4096, 1, 1, 1), 4096);
+    set_max_axis(UINT32_MAX);
+}
+
+// Directions are scaled to a largest component of 1, so huge components stay finite downstream.
+void test_directions_scaled(void **)
+{
+    const auto huge = parse_vector("1e308,-1e308,5e307", "--view");
+    assert_true(huge[0] == 1.0 && huge[1] == -1.0 && huge[2] == 0.5);
+    const auto small = parse_vector("0,0.25,-0.5", "--light");
+    assert_true(small[0] == 0.0 && small[1] == 0.5 && small[2] == -1.0);
+    expect_error_naming([&] { parse_vector("0,0,0", "--up"); }, "--up", "no direction");
+}
+
 void test_limits_and_lying_sizes(void **)
 {
     TempDir dir("volume_io");
@@ -760,6 +793,8 @@ int main()
         cmocka_unit_test(test_dicom_bad_inputs),
         cmocka_unit_test(test_load_volume_dispatch),
         cmocka_unit_test(test_limits_and_lying_sizes),
+        cmocka_unit_test(test_axis_limit_before_reading),
+        cmocka_unit_test(test_directions_scaled),
         cmocka_unit_test(test_missing_slices),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);

@@ -174,6 +174,7 @@ NormalizedVolume vshn_of_render(RenderInput &input, const std::array<double, 3> 
 void run_render(const RenderOptions &o)
 {
     auto given = [&](const char *name) { return o.app && o.app->get_option(name)->count() > 0; };
+    set_max_axis(VSH_RENDER_DIM_MAX); // a volume the renderer cannot draw is refused by its reader
 
     // Every option is checked before the volume is read; no output may overwrite an input or
     // another output of the same command.

@@ -95,6 +95,9 @@ void check_sizes(const std::string &path, const std::string &value)
         if (digits.size() > 19) // more digits than any 64-bit count has
             throw Error(path, "sizes " + value + ": " + w + " does not fit 64 bits");
         const uint64_t v = std::stoull(digits);
+        if (v > max_axis()) // before Teem reads (and inflates) the data
+            throw Error(path, "sizes " + value + ": " + digits + " voxels along one axis, over the renderer's limit of "
+                                  + std::to_string(max_axis()) + " per axis");
         if (v != 0 && count > std::numeric_limits<uint64_t>::max() / v)
             overflow = true;
         else

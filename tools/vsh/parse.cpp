@@ -1,6 +1,7 @@
 // parse.cpp - parsing of the tool's option values, each error naming the option and the bad text; the voxel limit.
 #include "parse.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -117,11 +118,22 @@ uint64_t parse_header_bytes(const std::string &text, const std::string &option)
     return v;
 }
 
+uint32_t axis_limit_in_force = std::numeric_limits<uint32_t>::max();
+
+void set_max_axis(uint32_t limit) { axis_limit_in_force = limit; }
+uint32_t max_axis() { return axis_limit_in_force; }
+
 uint64_t check_voxel_count(const std::string &subject, uint64_t nx, uint64_t ny, uint64_t nz, uint64_t bytes_per)
 {
     const std::string dims = std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz);
     if (nx == 0 || ny == 0 || nz == 0)
         throw Error(subject, "dimensions " + dims + ": every dimension must be at least 1");
+    const uint64_t axes[3] = {nx, ny, nz};
+    for (int a = 0; a < 3; ++a)
+        if (axes[a] > axis_limit_in_force)
+            throw Error(subject, "dimensions " + dims + ": axis " + "xyz"[a] + " is " + std::to_string(axes[a])
+                                     + " voxels long, over the renderer's limit of " + std::to_string(axis_limit_in_force)
+                                     + " per axis");
     const uint64_t top = std::numeric_limits<uint64_t>::max();
     if (ny > top / nx || nz > top / (nx * ny))
         throw Error(subject, "dimensions " + dims + ": the voxel count overflows 64 bits");
@@ -181,9 +193,12 @@ std::array<double, 3> parse_aspect(const std::string &text, const std::string &o
 
 std::array<double, 3> parse_vector(const std::string &text, const std::string &option)
 {
-    const auto v = three_numbers(text, ',', option, "0.3,0.5,0.81");
-    if (v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0)
+    auto v = three_numbers(text, ',', option, "0.3,0.5,0.81");
+    const double largest = std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])});
+    if (largest == 0.0)
         throw Error(option, "the zero vector has no direction");
+    for (double &c : v)
+        c /= largest; // finite (to_double takes no inf), so |c| <= 1 exactly where it was largest
     return v;
 }
 

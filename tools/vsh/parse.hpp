@@ -15,7 +15,9 @@ std::array<uint32_t, 3> parse_dims(const std::string &text, const std::string &o
 vsh_scalar parse_scalar(const std::string &text, const std::string &option);             // u8 s8 u16 s16
 ByteOrder parse_byte_order(const std::string &text, const std::string &option);          // little | big
 std::array<double, 3> parse_aspect(const std::string &text, const std::string &option);  // "1:1:2"
-std::array<double, 3> parse_vector(const std::string &text, const std::string &option);  // "0.3,0.5,0.81"
+// A direction "0.3,0.5,0.81": not all zero, returned scaled so its largest component is +-1
+// (so 1e308,1e308,1e308 is 1,1,1, and a length computed from it cannot overflow).
+std::array<double, 3> parse_vector(const std::string &text, const std::string &option);
 uint64_t parse_header_bytes(const std::string &text, const std::string &option);          // 0 .. 2^40, digits only
 
 // The most voxels a reader accepts from any input file (raw, NRRD, .vshn, slice stacks, DICOM):
@@ -26,7 +28,13 @@ uint64_t max_voxels();                  // the limit in force (reads $VSH_MAX_VO
 void set_max_voxels(uint64_t limit);    // from --max-voxels; 0 is refused by parse_max_voxels
 uint64_t parse_max_voxels(const std::string &text, const std::string &option); // 1 .. 2^48
 
-// Throws Error(subject, ...) when nx * ny * nz does not fit 64 bits, when nx * ny * nz * bytes_per
+// The longest axis a reader accepts: no limit unless a command that renders sets one (vsh render
+// sets VSH_RENDER_DIM_MAX, the renderer's limit), so a volume it cannot draw is refused, naming
+// the file and the axis, before any voxel is read or decoded.
+void set_max_axis(uint32_t limit);
+uint32_t max_axis();
+
+// Throws Error(subject, ...) when an axis is longer than max_axis(), when nx * ny * nz does not fit 64 bits, when nx * ny * nz * bytes_per
 // (bytes_per: the reader's largest per-voxel need) does not fit size_t, or when the count is above
 // max_voxels().  Returns the count.
 uint64_t check_voxel_count(const std::string &subject, uint64_t nx, uint64_t ny, uint64_t nz, uint64_t bytes_per);

@@ -506,14 +506,19 @@ ViewSpec parse_view(const std::string &view, const std::string &up, const std::s
         if (view.find(',') == std::string::npos)
             throw Error("--view", "unknown view '" + view
                                       + "' (known: front, back, left, right, top, bottom, oblique, down, auto, or X,Y,Z)");
-        v.dir = parse_vector(view, "--view");
+        v.dir = parse_vector(view, "--view"); // largest component +-1: its length cannot overflow
+        const glm::dvec3 unit = glm::normalize(vec(v.dir));
+        v.dir = {unit.x, unit.y, unit.z}; // views are printed as unit vectors
         v.up = std::fabs(v.dir[2]) > 0.9 * glm::length(vec(v.dir)) ? std::array<double, 3>{0, 1, 0} : head_up;
     }
     if (!up.empty())
         v.up = parse_vector(up, "--up");
     const glm::dvec3 d = glm::normalize(vec(v.dir)), u = vec(v.up);
-    if (glm::length(glm::cross(d, u)) < 1e-3 * glm::length(u))
+    if (glm::length(glm::cross(d, u)) < 1e-3 * glm::length(u)) {
+        if (up.empty()) // the view's own up is never parallel to it; kept so the line names the cause
+            throw Error("--view", "'" + view + "' has no up vector of its own that is not parallel to it; give --up");
         throw Error("--up", "is parallel to the view direction; give another up vector");
+    }
     return v;
 }
 
@@ -652,6 +657,12 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
     params.width = s.width;
     params.height = s.height;
     params.ert_threshold = s.ert_threshold;
+    for (int a = 0; a < 3; ++a)
+        if (dims[static_cast<size_t>(a)] > VSH_RENDER_DIM_MAX) // readers refuse it first where vsh render sets max_axis
+            throw Error(input.name(), "axis " + std::string(1, "xyz"[a]) + " is "
+                                          + std::to_string(dims[static_cast<size_t>(a)])
+                                          + " voxels long, over the renderer's limit of "
+                                          + std::to_string(VSH_RENDER_DIM_MAX) + " per axis");
     RenderResult result;
     check(vsh_render_view_init(&params, &result.view), "vsh_render_view_init", label);
     size_t ws_bytes = 0, image_bytes = 0;

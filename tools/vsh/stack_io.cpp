@@ -118,9 +118,11 @@ struct SliceShape {
     std::string file; // where the shape was first seen
 };
 
-// Reads one subimage into `plane` (width * height samples of the shape's type).
+// Reads one subimage into `plane` (width * height samples of the shape's type).  `depth` is the
+// number of slices the stack will have when known from the file list (else 1): the volume's size
+// is checked against the limits from the image's header, before its pixels are decoded.
 void read_slice(OIIO::ImageInput &in, const std::string &file, int subimage, SliceShape &shape, bool first,
-                std::vector<uint8_t> &plane)
+                uint64_t depth, std::vector<uint8_t> &plane)
 {
     const OIIO::ImageSpec &spec = in.spec();
     const std::string where = subimage > 0 ? " (subimage " + std::to_string(subimage) + ")" : "";
@@ -134,7 +136,7 @@ void read_slice(OIIO::ImageInput &in, const std::string &file, int subimage, Sli
         throw Error(file, "image" + where + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height)
                               + " with " + std::to_string(spec.nchannels) + " channels: nothing to read");
     // Before any pixel buffer is allocated: the image's own size against the voxel limit.
-    check_voxel_count(file, static_cast<uint64_t>(spec.width), static_cast<uint64_t>(spec.height), 1,
+    check_voxel_count(file, static_cast<uint64_t>(spec.width), static_cast<uint64_t>(spec.height), depth,
                       static_cast<uint64_t>(spec.nchannels) * scalar_bytes(type));
     if (first) {
         shape.width = spec.width;
@@ -336,7 +338,7 @@ Volume read_slice_stack(const std::vector<std::string> &files, const std::string
         do {
             if (files.size() > 1 && subimage > 0)
                 break; // one slice per file in a series of files
-            read_slice(*in, files[f], subimage, shape, planes.empty(), plane);
+            read_slice(*in, files[f], subimage, shape, planes.empty(), files.size(), plane);
             check_voxel_count(files[f], static_cast<uint64_t>(shape.width), static_cast<uint64_t>(shape.height),
                               planes.size() + 1, scalar_bytes(shape.type));
             planes.push_back(plane);
