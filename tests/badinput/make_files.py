@@ -246,3 +246,9 @@ put("nifti_short_header.nii", nifti1((2, 2, 2))[:100])
 put("nifti_inf_inter.nii", nifti1((2, 2, 2), data=b"x" * 8, slope=2.0, inter=float("inf")))
 put("nifti_bad_gzip.nii.gz", b"\x1f\x8b\x08\x00" + b"not gzip data at all")
 put("nifti_zero_dim.nii", nifti1((2, 0, 2), data=b"x" * 8))
+
+# ---- round two, part 2: an axis over the renderer's 4096, refused from the header before decoding
+put("image_wide.png", png(5000, 2, bytes(10000)))
+put("nrrd_axis_over.nrrd", nrrd_u8 + "sizes: 5000 2 2\nencoding: raw\n\n" + "x" * 16)
+wide_head = image_head.replace(element(0x28, 0x11, "US", struct.pack("<H", 4)), element(0x28, 0x11, "US", struct.pack("<H", 5000)))
+put("dicom_axis_over.dcm", dicom_bytes(wide_head + element(0x7FE0, 0x10, "OW", bytes(32))))

@@ -6,6 +6,11 @@
 # one error line "vsh: SUBJECT: REASON" containing the case's subject and reason (other stderr
 # lines may only be "[vsh] " progress lines), there is no sanitizer report, and the fresh
 # output folder the case writes into (@OUT) is empty afterwards.
+#
+# Leading words of a case's command: NAME=VALUE sets the environment; @ULIMIT_V=KB runs vsh under
+# that address-space limit (ulimit -v; such cases are skipped for a sanitizer build, whose shadow
+# memory needs terabytes of address space); @OR_SUCCESS also passes a run that exits 0 with no
+# error line (a low-memory case where the limit happens to be enough).
 set -u
 vsh=${1:?usage: run.sh VSH [CASES]}
 here=$(cd "$(dirname "$0")" && pwd)
@@ -20,7 +25,11 @@ export VSH_SHARED_DIR=/nonexistent
 
 trim() { printf '%s' "$1" | sed 's/^[[:space:]]*//; s/[[:space:]]*$//'; }
 
-total=0 failed=0
+total=0 failed=0 skipped=0 succeeded=0
+sanitized=0
+if readelf -d "$vsh" 2>/dev/null | grep -q 'NEEDED.*lib[a-z]*san\.so'; then
+    sanitized=1
+fi
 work=$(mktemp -d /tmp/vsh_badinput_XXXXXX)
 trap 'rm -rf "$work"' EXIT
 while IFS='|' read -r id subject reason command; do
@@ -32,22 +41,40 @@ while IFS='|' read -r id subject reason command; do
     out="$work/$id"
     mkdir "$out"
     args=$(trim "$command" | sed "s|@F|$files|g; s|@OUT|$out|g")
-    # Leading NAME=VALUE words are the environment of this case.
-    envs=""
+    # Leading NAME=VALUE words are the environment of this case; @ words its run (see the top).
+    envs="" limit="" may_succeed=0
     set -f
     set -- $args
     set +f
-    while [ $# -gt 0 ] && printf '%s' "$1" | grep -q '^[A-Z_][A-Z0-9_]*='; do
-        envs="$envs $1"
+    while [ $# -gt 0 ]; do
+        case "$1" in
+        @ULIMIT_V=*) limit=${1#@ULIMIT_V=} ;;
+        @OR_SUCCESS) may_succeed=1 ;;
+        *) printf '%s' "$1" | grep -q '^[A-Z_][A-Z0-9_]*=' || break
+           envs="$envs $1" ;;
+        esac
         shift
     done
+    if [ -n "$limit" ] && [ "$sanitized" -eq 1 ]; then
+        skipped=$((skipped + 1))
+        echo "skip $id: an address-space limit cannot be applied to a sanitizer build"
+        continue
+    fi
     # shellcheck disable=SC2086
-    env $envs "$vsh" "$@" >"$work/$id.stdout" 2>"$work/$id.stderr" </dev/null
+    if [ -n "$limit" ]; then
+        (ulimit -v "$limit" && exec env $envs "$vsh" "$@") >"$work/$id.stdout" 2>"$work/$id.stderr" </dev/null
+    else
+        env $envs "$vsh" "$@" >"$work/$id.stdout" 2>"$work/$id.stderr" </dev/null
+    fi
     status=$?
     problem=""
     errors=$(grep -v '^\[vsh\] ' "$work/$id.stderr")
     lines=$(printf '%s' "$errors" | grep -c '')
-    if [ "$status" -eq 0 ]; then
+    if [ "$status" -eq 0 ] && [ "$may_succeed" -eq 1 ] && [ "$lines" -eq 0 ]; then
+        succeeded=$((succeeded + 1))
+        echo "ok   $id: succeeded within the limit"
+        continue
+    elif [ "$status" -eq 0 ]; then
         problem="exit status 0"
     elif [ "$status" -ge 128 ]; then
         problem="killed by signal $((status - 128))"
@@ -82,4 +109,7 @@ if [ "$failed" -ne 0 ]; then
     echo "badinput: $failed of $total cases FAILED ($vsh)"
     exit 1
 fi
-echo "badinput: all $total cases fail cleanly ($vsh)"
+extra=""
+[ "$succeeded" -ne 0 ] && extra="$extra, $succeeded of them low-memory cases that succeeded within their limit"
+[ "$skipped" -ne 0 ] && extra="$extra, $skipped skipped"
+echo "badinput: all $((total - skipped)) cases run fail cleanly or, where allowed, succeed$extra ($vsh)"
