@@ -252,3 +252,8 @@ put("image_wide.png", png(5000, 2, bytes(10000)))
 put("nrrd_axis_over.nrrd", nrrd_u8 + "sizes: 5000 2 2\nencoding: raw\n\n" + "x" * 16)
 wide_head = image_head.replace(element(0x28, 0x11, "US", struct.pack("<H", 4)), element(0x28, 0x11, "US", struct.pack("<H", 5000)))
 put("dicom_axis_over.dcm", dicom_bytes(wide_head + element(0x7FE0, 0x10, "OW", bytes(32))))
+# a symlink loop: its error must say so (ELOOP), not "no such file"
+for link, target in (("loop_a.png", "loop_b.png"), ("loop_b.png", "loop_a.png")):
+    if os.path.lexists(os.path.join(FILES, link)):
+        os.unlink(os.path.join(FILES, link))
+    os.symlink(target, os.path.join(FILES, link))

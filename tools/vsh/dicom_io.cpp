@@ -70,7 +70,7 @@ std::unique_ptr<DcmFileFormat> load(const std::string &file)
 {
     std::error_code ec;
     if (!std::filesystem::exists(file, ec))
-        throw Error(file, "no such file");
+        throw Error(file, ec ? ec.message() : "no such file");
     if (!std::filesystem::is_regular_file(file, ec))
         throw Error(file, "not a regular file");
     // DCMTK reads a sequence by recursion: too deep a nesting would overflow the stack.

@@ -83,7 +83,7 @@ std::string trim(const std::string &text)
 
 void check_sizes(const std::string &path, const std::string &value)
 {
-    uint64_t count = 1;
+    uint64_t count = 1, longest = 0;
     bool overflow = false;
     std::istringstream words(value);
     std::string w;
@@ -95,9 +95,7 @@ void check_sizes(const std::string &path, const std::string &value)
         if (digits.size() > 19) // more digits than any 64-bit count has
             throw Error(path, "sizes " + value + ": " + w + " does not fit 64 bits");
         const uint64_t v = std::stoull(digits);
-        if (v > max_axis()) // before Teem reads (and inflates) the data
-            throw Error(path, "sizes " + value + ": " + digits + " voxels along one axis, over the renderer's limit of "
-                                  + std::to_string(max_axis()) + " per axis");
+        longest = std::max(longest, v);
         if (v != 0 && count > std::numeric_limits<uint64_t>::max() / v)
             overflow = true;
         else
@@ -108,6 +106,10 @@ void check_sizes(const std::string &path, const std::string &value)
     if (count > max_voxels())
         throw Error(path, "sizes " + value + ": " + std::to_string(count) + " voxels, over the limit of "
                               + std::to_string(max_voxels()) + " (--max-voxels or VSH_MAX_VOXELS)");
+    if (longest > max_axis()) // before Teem reads (and inflates) the data
+        throw Error(path, "sizes " + value + ": " + std::to_string(longest)
+                              + " voxels along one axis, over the renderer's limit of " + std::to_string(max_axis())
+                              + " per axis");
 }
 
 void check_data_file(const std::string &path, const std::string &value)

@@ -128,12 +128,6 @@ uint64_t check_voxel_count(const std::string &subject, uint64_t nx, uint64_t ny,
     const std::string dims = std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz);
     if (nx == 0 || ny == 0 || nz == 0)
         throw Error(subject, "dimensions " + dims + ": every dimension must be at least 1");
-    const uint64_t axes[3] = {nx, ny, nz};
-    for (int a = 0; a < 3; ++a)
-        if (axes[a] > axis_limit_in_force)
-            throw Error(subject, "dimensions " + dims + ": axis " + "xyz"[a] + " is " + std::to_string(axes[a])
-                                     + " voxels long, over the renderer's limit of " + std::to_string(axis_limit_in_force)
-                                     + " per axis");
     const uint64_t top = std::numeric_limits<uint64_t>::max();
     if (ny > top / nx || nz > top / (nx * ny))
         throw Error(subject, "dimensions " + dims + ": the voxel count overflows 64 bits");
@@ -145,6 +139,12 @@ uint64_t check_voxel_count(const std::string &subject, uint64_t nx, uint64_t ny,
     if (count > max_voxels())
         throw Error(subject, "dimensions " + dims + ": " + std::to_string(count) + " voxels, over the limit of "
                                  + std::to_string(max_voxels()) + " (--max-voxels or VSH_MAX_VOXELS)");
+    const uint64_t axes[3] = {nx, ny, nz};
+    for (int a = 0; a < 3; ++a)
+        if (axes[a] > axis_limit_in_force)
+            throw Error(subject, "dimensions " + dims + ": axis " + "xyz"[a] + " is " + std::to_string(axes[a])
+                                     + " voxels long, over the renderer's limit of " + std::to_string(axis_limit_in_force)
+                                     + " per axis");
     return count;
 }
 

@@ -112,8 +112,8 @@ LoadedVolume load_volume(const VolumeArgs &a)
             out.kind = "slice stack";
         }
     } else if (a.inputs.size() == 1) {
-        if (!std::filesystem::exists(first, ec))
-            throw Error(first, "no such file, folder or built-in volume");
+        if (!std::filesystem::exists(first, ec)) // ec: a symlink loop (ELOOP), a folder not searchable, ...
+            throw Error(first, ec ? ec.message() : "no such file, folder or built-in volume");
         const std::string ext = lower_ext(first);
         if (is_nrrd_name(first)) {
             out.volume = read_nrrd(first);
@@ -151,7 +151,7 @@ LoadedVolume load_volume(const VolumeArgs &a)
         } else {
             for (const std::string &f : a.inputs)
                 if (!std::filesystem::exists(f, ec))
-                    throw Error(f, "no such file");
+                    throw Error(f, ec ? ec.message() : "no such file");
                 else if (!is_image_name(f) && !is_dicom_file(f))
                     throw Error(f, "is neither an image OpenImageIO reads nor a DICOM file");
             out.volume = read_slice_stack(sorted_by_name(a.inputs), stem_of(first), {1, 1, 1});
