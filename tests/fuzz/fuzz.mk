@@ -11,7 +11,7 @@
 # parts they reach (FUZZ_TOOL_PARTS), built into $(BUILD)/fuzz/ and archived; the tool's own
 # objects stay g++'s.  Seeds: tests/fuzz/corpus/<target>/ (read only; new inputs go to the build folder).
 
-FUZZ_TARGETS       := raw nrrd nvol scene stack api nifti
+FUZZ_TARGETS       := raw nrrd nvol scene stack api nifti dicom
 FUZZ_SECONDS       ?= 600
 FUZZ_SMOKE_SECONDS ?= 60
 FUZZ_SMOKE_SEED    ?= 1
@@ -22,6 +22,7 @@ FUZZ_SMOKE_RUNS_scene ?= 50000
 FUZZ_SMOKE_RUNS_stack ?= 600
 FUZZ_SMOKE_RUNS_api   ?= 12000
 FUZZ_SMOKE_RUNS_nifti ?= 20000
+FUZZ_SMOKE_RUNS_dicom ?= 800
 FUZZ_OUT           := $(BUILD)/fuzz
 FUZZ_CC            ?= clang
 FUZZ_CXX           ?= clang++
@@ -39,6 +40,7 @@ FUZZ_FLAGS_nrrd := -detect_leaks=0 -dict=tests/fuzz/nrrd.dict
 FUZZ_ENV_nrrd   := ASAN_OPTIONS=detect_leaks=0
 # Dictionaries (issue 21): nesting openers, header field spacings, device paths.
 FUZZ_FLAGS_scene := -dict=tests/fuzz/scene.dict
+FUZZ_FLAGS_dicom := -dict=tests/fuzz/dicom.dict
 
 FUZZ_LIB_OBJ := $(patsubst src/%.c,$(FUZZ_OUT)/obj/lib/%.o,$(CORE_SRC) $(HOSTONLY_SRC)) \
                 $(patsubst src/%.c,$(FUZZ_OUT)/obj/counted/%.o,$(COUNTED_SRC)) \

@@ -14,13 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     const std::string path = fuzz::write_input(gz ? "input.nii.gz" : "input.nii", data, size);
     try {
         const vsh::Volume v = vsh::read_nifti(path).volume;
-        if (v.voxels() == 0 || v.voxels() > vsh::max_voxels())
-            fuzz::violated("read_nifti returned an empty volume or one over the voxel limit");
-        if (v.bytes.size() != v.voxels() * vsh::scalar_bytes(v.type))
-            fuzz::violated("read_nifti's samples do not match its dimensions");
-        for (double a : v.aspect)
-            if (!(a > 0.0) || !std::isfinite(a))
-                fuzz::violated("read_nifti returned a spacing that is not a positive number");
+        fuzz::check_volume(v, "read_nifti");
         if (v.patient_axes)
             for (int a = 0; a < 3; ++a) {
                 const auto &m = *v.patient_axes;

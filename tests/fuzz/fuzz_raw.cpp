@@ -3,6 +3,7 @@
 // Input: nx, ny, nz (3 x uint32, little-endian), a flags byte (bits 0-1 type u8 s8 u16 s16,
 // bit 2 big-endian, bit 3 the parsers instead), a voxel limit (uint32, 0: the fuzz default),
 // then the file's bytes.  Every failure must be a vsh::Error; a volume read must be the bytes.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -33,6 +34,8 @@ void fuzz_parsers(const std::string &text)
         const auto v = vsh::parse_vector(text, "--light");
         if (v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0)
             fuzz::violated("parse_vector accepted the zero vector");
+        if (std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])}) != 1.0)
+            fuzz::violated("parse_vector did not scale the direction to a largest component of 1");
     } catch (const vsh::Error &) {
     }
     try {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "parse.hpp"
+#include "volume.hpp"
 
 namespace fuzz {
 
@@ -52,6 +54,19 @@ inline std::string write_input(const std::string &name, const uint8_t *data, siz
 {
     std::fprintf(stderr, "fuzz invariant violated: %s\n", what);
     std::abort();
+}
+
+// What every volume a reader returns must be: one sample per voxel, within the voxel limit, with
+// positive, finite spacings.  `reader` names the function in the finding.
+inline void check_volume(const vsh::Volume &v, const std::string &reader)
+{
+    if (v.voxels() == 0 || v.voxels() > vsh::max_voxels())
+        violated((reader + " returned an empty volume or one over the voxel limit").c_str());
+    if (v.bytes.size() != v.voxels() * vsh::scalar_bytes(v.type))
+        violated((reader + "'s samples do not match its dimensions").c_str());
+    for (double a : v.aspect)
+        if (!(a > 0.0) || !std::isfinite(a))
+            violated((reader + " returned a spacing that is not a positive number").c_str());
 }
 
 } // namespace fuzz

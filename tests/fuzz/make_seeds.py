@@ -119,3 +119,25 @@ put("nifti", "u8_2x2x2.nii", nifti1((2, 2, 2), 2, 8, bytes(range(0, 80, 10))))
 put("nifti", "s16_scaled_sform.nii", nifti1((3, 2, 2), 4, 16, struct.pack("<12h", *range(-6, 6)), 1.0, -1024.0, True))
 put("nifti", "f32.nii", nifti1((2, 2, 1), 16, 32, struct.pack("<4f", 0.0, 0.25, 0.5, 1.0)))
 put("nifti", "u8_gz.nii.gz", gzip.compress(nifti1((2, 2, 2), 2, 8, bytes(8)), mtime=0))
+
+# dicom: the committed bad-input DICOM files where they are small (a valid 4x4 slice, truncated
+# pixel data, a NumberOfFrames past 32 bits), and a nesting just over the pre-walk's limit of 128,
+# spliced after the file meta of the valid slice so it stays within libFuzzer's -max_len.
+BADINPUT = os.path.join(HERE, "..", "badinput", "files")
+
+
+def badinput(name):
+    with open(os.path.join(BADINPUT, name), "rb") as f:
+        return f.read()
+
+
+valid_slice = badinput("dicom_gap/im1.dcm")
+put("dicom", "ct_4x4.dcm", valid_slice)
+put("dicom", "pixels_truncated.dcm", badinput("dicom_pixels_truncated.dcm"))
+put("dicom", "frames_huge.dcm", badinput("dicom_frames_huge.dcm"))
+# (0002,0000) UL group length: its value follows the 128-byte preamble, "DICM" and 8 bytes of tag/VR/length
+meta_end = 132 + 12 + struct.unpack_from("<I", valid_slice, 140)[0]
+sequence_in = struct.pack("<HH2sHI", 0x40, 0xA730, b"SQ", 0, 0xFFFFFFFF) + struct.pack("<HHI", 0xFFFE, 0xE000, 0xFFFFFFFF)
+sequence_out = struct.pack("<HHI", 0xFFFE, 0xE00D, 0) + struct.pack("<HHI", 0xFFFE, 0xE0DD, 0)
+put("dicom", "nested_130.dcm", valid_slice[:meta_end] + sequence_in * 130 + sequence_out * 130 + valid_slice[meta_end:])
+put("dicom", "nested_100.dcm", valid_slice[:meta_end] + sequence_in * 100 + sequence_out * 100 + valid_slice[meta_end:])
