@@ -269,3 +269,13 @@ put("nifti_sform_parallel.nii", nifti1_sform([(1, 0, 0), (0, 1, 0), (0, 3, 0)]))
 for i, z in enumerate([0.0, 2.0]):
     dicom("dicom_iop_parallel/im%d.dcm" % (i + 1), 4, 4, z, 40 + i, iop="1\\0\\0\\1\\0\\0")
     dicom("dicom_iop_mixed/im%d.dcm" % (i + 1), 4, 4, z, 50 + i, iop="1\\0\\0\\0\\1\\0" if i == 0 else "0\\1\\0\\1\\0\\0")
+# ---- round two, part 2: an axis over the renderer's 4096, refused from the header before decoding
+put("image_wide.png", png(5000, 2, bytes(10000)))
+put("nrrd_axis_over.nrrd", nrrd_u8 + "sizes: 5000 2 2\nencoding: raw\n\n" + "x" * 16)
+wide_head = image_head.replace(element(0x28, 0x11, "US", struct.pack("<H", 4)), element(0x28, 0x11, "US", struct.pack("<H", 5000)))
+put("dicom_axis_over.dcm", dicom_bytes(wide_head + element(0x7FE0, 0x10, "OW", bytes(32))))
+# a symlink loop: its error must say so (ELOOP), not "no such file"
+for link, target in (("loop_a.png", "loop_b.png"), ("loop_b.png", "loop_a.png")):
+    if os.path.lexists(os.path.join(FILES, link)):
+        os.unlink(os.path.join(FILES, link))
+    os.symlink(target, os.path.join(FILES, link))
