@@ -9,6 +9,7 @@
 #include <iostream>
 #include <optional>
 
+#include "anim_out.hpp"
 #include "atomic_file.hpp"
 #include "error.hpp"
 #include "heatmap.hpp"
@@ -53,9 +54,8 @@ std::string preset_for_words(const NormalizedVolume &w, const std::string &prese
 
 } // namespace
 
-CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
+void add_render_options(CLI::App *r, RenderOptions &o)
 {
-    CLI::App *r = app.add_subcommand("render", "Render a volume with the library's shear-warp renderer (one method, or two compared)");
     o.app = r;
     r->add_option("volume", o.inputs,
                   "VOLUME: a built-in (sphere, phantom, cthead, flat, planes_pole, planes_seam, noise, checkerboard), "
@@ -63,10 +63,8 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
                   "or a folder of them; or SCENE: a *.json scene file (scene_json.hpp, e.g. tools/scenes/cthead.json): its "
                   "volume, materials, lights and view, each overridden by the option given")
         ->required();
-    r->add_option("-o,--output", o.output, "PNG to write (written under a temporary name, then renamed)")->required();
     r->add_option("--method", o.method, "trad (exact float normals), trad_fixed, table (= quarter), paper768, paper128, lut")
         ->capture_default_str();
-    r->add_option("--compare", o.compare, "A,B: render with both (e.g. trad,table), write A | B | heat map, print PSNR");
     r->add_option("--light", o.light, "towards the light, X,Y,Z; auto: up and left of the eye")->capture_default_str();
     r->add_option("--view", o.view, "front, back, left, right, top, bottom, oblique, down, auto, or X,Y,Z from the eye into the volume")
         ->capture_default_str();
@@ -77,35 +75,45 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
                   "same at -400 / 304 Hounsfield units)")->capture_default_str();
     r->add_flag("--two-sided", o.two_sided, "two-sided lighting |N.L|");
     r->add_option("--ert", o.ert, "opacity that ends a ray, 0 .. 1")->capture_default_str();
-    r->add_option("--gain", o.gain, "heat map amplification of --compare (levels x gain)")->capture_default_str();
     r->add_option("--dims", o.dims, "raw volume dimensions NXxNYxNZ");
     r->add_option("--type", o.type, "raw sample type: u8, s8, u16, s16");
     r->add_option("--endian", o.endian, "raw byte order: little or big")->capture_default_str();
     r->add_option("--header-bytes", o.header_bytes, "raw: N bytes of header skipped before the samples (default 0)");
     r->add_option("--aspect", o.aspect, "voxel spacing X:Y:Z (overrides the file's; raw default 1:1:1)");
     r->add_option("--shared", o.shared_dir, "shared folder holding data/cthead/ (default: $VSH_SHARED_DIR, else ../shared)");
+    r->add_flag("--no-progress", o.no_progress, "no progress bar");
+    r->add_option("--renderer", o.renderer,
+                  "runs: the table methods composite a run-length volume classified once, skipping transparent runs "
+                  "and terminated pixels (rle.h); slices: every voxel of every slice (render.h); same image bits")
+        ->capture_default_str();
+    r->add_option_function<std::string>(
+        "--max-voxels", [](const std::string &t) { set_max_voxels(parse_max_voxels(t, "--max-voxels")); },
+        "most voxels an input volume may have (default: $VSH_MAX_VOXELS, else 1073741824 = 1024^3)");
+}
+
+CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
+{
+    CLI::App *r = app.add_subcommand("render", "Render a volume with the library's shear-warp renderer (one method, or two compared)");
+    add_render_options(r, o);
+    r->add_option("-o,--output", o.output, "PNG to write (written under a temporary name, then renamed)")->required();
+    r->add_option("--compare", o.compare, "A,B: render with both (e.g. trad,table), write A | B | heat map, print PSNR");
+    r->add_option("--gain", o.gain, "heat map amplification of --compare (levels x gain)")->capture_default_str();
     r->add_option("--write-vshn", o.write_vshn, "also write the normalized voxels rendered (.vshn, big-endian)");
     r->add_option("--slab", o.slab,
                   "N: stream a raw volume (--dims --type) N slices at a time with a one-slice halo, in bounded memory "
                   "(a z principal axis shades each slab as it comes; x or y go through an unlinked scratch file beside "
                   "the output); the image is bit-identical to the whole-volume render")
         ->check(CLI::Range(1u, VSH_RENDER_DIM_MAX));
-    r->add_flag("--no-progress", o.no_progress, "no progress bar");
-    r->add_option("--renderer", o.renderer,
-                  "runs: the table methods composite a run-length volume classified once, skipping transparent runs "
-                  "and terminated pixels (rle.h); slices: every voxel of every slice (render.h); same image bits")
-        ->capture_default_str();
     r->add_option("--frames", o.frames,
                   "N: render N frames with the light (or, --orbit view, the eye) going once round the view's up axis; "
                   "prints ms per frame (median, min, max) and the voxels visited, shaded and samples composited; "
                   "frame 0 is written")
         ->check(CLI::Range(1u, 3600u));
-    r->add_option("--orbit", o.orbit, "with --frames: light or view")
+    r->add_option("--orbit", o.orbit,
+                  "light or view (with --frames N), or light:N / view:N for N frames; with -o NAME.gif every "
+                  "frame is written, an animated GIF (25 frames/s, looping)")
         ->capture_default_str()
         ->each([&o](const std::string &) { o.orbit_given = true; });
-    r->add_option_function<std::string>(
-        "--max-voxels", [](const std::string &t) { set_max_voxels(parse_max_voxels(t, "--max-voxels")); },
-        "most voxels an input volume may have (default: $VSH_MAX_VOXELS, else 1073741824 = 1024^3)");
     return r;
 }
 
@@ -171,35 +179,15 @@ NormalizedVolume vshn_of_render(RenderInput &input, const std::array<double, 3> 
     return n;
 }
 
-void run_render(const RenderOptions &o)
+void prepare_render(const RenderOptions &o, PreparedRender &p, const std::string &command)
 {
     auto given = [&](const char *name) { return o.app && o.app->get_option(name)->count() > 0; };
-
-    // Every option is checked before the volume is read; no output may overwrite an input or
-    // another output of the same command.
-    std::vector<std::pair<std::string, std::string>> files;
-    for (const std::string &in : o.inputs)
-        if (std::error_code ec; std::filesystem::exists(in, ec))
-            files.emplace_back("volume", in);
-    files.emplace_back("-o", o.output);
-    files.emplace_back("--write-vshn", o.write_vshn);
-    require_distinct_files(files);
-    std::optional<std::pair<RenderMethod, RenderMethod>> pair;
-    if (!o.compare.empty())
-        pair = parse_pair(o.compare);
     RenderMethod method = parse_method(o.method, "--method");
     const auto size = parse_size(o.size, "--size");
     if (!(o.ert > 0.0 && o.ert <= 1.0))
         throw Error("--ert", "must be within (0, 1], got " + std::to_string(o.ert));
-    if (o.gain < 1 || o.gain > 255)
-        throw Error("--gain", "must be 1 .. 255");
     if (o.renderer != "runs" && o.renderer != "slices")
         throw Error("--renderer", "expected runs or slices, got '" + o.renderer + "'");
-    const Orbit orbit = parse_orbit(o.orbit, "--orbit");
-    if (o.frames > 0 && pair)
-        throw Error("--frames", "renders one method; --compare renders two");
-    if (o.orbit_given && o.frames == 0)
-        throw Error("--orbit", "needs --frames N");
 
     // SCENE: a scene file (scene_json.hpp) gives the volume, materials, lights and view.
     std::optional<SceneFile> file;
@@ -217,9 +205,9 @@ void run_render(const RenderOptions &o)
                    : file->layout == VSH_LAYOUT_PAPER128 ? RenderMethod::paper128 : RenderMethod::quarter;
     }
 
-    RenderScene scene;
-    std::array<double, 3> aspect{1, 1, 1}; // the spacing rendered, for --write-vshn
-    std::optional<RenderInput> streamed, held;
+    RenderScene &scene = p.scene;
+    std::array<double, 3> &aspect = p.aspect;
+    std::optional<RenderInput> &streamed = p.streamed, &held = p.held;
     if (o.slab > 0) {
         if (file)
             throw Error("--slab", "streams a raw volume file given with --dims and --type, not a scene file");
@@ -241,17 +229,16 @@ void run_render(const RenderOptions &o)
             scene = make_render_scene(p == "cthead" || p == "ct-hu" || p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
         }
         aspect = loaded->aspect;
-        std::cout << "vsh render: " << loaded->description() << "\n";
+        std::cout << command << ": " << loaded->description() << "\n";
         if (loaded->volume)
             held.emplace(std::move(*loaded->volume), scene);
         else
             held.emplace(std::move(*loaded->words), scene);
     }
-    RenderInput &input = streamed ? *streamed : *held;
     std::cout << "   materials: " << (file ? "" : "preset ") << scene.preset << ": " << scene.classification
               << "; gradient weights " << q8_triple(scene.weights) << ", mag_shift " << int(scene.mag_shift) << "\n";
 
-    RenderSettings s;
+    RenderSettings &s = p.settings;
     s.method = method;
     if (!file || given("--view"))
         s.view = parse_view(o.view, o.up, scene.preset);
@@ -273,6 +260,46 @@ void run_render(const RenderOptions &o)
         std::cout << "   lights: the scene's " << s.lights.size() << ", ambient " << fixed(s.ambient / double(VSH_UQ15_ONE), 3)
                   << ", effects " << effects_string(s.effects) << "; ";
     std::cout << (s.sides == VSH_TWO_SIDED ? "two-sided" : "one-sided") << "\n";
+}
+
+void run_render(const RenderOptions &o)
+{
+    // Every option is checked before the volume is read; no output may overwrite an input or
+    // another output of the same command.
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const std::string &in : o.inputs)
+        if (std::error_code ec; std::filesystem::exists(in, ec))
+            files.emplace_back("volume", in);
+    files.emplace_back("-o", o.output);
+    files.emplace_back("--write-vshn", o.write_vshn);
+    require_distinct_files(files);
+    std::optional<std::pair<RenderMethod, RenderMethod>> pair;
+    if (!o.compare.empty())
+        pair = parse_pair(o.compare);
+    if (o.gain < 1 || o.gain > 255)
+        throw Error("--gain", "must be 1 .. 255");
+    const OrbitSpec orbit_spec = parse_orbit_spec(o.orbit, "--orbit");
+    const Orbit orbit = orbit_spec.what;
+    if (orbit_spec.frames > 0 && o.frames > 0 && orbit_spec.frames != o.frames)
+        throw Error("--orbit", "asks for " + std::to_string(orbit_spec.frames) + " frames, --frames for "
+                                   + std::to_string(o.frames));
+    const uint32_t frames = orbit_spec.frames > 0 ? orbit_spec.frames : o.frames;
+    if (frames > 0 && pair)
+        throw Error(o.frames > 0 ? "--frames" : "--orbit", "renders one method; --compare renders two");
+    if (o.orbit_given && frames == 0)
+        throw Error("--orbit", "needs --frames N, or light:N / view:N");
+    const bool animation = is_animation_name(o.output);
+    if (animation && frames == 0)
+        throw Error("-o", "an animation needs frames: give --orbit light:N or view:N");
+    if (animation)
+        check_animation_writer(o.output);
+
+    PreparedRender prepared;
+    prepare_render(o, prepared, "vsh render");
+    RenderInput &input = prepared.input();
+    const RenderScene &scene = prepared.scene;
+    const RenderSettings &s = prepared.settings;
+    const std::array<double, 3> &aspect = prepared.aspect;
 
     auto report = [&](const RenderResult &r) {
         if (r.runs) {
@@ -324,8 +351,8 @@ void run_render(const RenderOptions &o)
                   << d.psnr_string() << ", max difference " << d.max_diff << " levels, within 2 levels: "
                   << fixed(d.within2_percent(), 3) << "% of " << d.pixels << " pixels ("
                   << fixed(d.foreground_within2_percent(), 3) << "% of the " << d.foreground << " not black)\n";
-    } else if (o.frames > 0) {
-        const FrameSeries f = render_frames(input, s, o.frames, orbit);
+    } else if (frames > 0) {
+        const FrameSeries f = render_frames(input, s, frames, orbit, animation);
         report_view(f.first);
         report(f.first);
         auto stats = [](std::vector<double> v) {
@@ -333,15 +360,18 @@ void run_render(const RenderOptions &o)
             const double median = v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2.0;
             return "median " + fixed(median, 2) + ", min " + fixed(v.front(), 2) + ", max " + fixed(v.back(), 2);
         };
-        std::cout << "   frames: " << o.frames << ", " << (orbit == Orbit::light ? "light" : "view")
+        std::cout << "   frames: " << frames << ", " << (orbit == Orbit::light ? "light" : "view")
                   << " orbit; ms/frame " << stats(f.frame_ms) << " (render call alone: " << stats(f.render_ms) << ")\n";
         if (f.first.runs)
-            std::cout << "   per frame: " << f.visited / o.frames << " voxels visited, " << f.shaded / o.frames
-                      << " shaded, " << f.samples / o.frames << " samples composited (means); runs built once in "
+            std::cout << "   per frame: " << f.visited / frames << " voxels visited, " << f.shaded / frames
+                      << " shaded, " << f.samples / frames << " samples composited (means); runs built once in "
                       << fixed(f.build_ms, 1) << " ms\n";
         else
-            std::cout << "   per frame: " << f.samples / o.frames << " samples composited (mean)\n";
-        write_png(f.first.image, o.output);
+            std::cout << "   per frame: " << f.samples / frames << " samples composited (mean)\n";
+        if (animation)
+            write_animation(f.images, o.output, 25);
+        else
+            write_png(f.first.image, o.output);
     } else {
         const RenderResult r = render_volume(input, s);
         report_view(r);

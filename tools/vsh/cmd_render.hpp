@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,8 +40,24 @@ struct RenderOptions {
     CLI::App *app = nullptr;
 };
 
+// The options `vsh render` and `vsh view` share (the volume or scene, method, light, view, size,
+// preset, raw layout, ...); sets options.app to command.
+void add_render_options(CLI::App *command, RenderOptions &options);
 CLI::App *add_render_command(CLI::App &app, RenderOptions &options);
 void run_render(const RenderOptions &options);
+
+// A volume or scene read, and the settings `vsh render` would render it with.
+struct PreparedRender {
+    RenderScene scene;
+    std::array<double, 3> aspect{1, 1, 1}; // the spacing rendered, for --write-vshn
+    std::optional<RenderInput> streamed, held;
+    RenderSettings settings;
+    RenderInput &input() { return streamed ? *streamed : *held; }
+};
+
+// Checks the shared options, reads the volume (or scene) and resolves the settings into p,
+// printing what it read after "<command>: "; throws Error(option or file, ...).
+void prepare_render(const RenderOptions &options, PreparedRender &p, const std::string &command);
 
 // What --write-vshn writes: the input's normalized voxels with the spacing the render used.
 NormalizedVolume vshn_of_render(RenderInput &input, const std::array<double, 3> &aspect);

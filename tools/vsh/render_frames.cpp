@@ -58,7 +58,25 @@ Orbit parse_orbit(const std::string &text, const std::string &option)
     throw Error(option, "expected light or view, got '" + text + "'");
 }
 
-FrameSeries render_frames(RenderInput &input, const RenderSettings &settings, uint32_t n, Orbit orbit)
+OrbitSpec parse_orbit_spec(const std::string &text, const std::string &option)
+{
+    const size_t colon = text.find(':');
+    OrbitSpec spec;
+    spec.what = parse_orbit(text.substr(0, colon), option);
+    if (colon == std::string::npos)
+        return spec;
+    const std::string count = text.substr(colon + 1);
+    const bool digits = !count.empty() && count.size() <= 4
+                        && std::all_of(count.begin(), count.end(), [](unsigned char c) { return c >= '0' && c <= '9'; });
+    const unsigned long n = digits ? std::stoul(count) : 0;
+    if (n < 1 || n > 3600)
+        throw Error(option, "expected light:N or view:N with N frames 1 .. 3600, got '" + text + "'");
+    spec.frames = static_cast<uint32_t>(n);
+    return spec;
+}
+
+FrameSeries render_frames(RenderInput &input, const RenderSettings &settings, uint32_t n, Orbit orbit,
+                          bool keep_images)
 {
     FrameSeries f;
     if (!is_trad_method(settings.method) && !input.streamed())
@@ -76,6 +94,8 @@ FrameSeries render_frames(RenderInput &input, const RenderSettings &settings, ui
         f.visited += r.rle_stats.visited;
         f.shaded += r.rle_stats.shaded;
         f.samples += r.runs ? r.rle_stats.samples : r.stats.samples;
+        if (keep_images)
+            f.images.push_back(r.image);
         if (i == 0)
             f.first = std::move(r);
     }
