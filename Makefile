@@ -74,8 +74,11 @@ TOOL_OBJ := $(patsubst tools/vsh/%.cpp,$(HOST)/obj/vsh/%.o,$(TOOL_SRC))
 VSH      := $(HOST)/vsh
 OIIO_CFLAGS = $(shell pkg-config --cflags OpenImageIO 2>/dev/null)
 OIIO_LIBS   = $(shell pkg-config --libs OpenImageIO 2>/dev/null)
+# The window of `vsh view` through SDL2.
+SDL_CFLAGS  = $(shell pkg-config --cflags sdl2 2>/dev/null)
+SDL_LIBS    = $(shell pkg-config --libs sdl2 2>/dev/null)
 # NRRD through Teem, DICOM series through DCMTK (JPEG-LS, JPEG codecs too), NIfTI-1/2 through nifti2_io.
-TOOL_LIBS   = $(OIIO_LIBS) -lteem -ldcmjpls -ldcmjpeg -ldcmimgle -ldcmdata -loflog -lofstd -lnifti2 -lznz -lz
+TOOL_LIBS   = $(OIIO_LIBS) $(SDL_LIBS) -lteem -ldcmjpls -ldcmjpeg -ldcmimgle -ldcmdata -loflog -lofstd -lnifti2 -lznz -lz
 
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(patsubst tests/%.c,$(HOST)/tests/%,$(TEST_SRC))
@@ -139,7 +142,7 @@ $(CORE_OBJ) $(HOSTONLY_OBJ) $(COUNTED_OBJ) $(TRACED_OBJ): $(wildcard include/vol
 # ---- host tool ----------------------------------------------------------
 $(HOST)/obj/vsh/%.o: tools/vsh/%.cpp $(wildcard tools/vsh/*.hpp) $(wildcard include/volshade/*.h)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) -c $< -o $@
+	$(CXX) $(CXXFLAGS_TOOL) $(OIIO_CFLAGS) $(SDL_CFLAGS) -c $< -o $@
 
 $(VSH): $(TOOL_OBJ) $(HOST_LIB)
 	$(CXX) $(SAN_FLAGS) $(TOOL_OBJ) $(HOST_LIB) $(TOOL_LIBS) -o $@
@@ -276,6 +279,7 @@ CHECK_STEPS :=
 -include tests/fuzz/fuzz.mk
 -include tests/slab/slab.mk
 -include tests/fault/fault.mk
+-include tests/view/view.mk
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)

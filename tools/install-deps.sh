@@ -24,6 +24,8 @@ fonts-dejavu-core    the text in vsh's plots
 libbenchmark-dev     make bench (Google Benchmark)
 libvolpack1-dev      make bench: VolPack, the peer it is measured against
 libcmocka-dev        C unit tests
+libsdl2-dev          the window of vsh view
+xvfb                 make view-check: vsh view in a real window on a virtual X display (xvfb-run)
 gcc-mips-linux-gnu   MIPS I big-endian cross compiler (R3000)
 gcc-mipsel-linux-gnu MIPS I little-endian cross compiler (R3000, MIPS32)
 qemu-user            runs the MIPS self-tests (qemu-mips, qemu-mipsel)

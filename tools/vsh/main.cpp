@@ -9,6 +9,7 @@
 #include "cmd_plan_cost.hpp"
 #include "cmd_render.hpp"
 #include "cmd_tables.hpp"
+#include "cmd_view.hpp"
 #include "commands.hpp"
 #include "error.hpp"
 #include "sys_io.hpp"
@@ -28,6 +29,7 @@ int main(int argc, char **argv)
         vsh::TablesOptions tables_options;
         vsh::TradeoffOptions tradeoff_options;
         vsh::FrameCostOptions framecost_options;
+        vsh::ViewOptions view_options;
         CLI::App *gen = vsh::add_gen_command(app, gen_options);
         CLI::App *demo = vsh::add_demo_command(app, demo_options);
         CLI::App *crosscheck = vsh::add_crosscheck_command(app, crosscheck_options);
@@ -37,6 +39,7 @@ int main(int argc, char **argv)
         CLI::App *tables = vsh::add_tables_command(app, tables_options);
         CLI::App *tradeoff = vsh::add_tradeoff_command(app, tradeoff_options);
         CLI::App *framecost = vsh::add_framecost_command(app, framecost_options);
+        CLI::App *view = vsh::add_view_command(app, view_options);
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError &e) {
@@ -63,6 +66,8 @@ int main(int argc, char **argv)
             vsh::run_tradeoff(tradeoff_options);
         else if (framecost->parsed())
             vsh::run_framecost(framecost_options);
+        else if (view->parsed())
+            vsh::run_view(view_options);
         return 0;
     } catch (const vsh::Error &e) {
         std::cerr << "vsh: " << e.subject() << ": " << e.what() << "\n";
