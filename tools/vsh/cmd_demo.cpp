@@ -1,4 +1,5 @@
-// cmd_demo.cpp - `vsh demo`: options, the list of volumes (built-in, CT head, --raw), the shared tables and light, the figures.
+// cmd_demo.cpp - `vsh demo`: options, the list of volumes (built-in, CT head, --raw), the shared tables and light, the figures, the light-orbit GIF.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -6,6 +7,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "anim_out.hpp"
 #include "commands.hpp"
 #include "demo.hpp"
 #include "error.hpp"
@@ -14,6 +16,8 @@
 #include "parse.hpp"
 #include "progress.hpp"
 #include "raw_io.hpp"
+#include "render_frames.hpp"
+#include "render_run.hpp"
 #include "text_table.hpp"
 
 namespace vsh {
@@ -140,6 +144,33 @@ CLI::App *add_demo_command(CLI::App &app, DemoOptions &o)
     return demo;
 }
 
+// A light orbit of the CT head (else the phantom), table method, as an animated GIF: what the
+// viewer shows, for a reader without a window.
+static void write_orbit_gif(const std::filesystem::path &out_dir, const std::string &shared)
+{
+    std::error_code ec;
+    const std::filesystem::path ct = cthead_path(shared_dir(shared));
+    const bool have_ct = std::filesystem::exists(ct, ec);
+    progress(have_ct ? "light orbit: the CT head" : "light orbit: no CT head; the phantom");
+    Volume volume = have_ct ? read_cthead(ct) : make_phantom();
+    const RenderScene scene = make_render_scene(volume, "cthead");
+    RenderInput input(std::move(volume), scene);
+    RenderSettings s;
+    s.view = parse_view("oblique", "", "cthead");
+    s.light = resolve_light("auto", s.view);
+    s.width = s.height = 256;
+    s.progress = false;
+    const uint32_t frames = 36;
+    const FrameSeries f = render_frames(input, s, frames, Orbit::light, true);
+    const std::string gif = (out_dir / (have_ct ? "orbit_cthead.gif" : "orbit_phantom.gif")).string();
+    write_animation(f.images, gif, 25);
+    std::vector<double> ms = f.frame_ms;
+    std::sort(ms.begin(), ms.end());
+    std::cout << "light orbit: " << gif << ": " << (have_ct ? "CT head" : "phantom") << ", " << frames
+              << " frames at 256x256, table method, oblique view; median " << fixed(ms[ms.size() / 2], 1)
+              << " ms/frame\n";
+}
+
 void run_demo(const DemoOptions &o)
 {
     const int runs = resolved_runs(o);
@@ -207,6 +238,7 @@ void run_demo(const DemoOptions &o)
         figures.out_dir = out_dir;
         figures.shared_dir = o.shared_dir;
         write_figures(figures, std::cout);
+        write_orbit_gif(out_dir, o.shared_dir);
     }
 }
 
