@@ -9,7 +9,12 @@ panel_check=${2:?usage: run.sh VSH PANEL_CHECK OUT}
 out=${3:?usage: run.sh VSH PANEL_CHECK OUT}
 here=$(cd "$(dirname "$0")" && pwd)
 command -v xvfb-run >/dev/null || { echo "view-check: xvfb-run is missing (Debian xvfb; tools/install-deps.sh)"; exit 1; }
-export LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0"
+# A sanitizer vsh: AddressSanitizer and UBSan stay on, leak checking is off for the viewer. At
+# exit SDL_Quit unloads the X11 libraries it opened, so what they keep until exit shows up as
+# leaks from "<unknown module>", which no suppression can name (and full unwinding to reach
+# libSDL2's frames made the run time out on this machine).  Leaks of vsh's own code are checked
+# by the sanitizer runs of the unit tests (test_view_state) and of the bad-input corpus.
+export ASAN_OPTIONS="detect_leaks=0:${ASAN_OPTIONS:-}"
 rm -rf "$out"
 mkdir -p "$out"
 failed=0
