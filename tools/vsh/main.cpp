@@ -13,6 +13,7 @@
 #include "cmd_render.hpp"
 #include "cmd_rings.hpp"
 #include "cmd_tables.hpp"
+#include "cmd_view.hpp"
 #include "commands.hpp"
 #include "error.hpp"
 #include "exit_status.hpp"
@@ -54,6 +55,7 @@ int main(int argc, char **argv)
         vsh::TradeoffOptions tradeoff_options;
         vsh::FrameCostOptions framecost_options;
         vsh::InfoOptions info_options;
+        vsh::ViewOptions view_options;
         CLI::App *gen = vsh::add_gen_command(app, gen_options);
         CLI::App *demo = vsh::add_demo_command(app, demo_options);
         CLI::App *crosscheck = vsh::add_crosscheck_command(app, crosscheck_options);
@@ -65,6 +67,7 @@ int main(int argc, char **argv)
         CLI::App *tradeoff = vsh::add_tradeoff_command(app, tradeoff_options);
         CLI::App *framecost = vsh::add_framecost_command(app, framecost_options);
         CLI::App *info = vsh::add_info_command(app, info_options);
+        CLI::App *view = vsh::add_view_command(app, view_options);
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError &e) {
@@ -95,6 +98,8 @@ int main(int argc, char **argv)
             vsh::run_framecost(framecost_options);
         else if (info->parsed())
             vsh::run_info(info_options);
+        else if (view->parsed())
+            vsh::run_view(view_options);
         return 0;
     } catch (const vsh::ExitStatus &e) {
         return e.code; // the command wrote its output and said why
