@@ -17,12 +17,16 @@
 #include <nifti2_io.h>
 
 #include "error.hpp"
+#include "support/tool_errors.hpp"
 #include "nifti_io.hpp"
 #include "raw_io.hpp"
 #include "render_source.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;
+
+using vsh_test::error_of;
+using vsh_test::expect_error;
 
 namespace {
 
@@ -99,27 +103,6 @@ void write_nifti(const std::string &path, const Spec &spec)
     }
     nifti_image_free(im);
     assert_true(std::filesystem::exists(path));
-}
-
-std::string error_line(const std::function<void()> &f)
-{
-    try {
-        f();
-    } catch (const Error &e) {
-        const std::string line = e.subject() + ": " + e.what();
-        std::printf("  error line: vsh: %s\n", line.c_str());
-        return line;
-    }
-    return {};
-}
-
-void expect_error(const std::function<void()> &f, const std::string &must_contain)
-{
-    const std::string line = error_line(f);
-    if (line.find(must_contain) == std::string::npos) {
-        std::printf("  expected an error mentioning '%s', got '%s'\n", must_contain.c_str(), line.c_str());
-        fail();
-    }
 }
 
 void near3(const std::array<double, 3> &got, const std::array<double, 3> &want)

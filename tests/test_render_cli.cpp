@@ -29,6 +29,7 @@ extern "C" {
 #include <OpenImageIO/imageio.h>
 
 #include "error.hpp"
+#include "support/tool_errors.hpp"
 #include "figures.hpp"
 #include "generate.hpp"
 #include "heatmap.hpp"
@@ -43,29 +44,10 @@ using namespace vsh;
 using vsh_test::TempDir;
 namespace fs = std::filesystem;
 
+using vsh_test::error_of;
+using vsh_test::expect_error;
+
 namespace {
-
-// Runs f and returns the Error's "subject: what" (empty when nothing is thrown).
-std::string error_of(const std::function<void()> &f)
-{
-    try {
-        f();
-    } catch (const Error &e) {
-        const std::string line = e.subject() + ": " + e.what();
-        std::printf("  error line: vsh: %s\n", line.c_str());
-        return line;
-    }
-    return {};
-}
-
-void expect_error(const std::function<void()> &f, const std::string &must_contain)
-{
-    const std::string line = error_of(f);
-    if (line.empty() || line.find(must_contain) == std::string::npos) {
-        std::printf("  expected an error mentioning '%s', got '%s'\n", must_contain.c_str(), line.c_str());
-        fail();
-    }
-}
 
 RgbImage image_of(std::initializer_list<std::array<uint8_t, 3>> pixels)
 {

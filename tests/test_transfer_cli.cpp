@@ -17,6 +17,7 @@
 #include "support/tool_test.hpp"
 
 #include "error.hpp"
+#include "support/tool_errors.hpp"
 #include "exit_status.hpp"
 #include "preset_data.hpp"
 #include "scene_json.hpp"
@@ -26,27 +27,10 @@
 using namespace vsh;
 using vsh_test::TempDir;
 
+using vsh_test::error_of;
+using vsh_test::expect_error;
+
 namespace {
-
-std::string error_of(const std::function<void()> &f)
-{
-    try {
-        f();
-    } catch (const Error &e) {
-        return e.subject() + ": " + e.what();
-    }
-    return "";
-}
-
-void expect_error(const std::function<void()> &f, const std::string &must_contain)
-{
-    const std::string line = error_of(f);
-    std::printf("  error: %s\n", line.c_str());
-    if (line.empty() || line.find(must_contain) == std::string::npos) {
-        std::printf("  expected an error mentioning '%s'\n", must_contain.c_str());
-        fail();
-    }
-}
 
 // Runs a subcommand through its real option parser; returns what it printed.
 template <typename Options, typename Add, typename Run>

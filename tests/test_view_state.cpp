@@ -49,15 +49,20 @@ template <typename F> bool throws(F f)
     return false;
 }
 
-// The texts read back to the same doubles, so vsh render given them renders the same settings.
+// The texts read back as vsh render reads them: the same doubles as `--view TEXT --up TEXT`, the
+// same direction as the settings they came from (a --view vector is taken as a unit vector).
 void test_texts_round_trip(void **)
 {
     const RenderSettings base = base_settings();
     ViewState state = initial_view_state(base, "auto");
     assert_string_equal(state.light.c_str(), "auto");
     const RenderSettings again = frame_settings_of(state, base, "value");
+    const ViewSpec as_render = parse_view(state.view, state.up, "value");
+    const glm::dvec3 d0 = glm::normalize(glm::dvec3(base.view.dir[0], base.view.dir[1], base.view.dir[2]));
+    const glm::dvec3 d1(again.view.dir[0], again.view.dir[1], again.view.dir[2]);
+    assert_true(glm::length(glm::cross(d0, d1)) < 1e-15 && glm::dot(d0, d1) > 0.0);
     for (int a = 0; a < 3; ++a) {
-        assert_true(again.view.dir[a] == base.view.dir[a]);
+        assert_true(again.view.dir[a] == as_render.dir[a]);
         assert_true(again.view.up[a] == base.view.up[a]);
     }
     assert_true(again.light.requested == base.light.requested);

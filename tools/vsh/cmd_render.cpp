@@ -347,7 +347,6 @@ void run_render(const RenderOptions &o)
     PreparedRender prepared;
     prepare_render(o, prepared, "vsh render");
     RenderInput &input = prepared.input();
-    const RenderScene &scene = prepared.scene;
     const RenderSettings &s = prepared.settings;
     const std::array<double, 3> &aspect = prepared.aspect;
 
