@@ -42,7 +42,9 @@ static vsh_status check_ramp(const vsh_tf_point *p, uint32_t n)
     uint32_t i;
     if (p == NULL)
         return VSH_ERR_NULL;
-    for (i = 0; i < n && i < VSH_TF_MAX_POINTS; ++i)
+    if (n == 0u || n > VSH_TF_MAX_POINTS) /* before any point is read */
+        return VSH_ERR_RANGE;
+    for (i = 0; i < n; ++i)
         if (p[i].level > VSH_UQ15_ONE)
             return VSH_ERR_RANGE;
     return check_values(&p[0].value, sizeof *p, n);
