@@ -9,6 +9,8 @@
 #include <iostream>
 #include <optional>
 
+#include <sys/resource.h>
+
 #include "anatomical_view.hpp"
 #include "anim_out.hpp"
 #include "atomic_file.hpp"
@@ -144,6 +146,14 @@ CLI::App *add_render_command(CLI::App &app, RenderOptions &o)
 
 namespace {
 
+// True when the process runs under an address-space limit (ulimit -v), the usual reason an
+// allocation of a volume that fits the machine still fails.
+bool address_space_limited()
+{
+    struct rlimit r;
+    return ::getrlimit(RLIMIT_AS, &r) == 0 && r.rlim_cur != RLIM_INFINITY;
+}
+
 bool is_scene_file_name(const std::string &path)
 {
     std::string ext = std::filesystem::path(path).extension().string();
@@ -259,7 +269,9 @@ void prepare_render(const RenderOptions &o, PreparedRender &p, const std::string
             loaded.emplace(load_volume(va));
         } catch (const std::bad_alloc &) {
             throw Error(o.inputs.empty() ? "volume" : o.inputs[0],
-                        "out of memory reading the whole volume; a raw volume can be rendered in bounded memory with --slab N");
+                        std::string("out of memory reading the whole volume")
+                            + (address_space_limited() ? " (the address space is limited: ulimit -v)" : "")
+                            + "; a raw volume can be rendered in bounded memory with --slab N");
         }
         if (file) {
             scene = render_scene_of(*file, loaded->aspect);
