@@ -150,9 +150,15 @@ HOST_DEP_OBJ := $(CORE_OBJ) $(HOSTONLY_OBJ) $(COUNTED_OBJ) $(TRACED_OBJ) $(ROM_O
 $(foreach o,$(HOST_DEP_OBJ),$(if $(wildcard $(o:.o=.d)),,$(eval $(o): FORCE)))
 $(HOST_DEP_OBJ): $(HOST)/.flags
 HOST_FLAGS_NOW := $(CC) | $(CXX) | $(CORE_CFLAGS) | $(HOST_CFLAGS) | $(TEST_CFLAGS) | $(CXXFLAGS_TOOL)
+# (Not under make -n: a dry run must not mark the folder as rebuilt with its flags.)
+DRY_RUN := $(findstring n,$(firstword -$(MAKEFLAGS)))
 ifneq ($(HOST_FLAGS_NOW),$(file <$(HOST)/.flags))
+ifeq ($(DRY_RUN),)
 $(shell mkdir -p $(HOST))
 $(file >$(HOST)/.flags,$(HOST_FLAGS_NOW))
+else
+$(HOST_DEP_OBJ): FORCE
+endif
 endif
 .PHONY: FORCE
 FORCE:
@@ -236,8 +242,12 @@ ifneq ($(TARGET),host)
 $(foreach o,$(FW_OBJ),$(if $(wildcard $(o:.o=.d)),,$(eval $(o): FORCE)))
 FW_FLAGS_NOW := $(FW_CC) | $(FW_CFLAGS)
 ifneq ($(FW_FLAGS_NOW),$(file <$(FW)/.flags))
+ifeq ($(DRY_RUN),)
 $(shell mkdir -p $(FW))
 $(file >$(FW)/.flags,$(FW_FLAGS_NOW))
+else
+$(FW_OBJ): FORCE
+endif
 endif
 endif
 SELFTEST  := $(FW)/selftest
