@@ -71,9 +71,14 @@ HOST_LIB     := $(HOST)/libvolshade.a
 GENTABLES_SRC := tools/gentables/gentables.c src/tables.c src/trig.c src/status.c
 GENTABLES     := $(HOST)/gentables
 
-TOOL_SRC := $(wildcard tools/vsh/*.cpp)
-TOOL_OBJ := $(patsubst tools/vsh/%.cpp,$(HOST)/obj/vsh/%.o,$(TOOL_SRC))
-VSH      := $(HOST)/vsh
+# The host tool's parts, one folder per layer (tools/vsh/LAYERS gives their order; includes
+# point only down it, checked by tools/check-layers.sh).  Every part but the command line's
+# main.o goes into one archive that vsh, the C++ tests, the bench and fwcheck all link.
+TOOL_SRC      := $(wildcard tools/vsh/*/*.cpp)
+TOOL_OBJ      := $(patsubst tools/vsh/%.cpp,$(HOST)/obj/vsh/%.o,$(TOOL_SRC))
+TOOL_MAIN_OBJ := $(HOST)/obj/vsh/cli/main.o
+TOOL_ARCHIVE  := $(HOST)/libvshtools.a
+VSH           := $(HOST)/vsh
 OIIO_CFLAGS = $(shell pkg-config --cflags OpenImageIO 2>/dev/null)
 OIIO_LIBS   = $(shell pkg-config --libs OpenImageIO 2>/dev/null)
 # The window of `vsh view` through SDL2.
@@ -81,19 +86,20 @@ SDL_CFLAGS  = $(shell pkg-config --cflags sdl2 2>/dev/null)
 SDL_LIBS    = $(shell pkg-config --libs sdl2 2>/dev/null)
 # NRRD through Teem, DICOM series through DCMTK (JPEG-LS, JPEG codecs too), NIfTI-1/2 through nifti2_io.
 TOOL_LIBS   = $(OIIO_LIBS) $(SDL_LIBS) -lteem -ldcmjpls -ldcmjpeg -ldcmimgle -ldcmdata -loflog -lofstd -lnifti2 -lznz -lz
+# What links against the tool archive: one group, since the archives call each other (the tool's
+# tradeoff parts call the variant library, whose traced kernels call the tool's trace hook).
+TOOL_LINK   = -Wl,--start-group $(TOOL_ARCHIVE) $(HOST_LIB) $(TOOL_LIBS) -Wl,--end-group
 
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(patsubst tests/%.c,$(HOST)/tests/%,$(TEST_SRC))
-# C++ tests (tests/test_*.cpp) of the host tool's parts: linked with every
-# tool object except main.o.
+# C++ tests (tests/test_*.cpp) of the host tool's parts: linked with the tool archive.
 TEST_CXX_SRC := $(wildcard tests/test_*.cpp)
 TEST_CXX_BIN := $(patsubst tests/%.cpp,$(HOST)/tests/%,$(TEST_CXX_SRC))
-TOOL_PART_OBJ = $(filter-out $(HOST)/obj/vsh/main.o,$(TOOL_OBJ))
 TEST_SUPPORT_SRC := $(wildcard tests/support/*.c)
 # The test oracles, compiled once and linked into every C test.
 TEST_SUPPORT := $(patsubst tests/support/%.c,$(HOST)/obj/support/%.o,$(TEST_SUPPORT_SRC))
 
-.PHONY: all lib tools deps check test demo install clean firmware cross intcheck target-test size
+.PHONY: all lib tools deps check test demo install clean firmware cross intcheck target-test size layer-check
 ifeq ($(TARGET),host)
 .DEFAULT_GOAL := all
 else
@@ -168,8 +174,12 @@ $(HOST)/obj/vsh/%.o: tools/vsh/%.cpp
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_TOOL) $(DEPFLAGS) $(OIIO_CFLAGS) $(SDL_CFLAGS) -c $< -o $@
 
-$(VSH): $(TOOL_OBJ) $(HOST_LIB)
-	$(CXX) $(SAN_FLAGS) $(TOOL_OBJ) $(HOST_LIB) $(TOOL_LIBS) -o $@
+$(TOOL_ARCHIVE): $(filter-out $(TOOL_MAIN_OBJ),$(TOOL_OBJ))
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(VSH): $(TOOL_MAIN_OBJ) $(TOOL_ARCHIVE) $(HOST_LIB)
+	$(CXX) $(SAN_FLAGS) $(TOOL_MAIN_OBJ) $(TOOL_LINK) -o $@
 
 # ---- tests --------------------------------------------------------------
 $(HOST)/obj/support/%.o: tests/support/%.c
@@ -185,9 +195,9 @@ $(EXAMPLE): tools/examples/shade_span.c $(HOST_LIB)
 	@mkdir -p $(@D)
 	$(CC) $(TEST_CFLAGS) $< $(HOST_LIB) -o $@
 
-$(HOST)/tests/%: tests/%.cpp $(TOOL_PART_OBJ) $(HOST_LIB) $(wildcard tests/support/*.h tests/support/*.hpp)
+$(HOST)/tests/%: tests/%.cpp $(TOOL_ARCHIVE) $(HOST_LIB) $(wildcard tests/support/*.h tests/support/*.hpp)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS_TOOL) $(DEPFLAGS) -MF $@.d -MT $@ $(OIIO_CFLAGS) -Itests $< $(TOOL_PART_OBJ) $(HOST_LIB) $(TOOL_LIBS) -lcmocka -o $@
+	$(CXX) $(CXXFLAGS_TOOL) $(DEPFLAGS) -MF $@.d -MT $@ $(OIIO_CFLAGS) -Itests $< $(TOOL_LINK) -lcmocka -o $@
 
 test: $(TEST_BIN) $(TEST_CXX_BIN) $(EXAMPLE)
 	@sh tools/check-readme-example.sh
@@ -207,6 +217,7 @@ check: deps
 	@start=$$(date +%s); \
 	elapsed() { echo "$$(( $$(date +%s) - start )) s"; }; \
 	step() { "$$@" || { echo "make check: FAILED at '$$*' after $$(elapsed)"; exit 1; }; }; \
+	step sh tests/layers/test_check_layers.sh; \
 	step $(CHECK_MAKE) all; \
 	step $(CHECK_MAKE) test; \
 	echo "== the same tests under AddressSanitizer + UndefinedBehaviorSanitizer (build/host-san)"; \
@@ -218,6 +229,10 @@ check: deps
 	step $(CHECK_MAKE) plan-proof; \
 	for s in $(CHECK_STEPS); do step $(CHECK_MAKE) $$s; done; \
 	echo "make check: every step passed in $$(elapsed) (JOBS=$(JOBS))"
+
+# The host tool's includes point only down its layers (tools/vsh/LAYERS), and the checker works.
+layer-check:
+	@sh tests/layers/test_check_layers.sh
 
 demo: deps
 	@$(MAKE) --no-print-directory all

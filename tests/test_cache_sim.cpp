@@ -12,8 +12,8 @@ extern "C" {
 #include <cmocka.h>
 }
 
-#include "cache_sim.hpp"
-#include "error.hpp"
+#include "base/error.hpp"
+#include "cachesim/cache_sim.hpp"
 
 using vsh::AccessResult;
 using vsh::CacheConfig;

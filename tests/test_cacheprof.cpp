@@ -18,10 +18,10 @@ extern "C" {
 
 #include <OpenImageIO/imageio.h>
 
-#include "cacheprof.hpp"
-#include "cacheprof_report.hpp"
-#include "error.hpp"
-#include "plot.hpp"
+#include "base/error.hpp"
+#include "cachesim/cacheprof.hpp"
+#include "cachesim/cacheprof_report.hpp"
+#include "image/plot.hpp"
 
 using namespace vsh;
 

@@ -10,17 +10,17 @@
 #include <vector>
 
 // Before cmocka.h, whose fail() macro would break CLI11's headers.
-#include "cmd_render.hpp"
+#include "cli/cmd_render.hpp"
 
 #include "support/tool_test.hpp"
 
 #include <nifti2_io.h>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "support/tool_errors.hpp"
-#include "nifti_io.hpp"
-#include "raw_io.hpp"
-#include "render_source.hpp"
+#include "io/nifti_io.hpp"
+#include "io/raw_io.hpp"
+#include "render/render_source.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;

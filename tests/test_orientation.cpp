@@ -10,7 +10,7 @@
 #include <vector>
 
 // Before cmocka.h, whose fail() macro would break CLI11's headers.
-#include "cmd_render.hpp"
+#include "cli/cmd_render.hpp"
 
 #include "support/tool_test.hpp"
 
@@ -21,13 +21,13 @@
 #include <nifti2_io.h>
 #include <teem/nrrd.h>
 
-#include "anatomical_view.hpp"
-#include "dicom_io.hpp"
-#include "error.hpp"
-#include "nifti_io.hpp"
-#include "nrrd_io.hpp"
-#include "orientation.hpp"
-#include "render_run.hpp"
+#include "base/error.hpp"
+#include "base/orientation.hpp"
+#include "io/dicom_io.hpp"
+#include "io/nifti_io.hpp"
+#include "io/nrrd_io.hpp"
+#include "render/anatomical_view.hpp"
+#include "render/render_run.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;

@@ -17,7 +17,7 @@
 #include <vector>
 
 // Before cmocka.h, whose fail() macro would break CLI11's headers.
-#include "cmd_render.hpp"
+#include "cli/cmd_render.hpp"
 
 // cmocka.h declares its functions without C linkage for C++.
 extern "C" {
@@ -28,17 +28,17 @@ extern "C" {
 
 #include <OpenImageIO/imageio.h>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "support/tool_errors.hpp"
-#include "figures.hpp"
-#include "generate.hpp"
-#include "heatmap.hpp"
-#include "render_png.hpp"
-#include "render_run.hpp"
-#include "render_scene.hpp"
-#include "render_scenefile.hpp"
-#include "scene_json.hpp"
-#include "vsh_api.hpp"
+#include "base/vsh_api.hpp"
+#include "image/heatmap.hpp"
+#include "image/render_png.hpp"
+#include "io/generate.hpp"
+#include "render/figures.hpp"
+#include "render/render_run.hpp"
+#include "render/render_scenefile.hpp"
+#include "scene/render_scene.hpp"
+#include "scene/scene_json.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;

@@ -9,7 +9,7 @@
 #include <vector>
 
 // Before cmocka.h, whose fail() macro would break CLI11's headers.
-#include "cmd_render.hpp"
+#include "cli/cmd_render.hpp"
 
 extern "C" {
 #include <cmocka.h>
@@ -17,13 +17,13 @@ extern "C" {
 
 #include "support/tool_test.hpp"
 
-#include "generate.hpp"
-#include "render_frames.hpp"
-#include "render_run.hpp"
-#include "render_scene.hpp"
-#include "render_scenefile.hpp"
-#include "scene_json.hpp"
-#include "vsh_api.hpp"
+#include "base/vsh_api.hpp"
+#include "io/generate.hpp"
+#include "render/render_frames.hpp"
+#include "render/render_run.hpp"
+#include "render/render_scenefile.hpp"
+#include "scene/render_scene.hpp"
+#include "scene/scene_json.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;

@@ -14,7 +14,7 @@
 #include <vector>
 
 // Before cmocka.h, whose fail() macro would break CLI11's headers.
-#include "cmd_render.hpp"
+#include "cli/cmd_render.hpp"
 
 extern "C" {
 #include <cmocka.h>
@@ -22,12 +22,12 @@ extern "C" {
 
 #include "support/tool_test.hpp"
 
-#include "error.hpp"
-#include "raw_io.hpp"
-#include "raw_slab_reader.hpp"
-#include "render_run.hpp"
-#include "render_scene.hpp"
-#include "vsh_api.hpp"
+#include "base/error.hpp"
+#include "base/vsh_api.hpp"
+#include "io/raw_io.hpp"
+#include "io/raw_slab_reader.hpp"
+#include "render/render_run.hpp"
+#include "scene/render_scene.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "ring_metric.hpp"
+#include "image/ring_metric.hpp"
 
 // cmocka.h declares its functions without C linkage for C++.
 extern "C" {

@@ -18,12 +18,13 @@ extern "C" {
 #include <cmocka.h>
 }
 
-#include "error.hpp"
-#include "layout_tables.hpp"
-#include "plan_reference.hpp"
-#include "plan_scene.hpp"
-#include "plan_volume.hpp"
-#include "scene_json.hpp"
+#include "base/error.hpp"
+#include "io/nrrd_io.hpp"
+#include "plan/plan_reference.hpp"
+#include "plan/plan_scene.hpp"
+#include "scene/scene_json.hpp"
+#include "scene/scene_volume.hpp"
+#include "shading/layout_tables.hpp"
 
 using namespace vsh;
 
@@ -241,7 +242,7 @@ void test_nrrd_volumes(void **)
                                "encoding: raw\nspacings: 1 1 2\ncontent:=anything\n\n" + data);
     write_file(dir / "d.raw", data);
     write_file(dir / "d.nhdr", "NRRD0005\ntype: int16\ndimension: 3\nsizes: 4 3 2\nendian: big\nencoding: raw\n"
-                               "space directions: (1,0,0) (0,1,0) (0,0,2)\ndata file: d.raw\n");
+                               "space dimension: 3\nspace directions: (1,0,0) (0,1,0) (0,0,2)\ndata file: d.raw\n");
     for (const char *name : {"a.nrrd", "d.nhdr"}) {
         const std::filesystem::path p = dir / name;
         const SceneFile s = parse_scene(scene_text(two_materials, "", "{\"path\": \"" + std::string(name) + "\"}",
@@ -258,22 +259,40 @@ void test_nrrd_volumes(void **)
         for (size_t i = 0; i < values.size(); ++i)
             assert_int_equal(v.get(i), values[i]);
     }
-    auto nrrd_error = [&](const std::string &header, const std::string &want) {
-        write_file(dir / "bad.nrrd", header + "\n" + data);
+    // Scene files read NRRD through the tool's one reader (Teem): the header when the scene is
+    // parsed, the samples when its volume is loaded.  Each error names the file.
+    auto nrrd_error = [&](bool header_only, const std::string &header, const std::string &want) {
+        const std::filesystem::path bad = dir / "bad.nrrd";
+        write_file(bad, header + "\n" + data);
         try {
-            read_nrrd_header(dir / "bad.nrrd");
+            if (header_only)
+                read_nrrd_info(bad.string());
+            else
+                read_nrrd(bad.string());
         } catch (const Error &e) {
-            if (std::string(e.what()).find(want) != std::string::npos)
+            const std::string what = e.what();
+            if (what.find(want) != std::string::npos && e.subject() == bad.string())
                 return;
-            std::printf("  expected \"%s\", got \"%s\"\n", want.c_str(), e.what());
+            std::printf("  expected \"%s\" naming %s, got \"%s\"\n", want.c_str(), bad.c_str(), e.what());
         }
         fail();
     };
-    nrrd_error("NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\nendian: big\nencoding: gzip\n", "line 6: encoding 'gzip'");
-    nrrd_error("NRRD0004\ntype: float\n", "line 2: type 'float': only 8- and 16-bit integer samples");
-    nrrd_error("NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 2\nencoding: raw\n", "no endian field");
-    nrrd_error("NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 3\nendian: big\nencoding: raw\n", "needs exactly 72");
-    nrrd_error("P5 not nrrd\n", "line 1: not an NRRD file");
+    nrrd_error(true, "NRRD0004\ntype: float\ndimension: 3\nsizes: 4 3 2\nendian: big\nencoding: raw\n",
+               "sample type 'float' is not a volume type here");
+    nrrd_error(true, "P5 not nrrd\n", "not a readable NRRD");
+    nrrd_error(true, "NRRD0004\ntype: short\ndimension: 4\nsizes: 2 4 3 2\nendian: big\nencoding: raw\n",
+               "a 4-D NRRD; a volume needs 3 axes");
+    nrrd_error(false, "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 3 3\nendian: big\nencoding: raw\n",
+               "not a readable NRRD: fread got only 24");
+    // The header alone is enough for the scene: its size and spacing come from it.
+    write_file(dir / "h.nrrd", "NRRD0004\ntype: ushort\ndimension: 3\nsizes: 5 6 7\nendian: little\nencoding: raw\n"
+                               "spacings: 0.5 0.5 1.5\n\n");
+    const NrrdInfo h = read_nrrd_info((dir / "h.nrrd").string());
+    assert_int_equal(h.type, VSH_SCALAR_U16);
+    assert_int_equal(h.dims[0], 5);
+    assert_int_equal(h.dims[1], 6);
+    assert_int_equal(h.dims[2], 7);
+    assert_true(h.aspect[0] == 0.5 && h.aspect[2] == 1.5);
     // The header gives the size: a scene may not repeat it.
     expect_error(scene_text(two_materials, "", R"({"path": "a.nrrd", "type": "u8"})"),
                  "/volume/type: not allowed for an NRRD file");

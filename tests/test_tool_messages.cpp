@@ -10,17 +10,17 @@
 #include <vector>
 
 // Before cmocka.h, whose fail() macro would break CLI11's headers.
-#include "cmd_render.hpp"
+#include "cli/cmd_render.hpp"
 
 #include "support/tool_test.hpp"
 
-#include "crosscheck_report.hpp"
-#include "crosscheck_target.hpp"
-#include "error.hpp"
-#include "generate.hpp"
-#include "light_setup.hpp"
-#include "render_scenefile.hpp"
-#include "scene.hpp"
+#include "base/error.hpp"
+#include "crosscheck/crosscheck_report.hpp"
+#include "crosscheck/crosscheck_target.hpp"
+#include "io/generate.hpp"
+#include "render/render_scenefile.hpp"
+#include "shading/light_setup.hpp"
+#include "shading/scene.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "tradeoff.hpp"
-#include "tradeoff_report.hpp"
+#include "tradeoff/tradeoff.hpp"
+#include "tradeoff/tradeoff_report.hpp"
 
 // cmocka.h declares its functions without C linkage for C++, and defines fail(): after every C++ header.
 extern "C" {

@@ -11,18 +11,18 @@
 #include <nlohmann/json.hpp>
 
 // Before cmocka.h, whose fail() macro would break CLI11's headers.
-#include "cmd_info.hpp"
-#include "cmd_render.hpp"
+#include "cli/cmd_info.hpp"
+#include "cli/cmd_render.hpp"
 
 #include "support/tool_test.hpp"
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "support/tool_errors.hpp"
-#include "exit_status.hpp"
-#include "preset_data.hpp"
-#include "scene_json.hpp"
-#include "transfer_cli.hpp"
-#include "volume_stats.hpp"
+#include "base/exit_status.hpp"
+#include "base/volume_stats.hpp"
+#include "scene/preset_data.hpp"
+#include "scene/scene_json.hpp"
+#include "scene/transfer_cli.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;

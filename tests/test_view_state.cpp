@@ -11,7 +11,7 @@
 #include <vector>
 
 // Before cmocka.h, whose fail() macro would break CLI11's headers.
-#include "cmd_render.hpp"
+#include "cli/cmd_render.hpp"
 
 extern "C" {
 #include <cmocka.h>
@@ -19,10 +19,10 @@ extern "C" {
 
 #include "support/tool_test.hpp"
 
-#include "anim_out.hpp"
-#include "error.hpp"
-#include "render_frames.hpp"
-#include "view_state.hpp"
+#include "base/error.hpp"
+#include "image/anim_out.hpp"
+#include "render/render_frames.hpp"
+#include "view/view_state.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;

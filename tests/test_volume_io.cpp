@@ -28,14 +28,14 @@ extern "C" {
 #include <dcmtk/dcmdata/dcuid.h>
 #include <teem/nrrd.h>
 
-#include "dicom_io.hpp"
-#include "error.hpp"
-#include "nrrd_io.hpp"
-#include "nvol_io.hpp"
-#include "parse.hpp"
-#include "raw_io.hpp"
-#include "render_source.hpp"
-#include "stack_io.hpp"
+#include "base/error.hpp"
+#include "base/parse.hpp"
+#include "io/dicom_io.hpp"
+#include "io/nrrd_io.hpp"
+#include "io/nvol_io.hpp"
+#include "io/raw_io.hpp"
+#include "io/stack_io.hpp"
+#include "render/render_source.hpp"
 
 using namespace vsh;
 using vsh_test::TempDir;

@@ -1,4 +1,4 @@
-# fault.mk - fault injection as SQLite does it: the tool's I/O layer (tools/vsh/sys_io.cpp) rebuilt
+# fault.mk - fault injection as SQLite does it: the tool's I/O layer (tools/vsh/base/sys_io.cpp) rebuilt
 # so the Nth open, read, write, fsync, rename or allocation fails, and a bounded sweep over N.
 #
 #   make fault-check   builds $(BUILD)/host/vsh-fault (every tool object of the host build, with
@@ -11,9 +11,9 @@
 
 FAULT_VSH := $(BUILD)/host/vsh-fault
 FAULT_OBJ := $(BUILD)/host/obj-fault/sys_io.o $(BUILD)/host/obj-fault/fault_alloc.o
-FAULT_TOOL_OBJ = $(filter-out $(BUILD)/host/obj/vsh/sys_io.o,$(patsubst tools/vsh/%.cpp,$(BUILD)/host/obj/vsh/%.o,$(TOOL_SRC)))
+FAULT_TOOL_OBJ = $(filter-out $(BUILD)/host/obj/vsh/base/sys_io.o,$(patsubst tools/vsh/%.cpp,$(BUILD)/host/obj/vsh/%.o,$(TOOL_SRC)))
 
-$(BUILD)/host/obj-fault/sys_io.o: tools/vsh/sys_io.cpp tools/vsh/sys_io.hpp tools/vsh/error.hpp
+$(BUILD)/host/obj-fault/sys_io.o: tools/vsh/base/sys_io.cpp tools/vsh/base/sys_io.hpp tools/vsh/base/error.hpp
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_TOOL) -DVSH_FAULT_INJECTION -c $< -o $@
 

@@ -8,7 +8,7 @@
 #                    so a clean tree gives the same verdict every time; the hunt is `make fuzz`
 #
 # The targets call the real readers: clang copies of the library (src/) and of the host-tool
-# parts they reach (FUZZ_TOOL_PARTS), built into $(BUILD)/fuzz/ and archived; the tool's own
+# parts they reach (FUZZ_TOOL_LAYERS), built into $(BUILD)/fuzz/ and archived; the tool's own
 # objects stay g++'s.  Seeds: tests/fuzz/corpus/<target>/ (read only; new inputs go to the build folder).
 
 FUZZ_TARGETS       := raw nrrd nvol scene stack api nifti transfer dicom
@@ -47,13 +47,13 @@ FUZZ_LIB_OBJ := $(patsubst src/%.c,$(FUZZ_OUT)/obj/lib/%.o,$(CORE_SRC) $(HOSTONL
                 $(patsubst src/%.c,$(FUZZ_OUT)/obj/counted/%.o,$(COUNTED_SRC)) \
                 $(patsubst src/%.c,$(FUZZ_OUT)/obj/traced/%.o,$(COUNTED_SRC)) \
                 $(FUZZ_OUT)/obj/lib/gen/vsh_rom_tables.o
-# The tool parts the readers reach (the scene reader's NRRD header and built-in volumes pull in
-# the demo's volumes and the renderer); add a part here when a link says a symbol is missing.
-FUZZ_TOOL_PARTS := anim_out atomic_file cmd_demo demo dicom_io dicom_nesting figures generate heatmap image_out kernel_table kernel_trad \
-                   kernels layout_tables light_setup nifti_io nrrd_header_check nrrd_io nvol_io parse plan_volume raw_io raw_slab_reader \
-                   preset_data reference render_frames render_png render_progress render_run render_scene scene scene_json stack_io stats \
-                   orientation sys_io text_table transfer_cli volume volume_stats
-FUZZ_TOOL_OBJ := $(patsubst %,$(FUZZ_OUT)/obj/vsh/%.o,$(FUZZ_TOOL_PARTS))
+# The tool parts the readers reach: every layer of tools/vsh/LAYERS up to render (the layer
+# check keeps those from including anything higher), so a new file there is fuzzed with no list
+# to keep.
+FUZZ_TOOL_TOP    := render
+FUZZ_TOOL_LAYERS := $(shell awk '!/^\#/ && NF { print $$1 } $$1 == "$(FUZZ_TOOL_TOP)" { exit }' tools/vsh/LAYERS)
+FUZZ_TOOL_SRC    := $(foreach l,$(FUZZ_TOOL_LAYERS),$(wildcard tools/vsh/$(l)/*.cpp))
+FUZZ_TOOL_OBJ := $(patsubst tools/vsh/%.cpp,$(FUZZ_OUT)/obj/vsh/%.o,$(FUZZ_TOOL_SRC))
 FUZZ_ARCHIVE  := $(FUZZ_OUT)/libvsh_fuzz.a
 FUZZ_BINS     := $(addprefix $(FUZZ_OUT)/fuzz_,$(FUZZ_TARGETS))
 
@@ -72,7 +72,7 @@ $(FUZZ_OUT)/obj/traced/%.o: src/%.c $(wildcard include/volshade/*.h src/*.h)
 $(FUZZ_OUT)/obj/lib/gen/vsh_rom_tables.o: $(ROM_C)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_LIB_CFLAGS) -c $< -o $@
-$(FUZZ_OUT)/obj/vsh/%.o: tools/vsh/%.cpp $(wildcard tools/vsh/*.hpp) $(wildcard include/volshade/*.h)
+$(FUZZ_OUT)/obj/vsh/%.o: tools/vsh/%.cpp $(wildcard tools/vsh/*/*.hpp) $(wildcard include/volshade/*.h)
 	@mkdir -p $(@D)
 	$(FUZZ_CXX) $(FUZZ_CXXFLAGS) -c $< -o $@
 

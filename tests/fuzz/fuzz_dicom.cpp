@@ -3,8 +3,8 @@
 // Every failure must be a vsh::Error (never a crash, a stack overflow in DCMTK's recursive
 // sequence reader, or an allocation the header's sizes ask for); a volume read must pass
 // fuzz::check_volume.
-#include "dicom_io.hpp"
-#include "error.hpp"
+#include "base/error.hpp"
+#include "io/dicom_io.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)

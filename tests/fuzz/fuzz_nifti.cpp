@@ -4,9 +4,9 @@
 // a positive spacing and, when it has patient axes, unit columns.
 #include <cmath>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "fuzz_support.hpp"
-#include "nifti_io.hpp"
+#include "io/nifti_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -1,9 +1,9 @@
 // fuzz_nrrd.cpp - libFuzzer target: the input as an attached-header .nrrd file through read_nrrd (Teem).
 //
 // Every failure must be a vsh::Error; a volume read must have a sample per voxel, within the limit.
-#include "error.hpp"
+#include "base/error.hpp"
 #include "fuzz_support.hpp"
-#include "nrrd_io.hpp"
+#include "io/nrrd_io.hpp"
 
 // Teem 1.12 leaks its gzip stream state when gzip-encoded data fails to decode (a library leak on
 // an error path, found by this target's first run); only those frames are suppressed.

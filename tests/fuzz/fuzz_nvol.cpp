@@ -5,10 +5,10 @@
 #include <cstring>
 #include <vector>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "fuzz_support.hpp"
-#include "nvol_io.hpp"
-#include "vsh_api.hpp"
+#include "base/vsh_api.hpp"
+#include "io/nvol_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -8,9 +8,9 @@
 #include <cmath>
 #include <cstring>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "fuzz_support.hpp"
-#include "raw_io.hpp"
+#include "io/raw_io.hpp"
 
 namespace {
 

@@ -4,9 +4,9 @@
 // hold what scene_json.hpp promises (1 .. 256 materials, up to 8 unit lights, a classify map).
 #include <cmath>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "fuzz_support.hpp"
-#include "scene_json.hpp"
+#include "scene/scene_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -2,9 +2,9 @@
 //
 // Byte 0: bits 0-2 the file type, bit 3 read it twice as a two-slice stack; the rest is the
 // file.  Every failure must be a vsh::Error; a volume read must be 2-D slices within the limit.
-#include "error.hpp"
+#include "base/error.hpp"
 #include "fuzz_support.hpp"
-#include "stack_io.hpp"
+#include "io/stack_io.hpp"
 
 // OpenImageIO 2.4's PNG reader leaks one std::string when libpng longjmps out of its read
 // callback on a truncated file (see tests/test_volume_io.cpp): that library frame only.

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <string>
 
-#include "parse.hpp"
-#include "volume.hpp"
+#include "base/parse.hpp"
+#include "base/volume.hpp"
 
 namespace fuzz {
 

@@ -6,10 +6,10 @@
 // map whose every entry names one of them.
 #include <sstream>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "fuzz_support.hpp"
-#include "render_scene.hpp"
-#include "transfer_cli.hpp"
+#include "scene/render_scene.hpp"
+#include "scene/transfer_cli.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "support/tool_test.hpp"
 
 namespace vsh_test {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "registry.hpp"
-#include "stats.hpp"
+#include "base/stats.hpp"
 
 namespace vsh::bench {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "text_table.hpp"
+#include "base/text_table.hpp"
 
 namespace vsh::bench {
 namespace {

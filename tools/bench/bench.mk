@@ -20,10 +20,10 @@
 # x86-64 host.  tools/bench/simd-report.sh shows that trad_float is scalar at -O2 and is not
 # vectorized even at -O3 -march=native, so -march=native would not change that comparison either.
 #
-# Linked with the vsh tool objects it reuses (BENCH_VSH_PARTS: the GLM float reference, scenes and
-# materials, volumes, the sphere and phantom generators, raw reading and its size checks (parse),
-# error statistics, tables, lights), built by the Makefile's own rule - only those, so a fresh `make bench` does not wait for
-# the whole vsh tool - and with build/host/libvolshade.a, -lvolpack -lbenchmark -lpthread.
+# Linked with the vsh tool archive (build/host/libvshtools.a: the GLM float reference, scenes and
+# materials, volumes, the sphere and phantom generators, raw reading, statistics, tables, lights,
+# PNG output; the linker takes only the parts used) and with build/host/libvolshade.a, -lvolpack
+# -lbenchmark -lpthread.
 
 BENCH_DIR      := $(BUILD)/bench
 BENCH_OPT      ?= -O2
@@ -36,8 +36,6 @@ FRAMES_OBJ     := $(patsubst tools/bench/%.cpp,$(BENCH_DIR)/obj/%.o,$(FRAMES_SRC
                   $(patsubst %,$(BENCH_DIR)/obj/%.o,machine bench_volume json_file)
 FRAMES_BIN     := $(BENCH_DIR)/frames
 FRAMES_ARGS    ?=
-BENCH_VSH_PARTS := $(patsubst %,$(HOST)/obj/vsh/%.o,reference scene volume generate raw_io atomic_file sys_io stats \
-                   layout_tables light_setup text_table parse)
 BENCH_SIMD     := $(BENCH_DIR)/trad_float_simd.txt
 BENCH_JSON     := $(BENCH_DIR)/results.json
 BENCH_CXXFLAGS := -std=c++17 $(BENCH_OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh -Itools/bench
@@ -75,15 +73,15 @@ bench-frames: deps bench-check $(FRAMES_BIN)
 	VSH_SHARED_DIR=$${VSH_SHARED_DIR:-$(CURDIR)/../shared} $(FRAMES_BIN) --json $(BENCH_JSON) \
 	    --png-dir $(BENCH_DIR) $(FRAMES_ARGS)
 
-$(BENCH_DIR)/obj/%.o: tools/bench/%.cpp $(wildcard tools/bench/*.hpp) $(wildcard tools/vsh/*.hpp) $(wildcard include/volshade/*.h include/*.h) | bench-check
+$(BENCH_DIR)/obj/%.o: tools/bench/%.cpp $(wildcard tools/bench/*.hpp) $(wildcard tools/vsh/*/*.hpp) $(wildcard include/volshade/*.h include/*.h) | bench-check
 	@mkdir -p $(@D)
 	$(CXX) $(BENCH_CXXFLAGS) -c $< -o $@
 
-$(BENCH_BIN): $(BENCH_OBJ) $(BENCH_VSH_PARTS) $(HOST_LIB)
-	$(CXX) $(BENCH_OBJ) $(BENCH_VSH_PARTS) $(HOST_LIB) $(BENCH_LIBS) -o $@
+$(BENCH_BIN): $(BENCH_OBJ) $(TOOL_ARCHIVE) $(HOST_LIB)
+	$(CXX) $(BENCH_OBJ) $(TOOL_LINK) $(BENCH_LIBS) -o $@
 
-$(FRAMES_BIN): $(FRAMES_OBJ) $(BENCH_VSH_PARTS) $(HOST)/obj/vsh/render_png.o $(HOST_LIB)
-	$(CXX) $(FRAMES_OBJ) $(BENCH_VSH_PARTS) $(HOST)/obj/vsh/render_png.o $(HOST_LIB) -lvolpack $(OIIO_LIBS) -lm -o $@
+$(FRAMES_BIN): $(FRAMES_OBJ) $(TOOL_ARCHIVE) $(HOST_LIB)
+	$(CXX) $(FRAMES_OBJ) $(TOOL_LINK) -lvolpack -lm -o $@
 
 $(BENCH_SIMD): $(HOST)/obj/host/kernel_trad_float.o src/host/kernel_trad_float.c tools/bench/simd-report.sh
 	@mkdir -p $(@D)

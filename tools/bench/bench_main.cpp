@@ -16,14 +16,14 @@
 #include "cli_main.hpp"
 #include "analysis.hpp"
 #include "collector.hpp"
-#include "error.hpp"
-#include "layout_tables.hpp"
+#include "base/error.hpp"
+#include "shading/layout_tables.hpp"
 #include "light_path.hpp"
 #include "progress_line.hpp"
 #include "registry.hpp"
 #include "report.hpp"
 #include "results_json.hpp"
-#include "text_table.hpp"
+#include "base/text_table.hpp"
 #include "volpack_method.hpp"
 
 namespace vsh::bench {

@@ -5,10 +5,10 @@
 #include <system_error>
 #include <utility>
 
-#include "error.hpp"
-#include "generate.hpp"
+#include "base/error.hpp"
+#include "io/generate.hpp"
 #include "progress_line.hpp"
-#include "raw_io.hpp"
+#include "io/raw_io.hpp"
 
 namespace vsh::bench {
 namespace {
@@ -66,7 +66,7 @@ std::filesystem::path cthead_file(const std::filesystem::path &shared)
 BenchVolume load_sphere(const LightSetup &light)
 {
     progress_line("sphere: generating 128^3");
-    return prepare("sphere", "generated (tools/vsh/generate.cpp make_sphere)", make_sphere(), light);
+    return prepare("sphere", "generated (tools/vsh/io/generate.cpp make_sphere)", make_sphere(), light);
 }
 
 BenchVolume load_head(const std::filesystem::path &shared, const LightSetup &light)
@@ -79,7 +79,7 @@ BenchVolume load_head(const std::filesystem::path &shared, const LightSetup &lig
         return prepare("cthead", file.string(), std::move(v), light);
     }
     progress_line("cthead: " + file.string() + " not found; using the generated head phantom instead");
-    return prepare("phantom", "generated (tools/vsh/generate.cpp make_phantom); " + file.string() + " was absent",
+    return prepare("phantom", "generated (tools/vsh/io/generate.cpp make_phantom); " + file.string() + " was absent",
                    make_phantom(), light);
 }
 

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "light_setup.hpp"
-#include "reference.hpp"
-#include "scene.hpp"
-#include "stats.hpp"
+#include "base/stats.hpp"
+#include "shading/light_setup.hpp"
+#include "shading/reference.hpp"
+#include "shading/scene.hpp"
 
 namespace vsh::bench {
 
@@ -24,7 +24,7 @@ struct BenchVolume {
     std::vector<vsh_float_voxel> float_voxels;  // exact unit normals in float: trad_float's input, VolPack encodes them
     std::vector<vsh_trad_voxel> q15_voxels;     // exact unit normals in Q15: trad_fixed's input
 
-    // The float reference (tools/vsh/reference.cpp, GLM, double) at the headline light: exact gradient
+    // The float reference (tools/vsh/shading/reference.cpp, GLM, double) at the headline light: exact gradient
     // normals, and the 8+8-bit quantization floor (the reference with each normal replaced by its codes).
     Reference reference;
     ErrorStats quantization_nl;
@@ -33,7 +33,7 @@ struct BenchVolume {
     uint32_t n_materials() const { return static_cast<uint32_t>(scene.materials.size()); }
 };
 
-// The paper's soft sphere, 128^3 (tools/vsh/generate.cpp).
+// The paper's soft sphere, 128^3 (tools/vsh/io/generate.cpp).
 BenchVolume load_sphere(const LightSetup &light);
 
 // The CT head (256x256x113 s16 big-endian, spacing 1:1:2) from <shared>/data/cthead/, or the generated

@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "error.hpp"
+#include "base/error.hpp"
 
 namespace vsh::bench {
 

@@ -10,14 +10,14 @@
 
 #include "bench_volume.hpp"
 #include "cli_main.hpp"
-#include "error.hpp"
+#include "base/error.hpp"
 #include "frames_report.hpp"
 #include "frames_run.hpp"
 #include "frames_volume.hpp"
-#include "layout_tables.hpp"
+#include "shading/layout_tables.hpp"
 #include "machine.hpp"
 #include "progress_line.hpp"
-#include "text_table.hpp"
+#include "base/text_table.hpp"
 
 namespace vsh::bench {
 namespace {

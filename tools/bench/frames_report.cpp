@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json_file.hpp"
-#include "text_table.hpp"
+#include "base/text_table.hpp"
 
 namespace vsh::bench {
 namespace {

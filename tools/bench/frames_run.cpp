@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <functional>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "progress_line.hpp"
-#include "text_table.hpp"
+#include "base/text_table.hpp"
 
 namespace vsh::bench {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "frames_volpack.hpp"
 #include "frames_volshade.hpp"
-#include "render_png.hpp"
+#include "image/render_png.hpp"
 
 namespace vsh::bench {
 

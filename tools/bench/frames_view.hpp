@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "frames_volume.hpp"
-#include "light_setup.hpp"
+#include "shading/light_setup.hpp"
 
 namespace vsh::bench {
 

@@ -20,7 +20,7 @@
 #include <cstddef>
 #include <cstring>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "progress_line.hpp"
 
 namespace vsh::bench {

@@ -8,7 +8,7 @@
 
 #include "frames_view.hpp"
 #include "frames_volume.hpp"
-#include "render_png.hpp"
+#include "image/render_png.hpp"
 
 namespace vsh::bench {
 

@@ -9,7 +9,7 @@
 #include <cstring>
 #include <utility>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "frames_volpack.hpp"
 #include "progress_line.hpp"
 

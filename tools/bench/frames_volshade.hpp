@@ -7,8 +7,8 @@
 
 #include "frames_view.hpp"
 #include "frames_volume.hpp"
-#include "layout_tables.hpp"
-#include "render_png.hpp"
+#include "image/render_png.hpp"
+#include "shading/layout_tables.hpp"
 
 namespace vsh::bench {
 

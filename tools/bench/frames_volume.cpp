@@ -8,10 +8,10 @@
 #include <system_error>
 
 #include "bench_volume.hpp"
-#include "error.hpp"
-#include "generate.hpp"
+#include "base/error.hpp"
+#include "io/generate.hpp"
 #include "progress_line.hpp"
-#include "raw_io.hpp"
+#include "io/raw_io.hpp"
 
 namespace vsh::bench {
 namespace {
@@ -108,7 +108,7 @@ FrameVolume load_frame_sphere()
     progress_line("sphere: generating 128^3");
     FrameVolume f;
     f.label = "sphere";
-    f.source = "generated (tools/vsh/generate.cpp make_sphere)";
+    f.source = "generated (tools/vsh/io/generate.cpp make_sphere)";
     f.volume = make_sphere();
     f.ramps = {40, 160, 2, 9};
     f.up = {0, 0, 1};

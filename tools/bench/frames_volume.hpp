@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "volume.hpp"
+#include "base/volume.hpp"
 
 namespace vsh::bench {
 
@@ -46,7 +46,7 @@ struct FrameVolume {
 
 // CT head from <shared>/data/cthead/ (16-bit, scaled to 8 bits: round(255 v / max)), 512x512.
 FrameVolume load_frame_cthead(const std::filesystem::path &shared);
-// The paper's soft sphere, 128^3 (tools/vsh/generate.cpp), 256x256.
+// The paper's soft sphere, 128^3 (tools/vsh/io/generate.cpp), 256x256.
 FrameVolume load_frame_sphere();
 // VolPack's example MRI head brainsmall.den (libvolpack1-dev), 128x128x84 8-bit after a 62-byte header, 256x256.
 FrameVolume load_frame_brainsmall(const std::filesystem::path &den);

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <system_error>
 
-#include "atomic_file.hpp"
-#include "error.hpp"
+#include "base/atomic_file.hpp"
+#include "base/error.hpp"
 
 namespace vsh::bench {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "light_setup.hpp"
+#include "shading/light_setup.hpp"
 
 namespace vsh::bench {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "bench_volume.hpp"
-#include "layout_tables.hpp"
-#include "light_setup.hpp"
+#include "shading/layout_tables.hpp"
+#include "shading/light_setup.hpp"
 
 namespace vsh::bench {
 

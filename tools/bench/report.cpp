@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <set>
 
-#include "text_table.hpp"
+#include "base/text_table.hpp"
 
 namespace vsh::bench {
 namespace {

@@ -28,7 +28,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "error.hpp"
+#include "base/error.hpp"
 
 namespace vsh::bench {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "method.hpp"
-#include "stats.hpp"
+#include "base/stats.hpp"
 
 namespace vsh::bench {
 

@@ -1,6 +1,6 @@
 /* frame_scene.h - the R3000 frame's scene, one definition for the MIPS frame runner and the host's `vsh framecost`.
  *
- * The 128^3 sphere of tools/vsh/generate.cpp (make_sphere: radius 44, edge
+ * The 128^3 sphere of tools/vsh/io/generate.cpp (make_sphere: radius 44, edge
  * width 24, centre 63.5, value lround(255 clamp((44 - r) / 24 + 0.5))),
  * computed here in integers so the no-libc runner makes the same bytes (the
  * host checks them against make_sphere).  With d2 = sum (2x - 127)^2 (so

@@ -1,6 +1,6 @@
 /* job_format.h - the cross-check job file: what the host hands the MIPS trace runners besides the .vshn sample.
  *
- * Written by tools/vsh/crosscheck_job.cpp, read by tools/crosscheck/runner_io.c.
+ * Written by tools/vsh/crosscheck/crosscheck_job.cpp, read by tools/crosscheck/runner_io.c.
  * Every integer is big-endian and every float is its IEEE-754 single bit
  * pattern as a big-endian 32-bit word, so the file means the same on every
  * target.  Layout, in bytes from the start:
@@ -35,7 +35,7 @@
 #define XC_JOB_FLOAT_VOXEL_BYTES 16u
 
 /* The plan job file (`trace_runner plan|plain SAMPLE.vshn JOB`): a scene
- * for vsh_plan_build (plan.h), written by tools/vsh/plan_target.cpp.  The
+ * for vsh_plan_build (plan.h), written by tools/vsh/plan/plan_target.cpp.  The
  * same conventions; signed integers are two's complement.  In bytes:
  *
  *   0   4   magic "VXP1"

@@ -2,7 +2,7 @@
  *
  * The includer defines XC_PROBE_MUL(a, b): a plain product for the MIPS
  * object (probe_kernel.c), a counting one for the host's counted build
- * (tools/vsh/crosscheck_probe.cpp).  Every operand is data, never a
+ * (tools/vsh/crosscheck/crosscheck_probe.cpp).  Every operand is data, never a
  * constant, so no compiler can turn a product into shifts or fold two into
  * one: the MIPS object must hold XC_PROBE_MULS multiply instructions in its
  * loop and execute that many per element.  Inputs come from a xorshift

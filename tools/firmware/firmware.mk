@@ -136,12 +136,12 @@ endif
 # tool's), with the tool's PNG writer and the host library.
 FWCHECK     := $(BUILD)/host/fwcheck
 FWCHECK_SRC := tools/firmware/fwcheck.cpp tools/firmware/fw_console.cpp
-FWCHECK_VSH_OBJ := $(BUILD)/host/obj/vsh/render_png.o $(BUILD)/host/obj/vsh/atomic_file.o $(BUILD)/host/obj/vsh/sys_io.o
+FWCHECK_VSH_OBJ := $(BUILD)/host/libvshtools.a
 
 ifeq ($(TARGET),host)
 $(FWCHECK): $(FWCHECK_SRC) tools/firmware/fw_console.hpp tools/firmware/demo_scene.h tools/crosscheck/frame_scene.h \
             $(FWCHECK_VSH_OBJ) $(HOST_LIB)
-	$(CXX) $(CXXFLAGS_TOOL) -Itools/firmware $(FWCHECK_SRC) $(FWCHECK_VSH_OBJ) $(HOST_LIB) $(TOOL_LIBS) -o $@
+	$(CXX) $(CXXFLAGS_TOOL) -Itools/firmware $(FWCHECK_SRC) $(TOOL_LINK) -o $@
 
 .PHONY: baremetal-check
 baremetal-check: deps

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "error.hpp"
+#include "base/error.hpp"
 
 namespace vsh {
 namespace {

@@ -16,9 +16,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "error.hpp"
+#include "base/error.hpp"
 #include "fw_console.hpp"
-#include "render_png.hpp"
+#include "image/render_png.hpp"
 
 extern "C" {
 #include "demo_scene.h"

@@ -1,0 +1,29 @@
+// vsh_api.hpp - the volshade C API seen from C++ (C linkage), and the check that turns its status into an Error.
+#pragma once
+
+extern "C" {
+#include "volshade.h"
+#include "volshade/host.h"
+#include "volshade/mulcount.h"
+}
+
+#include <string>
+
+#include "base/error.hpp"
+
+namespace vsh {
+
+// Throws Error(call, "<status name> (<context>)") when status is not VSH_OK.
+inline void check(vsh_status status, const std::string &call, const std::string &context = {})
+{
+    if (status == VSH_OK)
+        return;
+    const char *name = vsh_status_name(status);
+    std::string what = std::string("failed with ") + (name ? name : "an unknown status")
+                     + " (" + std::to_string(static_cast<int>(status)) + ")";
+    if (!context.empty())
+        what += " for " + context;
+    throw Error(call, what);
+}
+
+} // namespace vsh
