@@ -61,10 +61,18 @@ const PartEntry kParts[] = {
     {"sample", FramePart::compositing},
     {"alpha9", FramePart::compositing},
     {"vshi_render_warp_image", FramePart::warp},
-    {"warp_pixel", FramePart::warp},
     {"lerp_q15", FramePart::warp},
+    {"out_byte", FramePart::warp},
     {"inter_at", FramePart::warp},
-    {"warp_inside", FramePart::warp},
+    {"pos_advance", FramePart::warp},
+    {"pos_split", FramePart::warp},
+    {"warp_edge", FramePart::warp},   /* border pixels, bounds-checked */
+    {"warp_inside", FramePart::warp}, /* pixels with all four neighbours inside */
+    {"bilinear", FramePart::warp},
+    {"fill_black", FramePart::warp},
+    {"first_reaching", FramePart::warp}, /* a row's spans */
+    {"span_within", FramePart::warp},
+    {"row_span", FramePart::warp},
 };
 
 uint32_t report_u32(const FrameTrace &t, const std::string &key)
