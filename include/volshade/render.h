@@ -82,7 +82,8 @@
  *                  coefficients Q46 index units per world unit (a 128 / 64-bit
  *                  division, once per view)
  *   warp           inverse affine, output pixel -> intermediate position, Q24
- *                  (int64: row start computed, then one addition per pixel);
+ *                  (int64 row starts; along a row a 32-bit pixel and Q24
+ *                  fraction stepped by additions, the same integers);
  *                  bilinear weights Q15, separable with a rounding to Q8 after
  *                  each pass (every product < 2^31); out = min(255, (C + 128) >> 8)
  *                  per channel; outside the intermediate image is black.
@@ -101,9 +102,10 @@
  * pixel within a slice's footprint, 20: 4 corner weights by opacity, 12 by
  * colour, 3 + 1 to composite; none for a sample of a terminated pixel or
  * whose four corner voxels are all transparent.  Per slice 6, per output
- * pixel 12 (warp).  Shading a voxel with a table kernel adds none.  The view
- * set-up uses 64-bit arithmetic, its divisions and square root bit by bit
- * (no libgcc helper), once per view.
+ * pixel 9 (warp), none outside the volume's footprint or where its four
+ * intermediate neighbours are black.  Shading a voxel with a table kernel
+ * adds none.  The view set-up uses 64-bit arithmetic, its divisions and
+ * square root bit by bit (no libgcc helper), once per view.
  *
  * Memory.  The workspace (vsh_render_workspace_size, 4-byte aligned) holds the
  * intermediate image (8 bytes per pixel: R, G, B, A as uint16) and one slice

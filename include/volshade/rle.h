@@ -60,7 +60,7 @@
  * tests make.  Skipped: open-pixel searches that jumped at least one
  * terminated pixel.
  *
- * Multiplications: render.h's 20 per composited sample, its 12 per output
+ * Multiplications: render.h's 20 per composited sample, its 9 per output
  * pixel; none per visited or shaded voxel beyond the kernel's (0 for table
  * kernels); building the runs has none.
  */
