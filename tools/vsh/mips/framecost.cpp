@@ -51,6 +51,9 @@ const PartEntry kParts[] = {
     {"rle_ok", FramePart::traversal},
     {"rle_workspace_bytes", FramePart::traversal},
     {"vshi_render_view_ok", FramePart::traversal},
+    {"vshi_render_image_check", FramePart::traversal}, /* the entry checks (render_view.c) */
+    {"vshi_workspace_check", FramePart::traversal},
+    {"vshi_render_bytes", FramePart::traversal},
     {"vshi_slice_place", FramePart::traversal},
     {"vshi_offset_q8", FramePart::traversal},
     {"vshi_slice_offsets_ok", FramePart::traversal},
@@ -61,10 +64,18 @@ const PartEntry kParts[] = {
     {"sample", FramePart::compositing},
     {"alpha9", FramePart::compositing},
     {"vshi_render_warp_image", FramePart::warp},
-    {"warp_pixel", FramePart::warp},
     {"lerp_q15", FramePart::warp},
+    {"out_byte", FramePart::warp},
     {"inter_at", FramePart::warp},
-    {"warp_inside", FramePart::warp},
+    {"pos_advance", FramePart::warp},
+    {"pos_split", FramePart::warp},
+    {"warp_edge", FramePart::warp},   /* border pixels, bounds-checked */
+    {"warp_inside", FramePart::warp}, /* pixels with all four neighbours inside */
+    {"bilinear", FramePart::warp},
+    {"fill_black", FramePart::warp},
+    {"first_reaching", FramePart::warp}, /* a row's spans */
+    {"span_within", FramePart::warp},
+    {"row_span", FramePart::warp},
 };
 
 uint32_t report_u32(const FrameTrace &t, const std::string &key)
