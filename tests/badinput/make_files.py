@@ -188,6 +188,7 @@ put("nrrd_huge_space_direction.nrrd", nrrd_u8 + "sizes: 2 2 2\nspace dimension: 
     "space directions: (1e308,1e308,0) (0,1,0) (0,0,1)\nencoding: raw\n\n" + "x" * 8)
 put("nrrd_byte_skip_huge.nrrd", nrrd_u8 + "sizes: 2 2 2\nbyte skip: 1e300\nencoding: raw\n\n" + "x" * 8)
 put("scene_nrrd_byte_skip.json", scene(volume='{"path": "nrrd_byte_skip_huge.nrrd", "format": "nrrd"}'))
+put("nrrd_line_skip_bad.nrrd", nrrd_u8 + "sizes: 2 2 2\nline skip: 2.5\nencoding: raw\n\n" + "x" * 8)
 
 
 # DICOM written byte by byte (explicit VR little endian), for what dump2dcm cannot write.

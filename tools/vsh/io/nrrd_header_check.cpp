@@ -112,6 +112,20 @@ void check_sizes(const std::string &path, const std::string &value)
                               + " per axis");
 }
 
+// "byte skip" (and "line skip"): -1 (byte skip only: the data end the file) or a whole number of
+// at most 2^53; Teem reads the field with a C conversion that takes "1e300" as 1.
+void check_skip(const std::string &path, const std::string &field_name, const std::string &value, bool minus_one)
+{
+    std::string digits = value[0] == '+' ? value.substr(1) : value;
+    digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size() == 0 ? 0 : digits.size() - 1)); // 007 is 7
+    const bool whole = !digits.empty() && digits.find_first_not_of("0123456789") == std::string::npos;
+    const bool ok = (minus_one && value == "-1")
+                    || (whole && (digits.size() < 16 || (digits.size() == 16 && digits <= "9007199254740992")));
+    if (!ok)
+        throw Error(path, field_name + " '" + value + "': expected a whole number from " + (minus_one ? "-1" : "0")
+                              + " to 2^53");
+}
+
 void check_data_file(const std::string &path, const std::string &value)
 {
     if (value.rfind("LIST", 0) == 0 || value.find('%') != std::string::npos)
@@ -151,6 +165,10 @@ void check_nrrd_header(const std::string &path)
             check_sizes(path, value);
         else if (field == "datafile")
             check_data_file(path, value);
+        else if (field == "byteskip")
+            check_skip(path, "byte skip", value, true);
+        else if (field == "lineskip")
+            check_skip(path, "line skip", value, false);
     }
 }
 
