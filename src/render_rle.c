@@ -80,8 +80,26 @@ static VSH_ALWAYS_INLINE int open_at(const uint16_t *links, uint32_t u)
     return VSH_LD(&links[u]) == 0u;
 }
 
+/* The first pixel column (slice coordinates, u - ou) at or after x that is
+ * open in either of the two link rows: ni + 1 or more when there is none
+ * before the rows end (ou + ni < inter_w). */
+static VSH_ALWAYS_INLINE uint32_t first_open_col(uint16_t *l0, uint16_t *l1, uint32_t ou, uint32_t x, uint32_t w,
+                                                 uint64_t *skipped)
+{
+    const uint32_t o0 = next_open(l0, ou + x, w, skipped), o1 = next_open(l1, ou + x, w, skipped);
+    return (o0 < o1 ? o0 : o1) - ou;
+}
+
 /* Gathers the kept voxels of one line that feed an open pixel, and where
- * they go in the row's scanline buffer (one segment per stretch). */
+ * they go in the row's scanline buffer (one segment per stretch).
+ *
+ * Lockstep with the links: voxel x feeds pixel columns x and x + 1 of rows
+ * row0 and row0 + 1, whose open/terminated state does not change while a
+ * slice is gathered.  `o` is the first open column at or after the last
+ * search, with none open in between, so a run that ends before o - 1 is
+ * passed by arithmetic alone (no search, no voxel read), and a search starts
+ * again only once the walk is past o.  Visited counts the voxels looked at
+ * one by one: those gathered and the one that ends each stretch. */
 static void gather_row(rle_frame *f, uint32_t line, uint32_t ou, uint32_t row0)
 {
     const vsh_rle_lines *l = f->lines;
@@ -89,29 +107,35 @@ static void gather_row(rle_frame *f, uint32_t line, uint32_t ou, uint32_t row0)
     uint16_t *l0 = f->links + (size_t)row0 * w, *l1 = l0 + w;
     uint32_t p = VSH_LD(&l->line_pair[line]), p_end = VSH_LD(&l->line_pair[line + 1u]);
     const uint32_t *words = l->words + VSH_LD(&l->line_word[line]);
-    uint32_t c = 0, i;
+    uint32_t c = 0, o = 0, i;
     for (; p < p_end; ++p) {
         const uint32_t s = c + VSH_LD(&l->pairs[2u * p]), n = VSH_LD(&l->pairs[2u * p + 1u]), e = s + n - 1u;
         uint32_t x = s;
-        f->st.visited += n;
         while (x <= e) {
-            /* first column >= x with an open pixel in either row; voxel col - 1 feeds it too */
-            uint32_t o0 = next_open(l0, ou + x, w, &f->st.skipped), o1 = next_open(l1, ou + x, w, &f->st.skipped);
-            uint32_t first = (o0 < o1 ? o0 : o1) - ou, end;
-            if (first > x)
-                x = first - 1u;
+            uint32_t end;
+            int next_col_open;
+            if (o <= x) /* o is stale (or not yet searched): search from x */
+                o = first_open_col(l0, l1, ou, x, w, &f->st.skipped);
+            if (o > x + 1u)
+                x = o - 1u; /* voxels before o - 1 feed terminated pixels only */
             if (x > e)
                 break;
-            /* extend while the voxel feeds an open pixel: its column or the next */
+            /* extend while the next voxel feeds an open pixel: column end + 1 or end + 2
+             * (column end + 1's state is carried from the step before) */
+            next_col_open = open_at(l0, ou + x + 1u) || open_at(l1, ou + x + 1u);
             for (end = x; end < e; ++end) {
-                const uint32_t u = ou + end + 1u;
-                if (!(open_at(l0, u) || open_at(l1, u) || open_at(l0, u + 1u) || open_at(l1, u + 1u)))
+                const uint32_t u = ou + end + 2u;
+                const int far_open = open_at(l0, u) || open_at(l1, u);
+                if (!(next_col_open || far_open))
                     break;
+                next_col_open = far_open;
             }
             for (i = x; i <= end; ++i)
                 VSH_ST(&f->gather[f->n_gather++], VSH_LD(&words[i - s]));
             VSH_ST(&f->segs[f->n_segs++], (x + 1u) << 16 | (end - x + 1u));
-            x = end + 1u;
+            f->st.visited += end - x + 1u + (end < e ? 1u : 0u);
+            /* voxel end + 1 feeds no open pixel: columns end + 1 and end + 2 are terminated */
+            x = end + 2u;
         }
         c = e + 1u;
         words += n;
@@ -183,6 +207,7 @@ static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, const corner_wei
     uint16_t *inter = f->inter + (size_t)row * w * VSHI_INTER_CHANNELS;
     const uint32_t *ra = f->row_a, *rb = f->row_b;
     uint32_t next = 0; /* columns below this are done */
+    uint32_t open = 0;
     slice_counts n = {0, 0};
     for (;;) {
         run_cursor *r;
@@ -199,14 +224,19 @@ static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, const corner_wei
         if (lo > hi)
             continue;
         next = hi + 1u;
-        for (u = next_open(links, ou + lo, w, &f->st.skipped); u <= ou + hi;
-             u = next_open(links, u + 1u, w, &f->st.skipped)) {
+        /* lockstep: `open` is the first open pixel at or after the last search,
+         * none open in between; an interval that ends before it is passed
+         * without a search */
+        if (open < ou + lo || open == 0u) /* 0: not searched yet (or pixel 0, found again at once) */
+            open = next_open(links, ou + lo, w, &f->st.skipped);
+        for (u = open; u <= ou + hi; u = next_open(links, u + 1u, w, &f->st.skipped)) {
             const uint32_t c1 = u - ou;
             uint16_t *px = inter + (size_t)u * VSHI_INTER_CHANNELS;
             sample(px, thr, wt, VSH_LD(&ra[c1]), VSH_LD(&rb[c1]), VSH_LD(&ra[c1 + 1u]), VSH_LD(&rb[c1 + 1u]), &n);
             if (VSH_LD(&px[3]) >= thr)
                 VSH_ST(&links[u], (uint16_t)1u);
         }
+        open = u;
     }
     f->st.samples += n.composited;
 }

@@ -34,12 +34,29 @@ static VSH_ALWAYS_INLINE uint32_t alpha9(uint32_t word)
     return a + (a >> 7);
 }
 
+/* A channel into the pixel, saturating at 65535. */
+static VSH_ALWAYS_INLINE void store_sat(uint16_t *ch, uint32_t c)
+{
+    VSH_ST(ch, (uint16_t)(c > 65535u ? 65535u : c));
+}
+
+/* The over step: the sample's A_s (Q16) and C_s (Q8) behind the pixel's A =
+ * acc.  4 multiplications. */
+static VSH_ALWAYS_INLINE void over_pixel(uint16_t *px, uint32_t acc, uint32_t as, uint32_t cr, uint32_t cg, uint32_t cb)
+{
+    const uint32_t t = 65536u - acc;
+    store_sat(&px[0], VSH_LD(&px[0]) + ((VSH_MUL(t, cr) + 32768u) >> 16));
+    store_sat(&px[1], VSH_LD(&px[1]) + ((VSH_MUL(t, cg) + 32768u) >> 16));
+    store_sat(&px[2], VSH_LD(&px[2]) + ((VSH_MUL(t, cb) + 32768u) >> 16));
+    store_sat(&px[3], acc + as - ((VSH_MUL(acc, as) + 32768u) >> 16));
+}
+
 /* One sample of the sheared slice into the intermediate pixel px. */
 static VSH_ALWAYS_INLINE void sample(uint16_t *px, uint32_t threshold, const corner_weights *w, uint32_t p00,
                                      uint32_t p01, uint32_t p10, uint32_t p11, slice_counts *n)
 {
     uint32_t acc = VSH_LD(&px[3]);
-    uint32_t q00, q01, q10, q11, qs, as, t, cr, cg, cb, c;
+    uint32_t q00, q01, q10, q11, qs, as, cr, cg, cb;
     if (acc >= threshold) {
         n->terminated++;
         return;
@@ -61,15 +78,7 @@ static VSH_ALWAYS_INLINE void sample(uint16_t *px, uint32_t threshold, const cor
           + VSH_MUL(q11, vsh_rgba_g(p11)) + 32768u) >> 16;
     cb = (VSH_MUL(q00, vsh_rgba_b(p00)) + VSH_MUL(q01, vsh_rgba_b(p01)) + VSH_MUL(q10, vsh_rgba_b(p10))
           + VSH_MUL(q11, vsh_rgba_b(p11)) + 32768u) >> 16;
-    t = 65536u - acc;
-    c = VSH_LD(&px[0]) + ((VSH_MUL(t, cr) + 32768u) >> 16);
-    VSH_ST(&px[0], (uint16_t)(c > 65535u ? 65535u : c));
-    c = VSH_LD(&px[1]) + ((VSH_MUL(t, cg) + 32768u) >> 16);
-    VSH_ST(&px[1], (uint16_t)(c > 65535u ? 65535u : c));
-    c = VSH_LD(&px[2]) + ((VSH_MUL(t, cb) + 32768u) >> 16);
-    VSH_ST(&px[2], (uint16_t)(c > 65535u ? 65535u : c));
-    c = acc + as - ((VSH_MUL(acc, as) + 32768u) >> 16);
-    VSH_ST(&px[3], (uint16_t)(c > 65535u ? 65535u : c));
+    over_pixel(px, acc, as, cr, cg, cb);
 }
 
 /* Where slice k lands: whole pixels (ou, ov) and the corner weights of its
@@ -78,6 +87,7 @@ static VSH_ALWAYS_INLINE void sample(uint16_t *px, uint32_t threshold, const cor
  * the four products are Q16 and sum to exactly 65536.  6 multiplications. */
 typedef struct slice_place {
     uint32_t ou, ov;
+    uint32_t fi, fj; /* the fractions, Q8: weights of the left column and the top row */
     corner_weights w;
 } slice_place;
 
@@ -93,10 +103,111 @@ static inline void vshi_slice_place(const vsh_render_view *v, uint32_t k, slice_
     uint32_t fi = (uint32_t)oi & 255u, fj = (uint32_t)oj & 255u;
     p->ou = (uint32_t)oi >> 8;
     p->ov = (uint32_t)oj >> 8;
+    p->fi = fi;
+    p->fj = fj;
     p->w.w00 = VSH_MUL(fi, fj);
     p->w.w01 = VSH_MUL(fi, 256u - fj);
     p->w.w10 = VSH_MUL(256u - fi, fj);
     p->w.w11 = VSH_MUL(256u - fi, 256u - fj);
+}
+
+/* The separable form of sample()'s two sums, for a compositor that walks a
+ * sample row left to right (render_rle.c) and so can form each buffer
+ * column's vertical half once for the two samples that read it.
+ *
+ * sample() forms qs = sum_c w_c a9_c and, per channel, sum_c w_c a9_c col_c,
+ * with w_c = (fi or 256 - fi) x (fj or 256 - fj): fi weighs the left column
+ * (slice column c1 - 1), fj the top row (r1 - 1).  Factored, exactly:
+ *
+ *   row weights   top[a] = fj a9(a), bottom[a] = (256 - fj) a9(a): Q16,
+ *                 <= 65536, per slice, built by additions (a9 steps by 2 at
+ *                 a = 128);
+ *   column b      A_b = top[a(top_b)] + bottom[a(bottom_b)]       (Q16, <= 65536)
+ *                 C_b = top[..] col(top_b) + bottom[..] col(bottom_b)  (<= 65536 x 255)
+ *   sample        S = fi X_left + (256 - fi) X_right, computed as
+ *                 256 X_right + fi (X_left - X_right) in uint32.
+ *
+ * Overflow: the last line's difference and product wrap modulo 2^32, but the
+ * true value of S is in [0, 2^32) (qs <= 2^24; a colour sum <= 255 x 2^24 =
+ * 4278190080, and + 2^15 still fits), so the wrapped result is that value.
+ * The integers are sample()'s own sums, no rounding is moved, and the
+ * compositing step after them is sample()'s, so the bits are the same.
+ * Multiplications: 3 per column whose top and bottom are both visible (6),
+ * or 3 when one is (0 when none), and 4 + 4 per sample (1 per sum, then
+ * the over; none of the over's when the pixel is still at A = 0: T = 65536
+ * makes (T C + 2^15) >> 16 = C and A + A_s - (A A_s + 2^15) >> 16 = A_s). */
+typedef struct row_weights {
+    uint32_t top[256], bottom[256]; /* fj a9(a) and (256 - fj) a9(a), Q16 */
+} row_weights;
+
+typedef struct column_sums {
+    uint32_t a, r, g, b; /* A_b (Q16) and C_b per channel */
+} column_sums;
+
+/* This slice's row weights, by additions only (1020 per slice). */
+static inline void vshi_row_weights(uint32_t fj, row_weights *t)
+{
+    const uint32_t wt = fj, wb = 256u - fj;
+    uint32_t a, top = 0, bottom = 0;
+    VSH_ST(&t->top[0], 0u);
+    VSH_ST(&t->bottom[0], 0u);
+    for (a = 1; a < 256u; ++a) {
+        top += a == 128u ? wt + wt : wt; /* a9(128) = 129 = a9(127) + 2 */
+        bottom += a == 128u ? wb + wb : wb;
+        VSH_ST(&t->top[a], top);
+        VSH_ST(&t->bottom[a], bottom);
+    }
+}
+
+/* Column b's vertical half from its top (row r1 - 1) and bottom (row r1) words. */
+static VSH_ALWAYS_INLINE void column_sums_of(const row_weights *t, uint32_t top, uint32_t bottom, column_sums *s)
+{
+    const uint32_t wt = VSH_LD(&t->top[top >> 24]), wb = VSH_LD(&t->bottom[bottom >> 24]);
+    uint32_t r = 0, g = 0, b = 0;
+    if (wt != 0u) {
+        r = VSH_MUL(wt, vsh_rgba_r(top));
+        g = VSH_MUL(wt, vsh_rgba_g(top));
+        b = VSH_MUL(wt, vsh_rgba_b(top));
+    }
+    if (wb != 0u) {
+        r += VSH_MUL(wb, vsh_rgba_r(bottom));
+        g += VSH_MUL(wb, vsh_rgba_g(bottom));
+        b += VSH_MUL(wb, vsh_rgba_b(bottom));
+    }
+    s->a = wt + wb;
+    s->r = r;
+    s->g = g;
+    s->b = b;
+}
+
+/* fi x_left + (256 - fi) x_right, exact when the true value is below 2^32 (above). */
+static VSH_ALWAYS_INLINE uint32_t lerp_columns(uint32_t fi, uint32_t x_left, uint32_t x_right)
+{
+    return (x_right << 8) + VSH_MUL(fi, x_left - x_right);
+}
+
+/* One sample from its two columns' sums into the open pixel px (A below the
+ * threshold): sample()'s bits.  1 when it composited (qs > 0). */
+static VSH_ALWAYS_INLINE uint32_t sample_columns(uint16_t *px, uint32_t fi, const column_sums *l, const column_sums *r)
+{
+    const uint32_t acc = VSH_LD(&px[3]);
+    const uint32_t qs = lerp_columns(fi, l->a, r->a);
+    uint32_t as, cr, cg, cb;
+    if (qs == 0u)
+        return 0u;
+    as = (qs + 128u) >> 8;
+    cr = (lerp_columns(fi, l->r, r->r) + 32768u) >> 16;
+    cg = (lerp_columns(fi, l->g, r->g) + 32768u) >> 16;
+    cb = (lerp_columns(fi, l->b, r->b) + 32768u) >> 16;
+    if (acc == 0u) { /* T = 65536: the over's products are shifts */
+        store_sat(&px[0], VSH_LD(&px[0]) + cr);
+        store_sat(&px[1], VSH_LD(&px[1]) + cg);
+        store_sat(&px[2], VSH_LD(&px[2]) + cb);
+        store_sat(&px[3], as);
+    } else {
+        over_pixel(px, acc, as, cr, cg, cb);
+    }
+    return 1u;
 }
 
 /* 1 when every slice of the view lands inside the intermediate image with a

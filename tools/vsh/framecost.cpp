@@ -46,6 +46,7 @@ const PartEntry kParts[] = {
     {"cursor_next", FramePart::traversal},
     {"next_open", FramePart::traversal},
     {"next_open_slow", FramePart::traversal},
+    {"first_open_col", FramePart::traversal}, /* the first open column of two link rows */
     {"open_at", FramePart::traversal},
     {"lines_for", FramePart::traversal},
     {"rle_ok", FramePart::traversal},
@@ -60,6 +61,12 @@ const PartEntry kParts[] = {
     {"vsh_kernel_quarter", FramePart::shading},
     {"sample", FramePart::compositing},
     {"alpha9", FramePart::compositing},
+    {"store_sat", FramePart::compositing},
+    {"over_pixel", FramePart::compositing},
+    {"sample_columns", FramePart::compositing},   /* the separable sample (render_sample.h) */
+    {"column_sums_of", FramePart::compositing},
+    {"lerp_columns", FramePart::compositing},
+    {"vshi_row_weights", FramePart::compositing}, /* the slice's row-weight tables */
     {"vshi_render_warp_image", FramePart::warp},
     {"warp_pixel", FramePart::warp},
     {"lerp_q15", FramePart::warp},
