@@ -12,7 +12,9 @@
  *   scatter   row r1's colours into its scanline buffer;
  *   sample    the union of sample columns [s, e + 1] of the runs of rows
  *             r1 - 1 and r1, the open pixels only, with render_sample.h's
- *             arithmetic (the same bits as the full-slice compositor);
+ *             separable arithmetic (the same sums, so the same bits as the
+ *             full-slice compositor's sample): a column's vertical sums are
+ *             formed once for the two samples that read it;
  *   clear     what row r1 - 1's stretches wrote, so the buffer is zero
  *             again wherever the next row has no colour (a dropped voxel
  *             reads 0, as its alpha would be).  A kept voxel left unshaded
@@ -23,7 +25,10 @@
  * for the missing neighbours.  Open pixels are found through a uint16 link per
  * intermediate pixel: 0 while the pixel is open, else a distance to jump
  * (at least 1, at most inter_w); every search compresses the path it took, so
- * a terminated run of pixels costs about one jump per visit.
+ * a terminated run of pixels costs about one jump per visit.  Runs and links
+ * are walked in lockstep: both the gather and the sampling keep the first
+ * open pixel found, and pass every run (or interval) that ends before it
+ * without a search and without reading its voxels.
  */
 #include "volshade/rle.h"
 #include "volshade/plan.h"
@@ -41,6 +46,7 @@ typedef struct rle_frame {
     uint32_t *shaded;
     uint32_t *segs;     /* where they go: (buffer index << 16) | words, row after row */
     uint32_t *row_seg;  /* nj + 1: each row's first segment */
+    row_weights *weights; /* this slice's fj a9(a) and (256 - fj) a9(a) */
     uint32_t n_gather, n_segs;
     const vsh_rle_lines *lines;
     uint32_t k_scale, line_step; /* line of (row j, slice k): k k_scale + j line_step */
@@ -198,9 +204,11 @@ static void cursor_init(run_cursor *r, const vsh_rle_lines *l, uint32_t line, in
     cursor_next(r);
 }
 
-/* Samples intermediate row `row` over the union of both lines' intervals. */
-static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, const corner_weights *wt, run_cursor *a,
-                       run_cursor *b)
+/* Samples intermediate row `row` over the union of both lines' intervals,
+ * with render_sample.h's separable arithmetic: a buffer column's vertical
+ * sums are formed once and kept for the next sample when it is the next
+ * pixel (sample c1 reads columns c1 and c1 + 1 of the buffers). */
+static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, uint32_t fi, run_cursor *a, run_cursor *b)
 {
     const uint32_t w = f->v->inter_w, thr = f->v->ert_threshold;
     uint16_t *links = f->links + (size_t)row * w;
@@ -208,7 +216,9 @@ static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, const corner_wei
     const uint32_t *ra = f->row_a, *rb = f->row_b;
     uint32_t next = 0; /* columns below this are done */
     uint32_t open = 0;
-    slice_counts n = {0, 0};
+    uint32_t right_col = 0xFFFFFFFFu; /* the buffer column `right` holds (none yet) */
+    uint64_t composited = 0;
+    column_sums left = {0, 0, 0, 0}, right = {0, 0, 0, 0};
     for (;;) {
         run_cursor *r;
         uint32_t lo, hi, u;
@@ -232,13 +242,20 @@ static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, const corner_wei
         for (u = open; u <= ou + hi; u = next_open(links, u + 1u, w, &f->st.skipped)) {
             const uint32_t c1 = u - ou;
             uint16_t *px = inter + (size_t)u * VSHI_INTER_CHANNELS;
-            sample(px, thr, wt, VSH_LD(&ra[c1]), VSH_LD(&rb[c1]), VSH_LD(&ra[c1 + 1u]), VSH_LD(&rb[c1 + 1u]), &n);
+            /* an open pixel has A below the threshold (links, and thresholds >= 1) */
+            if (right_col == c1)
+                left = right;
+            else
+                column_sums_of(f->weights, VSH_LD(&ra[c1]), VSH_LD(&rb[c1]), &left);
+            column_sums_of(f->weights, VSH_LD(&ra[c1 + 1u]), VSH_LD(&rb[c1 + 1u]), &right);
+            right_col = c1 + 1u;
+            composited += sample_columns(px, fi, &left, &right);
             if (VSH_LD(&px[3]) >= thr)
                 VSH_ST(&links[u], (uint16_t)1u);
         }
         open = u;
     }
-    f->st.samples += n.composited;
+    f->st.samples += composited;
 }
 
 static vsh_status composite_slice(rle_frame *f, uint32_t k)
@@ -249,6 +266,7 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     uint32_t r1, line0 = VSH_MUL(k, f->k_scale), line = line0, from = 0; /* line of row 0 */
     vsh_status st;
     vshi_slice_place(v, k, &p);
+    vshi_row_weights(p.fj, f->weights);
     /* what the slice needs shaded, by the pixels open before it: a voxel whose
      * four pixels are all terminated now stays unread by every sample */
     f->n_gather = f->n_segs = 0;
@@ -272,7 +290,7 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
             from = scatter_row(f, r1, f->row_b, from);
         cursor_init(&ca, l, line_a, has_a);
         cursor_init(&cb, l, line, has_b);
-        sample_row(f, p.ov + r1, p.ou, &p.w, &ca, &cb);
+        sample_row(f, p.ov + r1, p.ou, p.fi, &ca, &cb);
         if (has_a)
             clear_row(f, r1 - 1u, f->row_a);
         t = f->row_a; /* row r1 becomes row r1 - 1 of the next sample row */
@@ -282,8 +300,8 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     return VSH_OK;
 }
 
-/* Workspace: intermediate image, links, two scanline buffers, the slice's
- * gathered voxels, colours and segments; 0 on overflow. */
+/* Workspace: intermediate image, links, the row-weight tables, two scanline
+ * buffers, the slice's gathered voxels, colours and segments; 0 on overflow. */
 static size_t rle_workspace_bytes(const vsh_render_view *v, size_t *inter_bytes, size_t *link_bytes)
 {
     size_t inter, links, rows, slice;
@@ -291,7 +309,8 @@ static size_t rle_workspace_bytes(const vsh_render_view *v, size_t *inter_bytes,
         return 0;
     inter = (size_t)v->inter_w * v->inter_h * VSHI_INTER_PIXEL_BYTES;
     links = ((size_t)v->inter_w * v->inter_h * sizeof(uint16_t) + 3u) & ~(size_t)3u;
-    rows = ((size_t)v->ni + 2u) * 2u * sizeof(uint32_t) + ((size_t)v->nj + 1u) * sizeof(uint32_t);
+    rows = sizeof(row_weights) + ((size_t)v->ni + 2u) * 2u * sizeof(uint32_t)
+        + ((size_t)v->nj + 1u) * sizeof(uint32_t);
     /* gathered words and colours (ni nj each), segments (at most (ni + 1) / 2 a row) */
     if ((size_t)v->nj > SIZE_MAX / 12u / v->ni)
         return 0;
@@ -369,7 +388,8 @@ vsh_status vsh_render_rle_composite(const vsh_render_view *view, const vsh_rle_v
     f.v = view;
     f.inter = (uint16_t *)workspace;
     f.links = (uint16_t *)(void *)((unsigned char *)workspace + inter_bytes);
-    f.row_a = (uint32_t *)(void *)((unsigned char *)workspace + inter_bytes + link_bytes);
+    f.weights = (row_weights *)(void *)((unsigned char *)workspace + inter_bytes + link_bytes);
+    f.row_a = (uint32_t *)(void *)(f.weights + 1);
     f.row_b = f.row_a + view->ni + 2u;
     f.row_seg = f.row_b + view->ni + 2u;
     f.gather = f.row_seg + view->nj + 1u;

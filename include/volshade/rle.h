@@ -48,21 +48,30 @@
  * Per copy: 4 bytes per kept voxel, 4 per run pair (two uint16) and 8 per
  * scanline, + 8; 4-byte aligned.  The render workspace
  * (vsh_render_rle_workspace_size) holds render.h's intermediate image, a
- * uint16 link per intermediate pixel, two scanline buffers of ni + 2 RGBA
- * words, and per slice the voxels to shade, their colours and where they go:
- * 10 inter_w inter_h (rounded up to 4) + 8 (ni + 2) + 4 (nj + 1) + 8 ni nj
- * + 4 nj floor((ni + 1) / 2) bytes.
+ * uint16 link per intermediate pixel, the slice's two row-weight tables (256
+ * uint32 each), two scanline buffers of ni + 2 RGBA words, and per slice the
+ * voxels to shade, their colours and where they go: 10 inter_w inter_h
+ * (rounded up to 4) + 2048 + 8 (ni + 2) + 4 (nj + 1) + 8 ni nj + 4 nj
+ * floor((ni + 1) / 2) bytes.
  *
- * Counts (vsh_rle_stats).  Visited: kept voxels of the runs a frame walks
- * (every slice, both scanlines of a sample row).  Shaded: voxels given to the
- * span function.  Samples: samples composited - equal to render.h's
+ * Counts (vsh_rle_stats).  Visited: kept voxels looked at one by one - those
+ * gathered for shading and the one that ends each gathered stretch.  The walk
+ * goes through the runs and the links in lockstep (Lacroute): a run, or the
+ * part of one, whose pixels are all terminated is passed by arithmetic and
+ * not visited, so visited is far below the kept voxels once the image
+ * fills.  Shaded: voxels given to the span function.  Samples: samples composited - equal to render.h's
  * vsh_render_stats.samples for the same view and classification, a check the
  * tests make.  Skipped: open-pixel searches that jumped at least one
  * terminated pixel.
  *
- * Multiplications: render.h's 20 per composited sample, its 12 per output
- * pixel; none per visited or shaded voxel beyond the kernel's (0 for table
- * kernels); building the runs has none.
+ * Multiplications: the same sums as render.h's sample, factored (the
+ * separable form of src/render_sample.h, exact): per slice, two row-weight
+ * tables by additions; per buffer column a sample row reads, 6 (3 when only
+ * one of its two voxels is visible); per composited sample 4, plus the over's
+ * 4 unless the pixel is still at A = 0.  Adjacent samples share a column, so
+ * a run of samples costs about 14 per sample where render.h's costs 20; its
+ * 12 per output pixel; none per visited or shaded voxel beyond the kernel's
+ * (0 for table kernels); building the runs has none.
  */
 #ifndef VSH_RLE_H
 #define VSH_RLE_H

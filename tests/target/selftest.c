@@ -417,8 +417,9 @@ static uint32_t render_ws[GOLDEN_RENDER_WORKSPACE / 4], render_plan_ws[GOLDEN_PL
 static uint8_t render_img[GOLDEN_RENDER_IMAGE_BYTES];
 static uint8_t render_cls[256];
 /* The run-length path (rle.h): runs of both copies, its workspace (10 bytes per
- * intermediate pixel of at most 2N x 2N, two scanlines, a slice's gathered voxels and colours), its image. */
-#define RLE_WORKSPACE_BYTES (10u * 4u * GOLDEN_RENDER_N * GOLDEN_RENDER_N + 12u * (GOLDEN_RENDER_N + 2u) \
+ * intermediate pixel of at most 2N x 2N, the 2 KiB of row-weight tables, two
+ * scanlines, a slice's gathered voxels and colours), its image. */
+#define RLE_WORKSPACE_BYTES (10u * 4u * GOLDEN_RENDER_N * GOLDEN_RENDER_N + 2048u + 12u * (GOLDEN_RENDER_N + 2u) \
                              + 10u * GOLDEN_RENDER_N * GOLDEN_RENDER_N + 64u)
 static uint32_t rle_mem[2u * (2u * (GOLDEN_RENDER_N * GOLDEN_RENDER_N + 1u) + GOLDEN_RENDER_N * GOLDEN_RENDER_N
                               * ((GOLDEN_RENDER_N + 1u) / 2u) + GOLDEN_RENDER_VOXELS)];

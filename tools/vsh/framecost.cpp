@@ -52,6 +52,8 @@ const PartEntry kParts[] = {
     {"rle_ok", FramePart::traversal},
     {"rle_workspace_bytes", FramePart::traversal},
     {"vshi_render_view_ok", FramePart::traversal},
+    {"vshi_render_image_check", FramePart::traversal}, /* render_view.c's shared checks */
+    {"vshi_workspace_check", FramePart::traversal},
     {"vshi_slice_place", FramePart::traversal},
     {"vshi_offset_q8", FramePart::traversal},
     {"vshi_slice_offsets_ok", FramePart::traversal},
