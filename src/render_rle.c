@@ -258,6 +258,25 @@ static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, uint32_t fi, run
     f->st.samples += composited;
 }
 
+/* The lines of a slice are apart in memory (ny or nx lines for the y and x
+ * axes), so the gather's first read of each misses the cache on a host.  A
+ * hint fetches the runs RLE_AHEAD lines ahead; it changes no result, and is
+ * compiled only where GCC has a prefetch to emit (not for MIPS I). */
+#define RLE_AHEAD 2u
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__) || defined(__aarch64__))
+static VSH_ALWAYS_INLINE void prefetch_line(const vsh_rle_lines *l, uint32_t line)
+{
+    __builtin_prefetch(&l->words[l->line_word[line]]);
+    __builtin_prefetch(&l->pairs[2u * l->line_pair[line]]);
+}
+#else
+static VSH_ALWAYS_INLINE void prefetch_line(const vsh_rle_lines *l, uint32_t line)
+{
+    (void)l;
+    (void)line;
+}
+#endif
+
 static vsh_status composite_slice(rle_frame *f, uint32_t k)
 {
     const vsh_render_view *v = f->v;
@@ -272,6 +291,8 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     f->n_gather = f->n_segs = 0;
     for (r1 = 0; r1 < v->nj; ++r1, line += f->line_step) {
         VSH_ST(&f->row_seg[r1], f->n_segs);
+        if (r1 + RLE_AHEAD < v->nj)
+            prefetch_line(l, line + RLE_AHEAD * f->line_step);
         gather_row(f, line, p.ou, p.ov + r1);
     }
     VSH_ST(&f->row_seg[v->nj], f->n_segs);
