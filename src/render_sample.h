@@ -1,9 +1,11 @@
 /* render_sample.h - one compositing sample, the arithmetic both compositors share (render.h, rle.h).
  *
- * render_composite.c (every slice position) and render_rle.c (only the
- * positions runs reach, only open pixels) call this one function, so their
- * images can only differ by which samples they visit - and both visit every
- * sample that changes a pixel.  Formats are render.h's: corner weights Q16
+ * render_composite.c (every slice position) calls sample(); render_rle.c
+ * (only the positions runs reach, only open pixels) calls its separable form
+ * (sample_columns, below), which forms the same integer sums in another
+ * order and then the same over step (over_pixel).  So their images can only
+ * differ by which samples they visit - and both visit every sample that
+ * changes a pixel.  Formats are render.h's: corner weights Q16
  * (summing to 65536), alpha9 Q8 (0..256), q_c Q24, A_s Q16, C_s Q8, the
  * pixel's R, G, B Q8 and A Q16 in uint16.
  *
