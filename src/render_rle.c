@@ -12,7 +12,9 @@
  *   scatter   row r1's colours into its scanline buffer;
  *   sample    the union of sample columns [s, e + 1] of the runs of rows
  *             r1 - 1 and r1, the open pixels only, with render_sample.h's
- *             arithmetic (the same bits as the full-slice compositor);
+ *             separable arithmetic (the same sums, so the same bits as the
+ *             full-slice compositor's sample): a column's vertical sums are
+ *             formed once for the two samples that read it;
  *   clear     what row r1 - 1's stretches wrote, so the buffer is zero
  *             again wherever the next row has no colour (a dropped voxel
  *             reads 0, as its alpha would be).  A kept voxel left unshaded
@@ -23,7 +25,10 @@
  * for the missing neighbours.  Open pixels are found through a uint16 link per
  * intermediate pixel: 0 while the pixel is open, else a distance to jump
  * (at least 1, at most inter_w); every search compresses the path it took, so
- * a terminated run of pixels costs about one jump per visit.
+ * a terminated run of pixels costs about one jump per visit.  Runs and links
+ * are walked in lockstep: both the gather and the sampling keep the first
+ * open pixel found, and pass every run (or interval) that ends before it
+ * without a search and without reading its voxels.
  */
 #include "volshade/rle.h"
 #include "volshade/plan.h"
@@ -41,6 +46,7 @@ typedef struct rle_frame {
     uint32_t *shaded;
     uint32_t *segs;     /* where they go: (buffer index << 16) | words, row after row */
     uint32_t *row_seg;  /* nj + 1: each row's first segment */
+    row_weights *weights; /* this slice's fj a9(a) and (256 - fj) a9(a) */
     uint32_t n_gather, n_segs;
     const vsh_rle_lines *lines;
     uint32_t k_scale, line_step; /* line of (row j, slice k): k k_scale + j line_step */
@@ -80,8 +86,26 @@ static VSH_ALWAYS_INLINE int open_at(const uint16_t *links, uint32_t u)
     return VSH_LD(&links[u]) == 0u;
 }
 
+/* The first pixel column (slice coordinates, u - ou) at or after x that is
+ * open in either of the two link rows: ni + 1 or more when there is none
+ * before the rows end (ou + ni < inter_w). */
+static VSH_ALWAYS_INLINE uint32_t first_open_col(uint16_t *l0, uint16_t *l1, uint32_t ou, uint32_t x, uint32_t w,
+                                                 uint64_t *skipped)
+{
+    const uint32_t o0 = next_open(l0, ou + x, w, skipped), o1 = next_open(l1, ou + x, w, skipped);
+    return (o0 < o1 ? o0 : o1) - ou;
+}
+
 /* Gathers the kept voxels of one line that feed an open pixel, and where
- * they go in the row's scanline buffer (one segment per stretch). */
+ * they go in the row's scanline buffer (one segment per stretch).
+ *
+ * Lockstep with the links: voxel x feeds pixel columns x and x + 1 of rows
+ * row0 and row0 + 1, whose open/terminated state does not change while a
+ * slice is gathered.  `o` is the first open column at or after the last
+ * search, with none open in between, so a run that ends before o - 1 is
+ * passed by arithmetic alone (no search, no voxel read), and a search starts
+ * again only once the walk is past o.  Visited counts the voxels looked at
+ * one by one: those gathered and the one that ends each stretch. */
 static void gather_row(rle_frame *f, uint32_t line, uint32_t ou, uint32_t row0)
 {
     const vsh_rle_lines *l = f->lines;
@@ -89,29 +113,35 @@ static void gather_row(rle_frame *f, uint32_t line, uint32_t ou, uint32_t row0)
     uint16_t *l0 = f->links + (size_t)row0 * w, *l1 = l0 + w;
     uint32_t p = VSH_LD(&l->line_pair[line]), p_end = VSH_LD(&l->line_pair[line + 1u]);
     const uint32_t *words = l->words + VSH_LD(&l->line_word[line]);
-    uint32_t c = 0, i;
+    uint32_t c = 0, o = 0, i;
     for (; p < p_end; ++p) {
         const uint32_t s = c + VSH_LD(&l->pairs[2u * p]), n = VSH_LD(&l->pairs[2u * p + 1u]), e = s + n - 1u;
         uint32_t x = s;
-        f->st.visited += n;
         while (x <= e) {
-            /* first column >= x with an open pixel in either row; voxel col - 1 feeds it too */
-            uint32_t o0 = next_open(l0, ou + x, w, &f->st.skipped), o1 = next_open(l1, ou + x, w, &f->st.skipped);
-            uint32_t first = (o0 < o1 ? o0 : o1) - ou, end;
-            if (first > x)
-                x = first - 1u;
+            uint32_t end;
+            int next_col_open;
+            if (o <= x) /* o is stale (or not yet searched): search from x */
+                o = first_open_col(l0, l1, ou, x, w, &f->st.skipped);
+            if (o > x + 1u)
+                x = o - 1u; /* voxels before o - 1 feed terminated pixels only */
             if (x > e)
                 break;
-            /* extend while the voxel feeds an open pixel: its column or the next */
+            /* extend while the next voxel feeds an open pixel: column end + 1 or end + 2
+             * (column end + 1's state is carried from the step before) */
+            next_col_open = open_at(l0, ou + x + 1u) || open_at(l1, ou + x + 1u);
             for (end = x; end < e; ++end) {
-                const uint32_t u = ou + end + 1u;
-                if (!(open_at(l0, u) || open_at(l1, u) || open_at(l0, u + 1u) || open_at(l1, u + 1u)))
+                const uint32_t u = ou + end + 2u;
+                const int far_open = open_at(l0, u) || open_at(l1, u);
+                if (!(next_col_open || far_open))
                     break;
+                next_col_open = far_open;
             }
             for (i = x; i <= end; ++i)
                 VSH_ST(&f->gather[f->n_gather++], VSH_LD(&words[i - s]));
             VSH_ST(&f->segs[f->n_segs++], (x + 1u) << 16 | (end - x + 1u));
-            x = end + 1u;
+            f->st.visited += end - x + 1u + (end < e ? 1u : 0u);
+            /* voxel end + 1 feeds no open pixel: columns end + 1 and end + 2 are terminated */
+            x = end + 2u;
         }
         c = e + 1u;
         words += n;
@@ -174,16 +204,21 @@ static void cursor_init(run_cursor *r, const vsh_rle_lines *l, uint32_t line, in
     cursor_next(r);
 }
 
-/* Samples intermediate row `row` over the union of both lines' intervals. */
-static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, const corner_weights *wt, run_cursor *a,
-                       run_cursor *b)
+/* Samples intermediate row `row` over the union of both lines' intervals,
+ * with render_sample.h's separable arithmetic: a buffer column's vertical
+ * sums are formed once and kept for the next sample when it is the next
+ * pixel (sample c1 reads columns c1 and c1 + 1 of the buffers). */
+static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, uint32_t fi, run_cursor *a, run_cursor *b)
 {
     const uint32_t w = f->v->inter_w, thr = f->v->ert_threshold;
     uint16_t *links = f->links + (size_t)row * w;
     uint16_t *inter = f->inter + (size_t)row * w * VSHI_INTER_CHANNELS;
     const uint32_t *ra = f->row_a, *rb = f->row_b;
     uint32_t next = 0; /* columns below this are done */
-    slice_counts n = {0, 0};
+    uint32_t open = 0;
+    uint32_t right_col = 0xFFFFFFFFu; /* the buffer column `right` holds (none yet) */
+    uint64_t composited = 0;
+    column_sums left = {0, 0, 0, 0}, right = {0, 0, 0, 0};
     for (;;) {
         run_cursor *r;
         uint32_t lo, hi, u;
@@ -199,17 +234,48 @@ static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, const corner_wei
         if (lo > hi)
             continue;
         next = hi + 1u;
-        for (u = next_open(links, ou + lo, w, &f->st.skipped); u <= ou + hi;
-             u = next_open(links, u + 1u, w, &f->st.skipped)) {
+        /* lockstep: `open` is the first open pixel at or after the last search,
+         * none open in between; an interval that ends before it is passed
+         * without a search */
+        if (open < ou + lo || open == 0u) /* 0: not searched yet (or pixel 0, found again at once) */
+            open = next_open(links, ou + lo, w, &f->st.skipped);
+        for (u = open; u <= ou + hi; u = next_open(links, u + 1u, w, &f->st.skipped)) {
             const uint32_t c1 = u - ou;
             uint16_t *px = inter + (size_t)u * VSHI_INTER_CHANNELS;
-            sample(px, thr, wt, VSH_LD(&ra[c1]), VSH_LD(&rb[c1]), VSH_LD(&ra[c1 + 1u]), VSH_LD(&rb[c1 + 1u]), &n);
+            /* an open pixel has A below the threshold (links, and thresholds >= 1) */
+            if (right_col == c1)
+                left = right;
+            else
+                column_sums_of(f->weights, VSH_LD(&ra[c1]), VSH_LD(&rb[c1]), &left);
+            column_sums_of(f->weights, VSH_LD(&ra[c1 + 1u]), VSH_LD(&rb[c1 + 1u]), &right);
+            right_col = c1 + 1u;
+            composited += sample_columns(px, fi, &left, &right);
             if (VSH_LD(&px[3]) >= thr)
                 VSH_ST(&links[u], (uint16_t)1u);
         }
+        open = u;
     }
-    f->st.samples += n.composited;
+    f->st.samples += composited;
 }
+
+/* The lines of a slice are apart in memory (ny or nx lines for the y and x
+ * axes), so the gather's first read of each misses the cache on a host.  A
+ * hint fetches the runs RLE_AHEAD lines ahead; it changes no result, and is
+ * compiled only where GCC has a prefetch to emit (not for MIPS I). */
+#define RLE_AHEAD 2u
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__) || defined(__aarch64__))
+static VSH_ALWAYS_INLINE void prefetch_line(const vsh_rle_lines *l, uint32_t line)
+{
+    __builtin_prefetch(&l->words[l->line_word[line]]);
+    __builtin_prefetch(&l->pairs[2u * l->line_pair[line]]);
+}
+#else
+static VSH_ALWAYS_INLINE void prefetch_line(const vsh_rle_lines *l, uint32_t line)
+{
+    (void)l;
+    (void)line;
+}
+#endif
 
 static vsh_status composite_slice(rle_frame *f, uint32_t k)
 {
@@ -219,11 +285,14 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     uint32_t r1, line0 = VSH_MUL(k, f->k_scale), line = line0, from = 0; /* line of row 0 */
     vsh_status st;
     vshi_slice_place(v, k, &p);
+    vshi_row_weights(p.fj, f->weights);
     /* what the slice needs shaded, by the pixels open before it: a voxel whose
      * four pixels are all terminated now stays unread by every sample */
     f->n_gather = f->n_segs = 0;
     for (r1 = 0; r1 < v->nj; ++r1, line += f->line_step) {
         VSH_ST(&f->row_seg[r1], f->n_segs);
+        if (r1 + RLE_AHEAD < v->nj)
+            prefetch_line(l, line + RLE_AHEAD * f->line_step);
         gather_row(f, line, p.ou, p.ov + r1);
     }
     VSH_ST(&f->row_seg[v->nj], f->n_segs);
@@ -242,7 +311,7 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
             from = scatter_row(f, r1, f->row_b, from);
         cursor_init(&ca, l, line_a, has_a);
         cursor_init(&cb, l, line, has_b);
-        sample_row(f, p.ov + r1, p.ou, &p.w, &ca, &cb);
+        sample_row(f, p.ov + r1, p.ou, p.fi, &ca, &cb);
         if (has_a)
             clear_row(f, r1 - 1u, f->row_a);
         t = f->row_a; /* row r1 becomes row r1 - 1 of the next sample row */
@@ -252,8 +321,8 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     return VSH_OK;
 }
 
-/* Workspace: intermediate image, links, two scanline buffers, the slice's
- * gathered voxels, colours and segments; 0 on overflow. */
+/* Workspace: intermediate image, links, the row-weight tables, two scanline
+ * buffers, the slice's gathered voxels, colours and segments; 0 on overflow. */
 static size_t rle_workspace_bytes(const vsh_render_view *v, size_t *inter_bytes, size_t *link_bytes)
 {
     size_t inter, links, rows, slice;
@@ -261,7 +330,8 @@ static size_t rle_workspace_bytes(const vsh_render_view *v, size_t *inter_bytes,
         return 0;
     inter = (size_t)v->inter_w * v->inter_h * VSHI_INTER_PIXEL_BYTES;
     links = ((size_t)v->inter_w * v->inter_h * sizeof(uint16_t) + 3u) & ~(size_t)3u;
-    rows = ((size_t)v->ni + 2u) * 2u * sizeof(uint32_t) + ((size_t)v->nj + 1u) * sizeof(uint32_t);
+    rows = sizeof(row_weights) + ((size_t)v->ni + 2u) * 2u * sizeof(uint32_t)
+        + ((size_t)v->nj + 1u) * sizeof(uint32_t);
     /* gathered words and colours (ni nj each), segments (at most (ni + 1) / 2 a row) */
     if ((size_t)v->nj > SIZE_MAX / 12u / v->ni)
         return 0;
@@ -339,7 +409,8 @@ vsh_status vsh_render_rle_composite(const vsh_render_view *view, const vsh_rle_v
     f.v = view;
     f.inter = (uint16_t *)workspace;
     f.links = (uint16_t *)(void *)((unsigned char *)workspace + inter_bytes);
-    f.row_a = (uint32_t *)(void *)((unsigned char *)workspace + inter_bytes + link_bytes);
+    f.weights = (row_weights *)(void *)((unsigned char *)workspace + inter_bytes + link_bytes);
+    f.row_a = (uint32_t *)(void *)(f.weights + 1);
     f.row_b = f.row_a + view->ni + 2u;
     f.row_seg = f.row_b + view->ni + 2u;
     f.gather = f.row_seg + view->nj + 1u;
