@@ -189,6 +189,13 @@ $(HOST)/tests/%: tests/%.cpp $(TOOL_PART_OBJ) $(HOST_LIB) $(wildcard tests/suppo
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_TOOL) $(DEPFLAGS) -MF $@.d -MT $@ $(OIIO_CFLAGS) -Itests $< $(TOOL_PART_OBJ) $(HOST_LIB) $(TOOL_LIBS) -lcmocka -o $@
 
+# The library's own C tests alone (the option matrix runs these under other options).
+c-test: $(TEST_BIN)
+	@failed=0; for t in $(TEST_BIN); do \
+	    echo "== $$t"; $$t || failed=1; \
+	done; \
+	if [ $$failed -ne 0 ]; then echo "c-test: FAILED ($(VSH_DEFS))"; exit 1; fi
+
 test: $(TEST_BIN) $(TEST_CXX_BIN) $(EXAMPLE)
 	@sh tools/check-readme-example.sh
 	@$(EXAMPLE)
@@ -329,6 +336,7 @@ CHECK_STEPS :=
 -include tests/fuzz/fuzz.mk
 -include tests/slab/slab.mk
 -include tests/fault/fault.mk
+-include tests/options/options.mk
 -include tools/firmware/firmware.mk
 -include tests/view/view.mk
 
@@ -337,7 +345,8 @@ install: $(HOST_LIB)
 	install -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include/volshade $(DESTDIR)$(PREFIX)/lib/pkgconfig
 	install -m 644 $(HOST_LIB) $(DESTDIR)$(PREFIX)/lib/libvolshade.a
 	install -m 644 include/volshade.h $(DESTDIR)$(PREFIX)/include/volshade.h
-	install -m 644 include/volshade/*.h $(DESTDIR)$(PREFIX)/include/volshade/
+	install -m 644 $(filter-out include/volshade/config.h,$(wildcard include/volshade/*.h)) $(DESTDIR)$(PREFIX)/include/volshade/
+	sh tools/gen-config.sh $(DESTDIR)$(PREFIX)/include/volshade/config.h $(CC) -Iport -Iport/posix $(VSH_DEFS) -DVSH_OPT_ROM_TABLES=1
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(shell sed -n 's/.*VSH_VERSION_STRING "\(.*\)"/\1/p' include/volshade.h)|g' \
 	    tools/volshade.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/volshade.pc
 

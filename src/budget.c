@@ -3,10 +3,6 @@
 #include "volshade/material.h"
 #include "internal.h"
 
-#ifndef VSH_OPT_BUDGET_MATERIALS
-#define VSH_OPT_BUDGET_MATERIALS 4u
-#endif
-
 #ifndef VSH_PORT_TABLE_BUDGET
 #define VSH_PORT_TABLE_BUDGET (VSH_PORT_DCACHE_BYTES - VSH_OPT_BUDGET_MATERIALS * VSH_NL_LEVELS * 4u)
 #endif

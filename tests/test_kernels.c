@@ -13,6 +13,9 @@
 #include "volshade/mulcount.h"
 
 #define NLB VSH_OPT_NL_BITS
+/* A level differing by one from the exact nearest moves a channel by at most 255 / 2^NLB, rounded:
+ * one 8-bit step at NLB = 8 (and 9), four at 6. */
+static const double channel_step = (double)(256u >> NLB) > 1.0 ? (double)(256u >> NLB) : 1.0;
 #define NV 65536u
 
 static const vsh_material mats[] = {
@@ -174,7 +177,7 @@ static void test_table_kernels(void **state)
                     for (int cc = 0; cc < 3; cc++) {
                         double d = fabs((double)ch(out[i], cc) - (double)ch(wo, cc));
                         tu_worst_add(&wc, d, "%s voxel 0x%08x channel %d", knames[k], vox[i], cc);
-                        TU_CHECK(&t, d <= 1.0, "%s voxel 0x%08x channel %d: %u vs oracle %u", knames[k], vox[i], cc,
+                        TU_CHECK(&t, d <= channel_step, "%s voxel 0x%08x channel %d: %u vs oracle %u", knames[k], vox[i], cc,
                                  ch(out[i], cc), ch(wo, cc));
                     }
                     TU_CHECK(&t, vsh_rgba_a(out[i]) == m->a, "alpha %u want %u", vsh_rgba_a(out[i]), m->a);

@@ -79,6 +79,25 @@ static vsh_scene scene_for(vsh_layout layout, const vsh_scene_light *lights, uin
     return s;
 }
 
+/* The layouts this build has plan kernels for (VSH_OPT_PLAN_LAYOUTS); a test over every layout
+ * runs those, and test_errors checks that the others are refused. */
+static int plan_layout_built(unsigned layout)
+{
+    return ((VSH_OPT_PLAN_LAYOUTS >> layout) & 1u) != 0;
+}
+
+/* PAPER128 when built, else the first layout that is. */
+static vsh_layout some_plan_layout(void)
+{
+    unsigned layout;
+    if (plan_layout_built(VSH_LAYOUT_PAPER128))
+        return VSH_LAYOUT_PAPER128;
+    for (layout = VSH_LAYOUT_FIRST; layout <= VSH_LAYOUT_LAST; ++layout)
+        if (plan_layout_built(layout))
+            return (vsh_layout)layout;
+    return VSH_LAYOUT_QUARTER;
+}
+
 static void *build(vsh_plan *plan, const vsh_scene *s)
 {
     size_t bytes = vsh_plan_workspace_size(s);
@@ -233,7 +252,7 @@ static void test_lights_loop(void **state)
     for (n = 0; n < VSH_PLAN_MAX_LIGHTS; ++n)
         lights[n] = light_at((int32_t)n * 3 - 10, 7 - (int32_t)n * 2, (int32_t)(n % 3) * 5 - 4, ONE - n * 1000, 9000 + n * 2000, ONE / 2, 12000);
     for (layout = VSH_LAYOUT_FIRST; layout <= VSH_LAYOUT_LAST; ++layout)
-        for (sides = 0; sides < 2; ++sides)
+        for (sides = 0; sides < 2 && plan_layout_built(layout); ++sides)
             for (n = 2; n <= VSH_PLAN_MAX_LIGHTS; n += 3) {
                 vsh_scene s = scene_for((vsh_layout)layout, lights, n, four, 4, (vsh_sides)sides);
                 vsh_plan plan;
@@ -255,8 +274,8 @@ static void test_specular(void **state)
         {3277, 26000, 16000, 8, 255, 255, 255, 255, 0, 0}, {3000, 20000, ONE, 32, 200, 60, 60, 255, 0, 0},
         {0, 0, 20000, 1, 0, 0, 0, 255, 0, 0}, {6000, 20000, 0, 1, 100, 200, 100, 255, 0, 0}};
     vsh_scene_light l[2] = {light_at(2, 3, 9, ONE, ONE, ONE, ONE), light_at(-5, 1, 2, ONE, 20000, 10000, 20000)};
-    vsh_scene s = scene_for(VSH_LAYOUT_PAPER128, l, 1, shiny, 4, VSH_ONE_SIDED);
-    vsh_scene dull = scene_for(VSH_LAYOUT_PAPER128, l, 1, four, 4, VSH_ONE_SIDED);
+    vsh_scene s = scene_for(some_plan_layout(), l, 1, shiny, 4, VSH_ONE_SIDED);
+    vsh_scene dull = scene_for(some_plan_layout(), l, 1, four, 4, VSH_ONE_SIDED);
     vsh_plan plan;
     void *ws = build(&plan, &s), *ws2;
     (void)state;
@@ -343,7 +362,7 @@ static void test_plans_multiply_nothing_per_voxel(void **state)
     unsigned layout, lights, effects;
     (void)state;
     for (layout = VSH_LAYOUT_FIRST; layout <= VSH_LAYOUT_LAST; ++layout)
-        for (lights = 1; lights <= 3; lights += 2)
+        for (lights = 1; lights <= 3 && plan_layout_built(layout); lights += 2)
             for (effects = 0; effects <= VSH_EFFECTS_ALL; effects += 3) {
                 vsh_scene s = scene_for((vsh_layout)layout, l, lights, shiny, 2, VSH_ONE_SIDED);
                 vsh_plan plan;
@@ -384,6 +403,27 @@ static void test_plan_errors(void **state)
     s.n_materials = 4;
     s.layout = (vsh_layout)9;
     assert_int_equal(vsh_plan_build(&plan, &s, ws, sizeof ws), VSH_ERR_LAYOUT);
+    /* A layout the build left out (VSH_OPT_PLAN_LAYOUTS) is refused for a scene that needs its
+     * plan kernels (two lights). */
+    {
+        unsigned layout, left_out = 0;
+        vsh_scene_light two[2] = {light_at(2, 3, 9, ONE, ONE, ONE, ONE), light_at(-5, 1, 2, ONE, 20000, 10000, 20000)};
+        for (layout = VSH_LAYOUT_FIRST; layout <= VSH_LAYOUT_LAST; ++layout) {
+            vsh_scene t2 = scene_for((vsh_layout)layout, two, 2, four, 4, VSH_ONE_SIDED);
+            size_t bytes = vsh_plan_workspace_size(&t2);
+            void *w2 = tu_alloc(bytes ? bytes : 4);
+            vsh_status st = vsh_plan_build(&plan, &t2, w2, bytes);
+            if (plan_layout_built(layout)) {
+                assert_int_equal(st, VSH_OK);
+            } else {
+                assert_int_equal(st, VSH_ERR_LAYOUT);
+                left_out++;
+            }
+            free(w2);
+        }
+        printf("  plan layouts built 0x%x: %u left out, each refused with VSH_ERR_LAYOUT\n", (unsigned)VSH_OPT_PLAN_LAYOUTS,
+               left_out);
+    }
     assert_int_equal(vsh_plan_shade(NULL, voxels, out, 1), VSH_ERR_NULL);
 }
 

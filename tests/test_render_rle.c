@@ -225,7 +225,9 @@ static void test_same_bits_plan(void **state)
     vsh_scene_light lights[2] = {{{300, -500, 800}, {VSH_UQ15_ONE, VSH_UQ15_ONE, VSH_UQ15_ONE}, VSH_UQ15_ONE},
                                  {{-900, 100, 200}, {VSH_UQ15_ONE, VSH_UQ15_ONE / 2u, 0}, VSH_UQ15_ONE / 2u}};
     size_t tb = 0;
-    vsh_q14 *tables = fx_tables(VSH_LAYOUT_PAPER128, &tb);
+    /* PAPER128 when this build has its plan kernels (VSH_OPT_PLAN_LAYOUTS), else QUARTER. */
+    const vsh_layout plan_layout = (VSH_OPT_PLAN_LAYOUTS & (1u << VSH_LAYOUT_PAPER128)) ? VSH_LAYOUT_PAPER128 : VSH_LAYOUT_QUARTER;
+    vsh_q14 *tables = fx_tables(plan_layout, &tb);
     tu_tally t;
     tu_tally_init(&t, "rle render = full render (shading plan, opacity ramp)");
     unsigned long long visited = 0, full = 0;
@@ -254,7 +256,7 @@ static void test_same_bits_plan(void **state)
         assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
         vsh_scene sc;
         memset(&sc, 0, sizeof sc);
-        sc.layout = VSH_LAYOUT_PAPER128;
+        sc.layout = plan_layout;
         sc.tables = tables;
         sc.table_bytes = tb;
         sc.lights = lights;

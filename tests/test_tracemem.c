@@ -96,7 +96,7 @@ static void replay_table_kernel(vsh_kernel kernel, vsh_layout layout, void (*tra
             sum = VSH_Q14_ONE;
         if (sum < 0 || vsh_voxel_magnitude(w) == 0)
             sum = 0;
-        level = ((uint32_t)sum + 32u) >> 6;
+        level = ((uint32_t)sum + (1u << (13 - VSH_OPT_NL_BITS))) >> (14 - VSH_OPT_NL_BITS);
         expect = (vsh_voxel_material(w) & sh.material_mask) * VSH_NL_LEVELS + level;
         TU_CHECK(&t, a[1 + entries].address == (const char *)&mt[expect], "%s voxel %zu: material read at word %td, replay says %u",
                  name, i, (const uint32_t *)(const void *)a[1 + entries].address - mt, expect);

@@ -18,10 +18,18 @@
 
 #include "volshade/tables.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The layout the library was built to prefer for this target's cache. */
 vsh_layout vsh_budget_layout(void);
 
 /* The bytes the build budgeted for the tables (VSH_PORT_TABLE_BUDGET). */
 size_t vsh_budget_bytes(void);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_BUDGET_H */

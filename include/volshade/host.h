@@ -9,6 +9,10 @@
 #include "volshade/normalize.h"
 #include "volshade/trad.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The float encoder: the same codes as vsh_encode_gradient by definition
  * (voxel.h), computed with atan2/sqrt in double.  Zero gradient handled
  * before any atan2, so no undefined angle is ever formed.  Errors: as
@@ -63,5 +67,9 @@ vsh_status vsh_shade_trad_float(const vsh_trad_float_shader *shader, const vsh_f
                                 uint32_t *rgba, size_t n);
 vsh_status vsh_shade_nl_trad_float(const vsh_trad_float_shader *shader, const vsh_float_voxel *voxels,
                                    float *nl, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_HOST_H */

@@ -12,6 +12,10 @@
 
 #include "volshade/types.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct vsh_light {
     uint8_t phi;   /* polar code, as in voxel.h */
     uint8_t theta; /* azimuth code, as in voxel.h */
@@ -29,5 +33,9 @@ vsh_status vsh_light_from_vector(int32_t x, int32_t y, int32_t z, vsh_light *lig
 /* The light's unit direction in Q1.14 (rounded), integer-only - what the
  * traditional fixed-point kernel dots with.  Errors: NULL. */
 vsh_status vsh_light_vector_q14(const vsh_light *light, int16_t v[3]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_LIGHT_H */

@@ -21,6 +21,10 @@
 #include "volshade/options.h"
 #include "volshade/types.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define VSH_NL_LEVELS ((1u << VSH_OPT_NL_BITS) + 1u)
 #define VSH_MAX_MATERIALS 256u
 
@@ -48,5 +52,9 @@ vsh_status vsh_material_table_build(const vsh_material *materials, uint32_t n_ma
  * a level above is taken as the last), the same arithmetic as the table; 0
  * (transparent black) for a NULL material.  Cannot fail. */
 uint32_t vsh_material_shade_level(const vsh_material *m, uint32_t level);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_MATERIAL_H */

@@ -14,6 +14,10 @@
 #include "volshade/shade.h"
 #include "volshade/trad.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 extern unsigned long long vsh_mul_count;
 
 void vsh_kernel_paper768_counted(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
@@ -26,5 +30,9 @@ vsh_status vsh_shade_trad_float_counted(const vsh_trad_float_shader *shader, con
                                         uint32_t *rgba, size_t n);
 
 vsh_status vsh_plan_shade_counted(const vsh_plan *plan, const uint32_t *voxels, uint32_t *rgba, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_MULCOUNT_H */

@@ -29,6 +29,10 @@
 
 #include "volshade/types.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum vsh_scalar {
     VSH_SCALAR_U8 = 1,
     VSH_SCALAR_S8 = 2,
@@ -110,5 +114,9 @@ vsh_status vsh_normalize_slab(const vsh_volume *volume, const vsh_normalize_para
                               uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count);
 vsh_status vsh_normalize(const vsh_volume *volume, const vsh_normalize_params *params,
                          uint32_t *out, size_t out_count);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_NORMALIZE_H */

@@ -31,6 +31,10 @@
 
 #include "volshade/types.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define VSH_NVOL_HEADER_BYTES 32u
 #define VSH_NVOL_BIG_ENDIAN 0u
 #define VSH_NVOL_LITTLE_ENDIAN 1u
@@ -83,5 +87,9 @@ vsh_status vsh_nvol_make_header_spaced(uint32_t nx, uint32_t ny, uint32_t nz, ui
  * Errors: NULL, RANGE (byte order not 0 or 1); nothing is written on an
  * error. */
 vsh_status vsh_nvol_encode(uint32_t byte_order, const uint32_t *words, size_t count, uint8_t *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_NVOL_H */

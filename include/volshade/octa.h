@@ -44,6 +44,10 @@
 #include "volshade/shade.h"
 #include "volshade/types.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Code of the +z pole (u = v = 0) and of the zero gradient. */
 #define VSH_OCTA_POLE_CODE 0x8080u
 #define VSH_OCTA_ZERO_CODE 0x0000u
@@ -100,5 +104,9 @@ vsh_status vsh_octa_normalize_slab(const vsh_volume *volume, const vsh_normalize
                                    uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count);
 vsh_status vsh_octa_normalize(const vsh_volume *volume, const vsh_normalize_params *params,
                               uint32_t *out, size_t out_count);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_OCTA_H */

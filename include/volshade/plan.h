@@ -45,6 +45,10 @@
 
 #include "volshade/shade.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define VSH_PLAN_MAX_LIGHTS 8u
 
 typedef struct vsh_scene_light {
@@ -143,5 +147,9 @@ vsh_status vsh_plan_shade(const vsh_plan *plan, const uint32_t *voxels, uint32_t
  * depth cueing): linear from depth_front to depth_back (depth_front for a
  * single slice, or k or n_slices out of range; n_slices at most 65,536). */
 uint32_t vsh_plan_depth_factor(const vsh_plan *plan, uint32_t k, uint32_t n_slices);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_PLAN_H */

@@ -133,6 +133,10 @@
 #include "volshade/shade.h"
 #include "volshade/types.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define VSH_RENDER_DIM_MAX 4096u      /* volume and image dimensions: 1 .. 4096 */
 #define VSH_RENDER_VEC_MAX 16384      /* |dir|, |up| components: at most 2^14 */
 #define VSH_RENDER_SPACING_ONE 256u   /* voxel spacing 1.0 in UQ8.8 */
@@ -238,5 +242,9 @@ typedef struct vsh_render_source {
  * slice is gathered with stride nx in chunks of 64 words on the stack.
  * Errors: NULL, RANGE (axis, k beyond the volume), or the shader's status. */
 vsh_status vsh_render_shade_voxels(void *ctx, vsh_axis axis, uint32_t k, uint32_t *rgba);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_RENDER_H */

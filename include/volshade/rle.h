@@ -69,6 +69,10 @@
 
 #include "volshade/render.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define VSH_RLE_X_RUNS 0x1u /* lines along x: principal axes y and z */
 #define VSH_RLE_Y_RUNS 0x2u /* lines along y: principal axis x */
 #define VSH_RLE_BOTH (VSH_RLE_X_RUNS | VSH_RLE_Y_RUNS)
@@ -149,5 +153,9 @@ vsh_status vsh_render_rle_composite(const vsh_render_view *view, const vsh_rle_v
 vsh_status vsh_render_rle(const vsh_render_view *view, const vsh_rle_volume *rle, vsh_rle_span_fn span, void *ctx,
                           void *workspace, size_t workspace_bytes, uint8_t *image, size_t image_bytes,
                           vsh_rle_stats *stats);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_RLE_H */

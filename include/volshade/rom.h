@@ -11,8 +11,16 @@
 
 #include "volshade/tables.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* The layout's const tables, or NULL when the library was built without ROM
  * tables or the layout is unknown. */
 const vsh_q14 *vsh_rom_tables(vsh_layout layout);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_ROM_H */

@@ -26,6 +26,10 @@
 #include "volshade/light.h"
 #include "volshade/tables.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum vsh_sides { VSH_ONE_SIDED = 0, VSH_TWO_SIDED = 1 } vsh_sides;
 
 typedef enum vsh_kernel {
@@ -125,5 +129,9 @@ void vsh_kernel_paper768_ref(const vsh_shader *shader, const uint32_t *voxels, u
 void vsh_kernel_paper128_ref(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
 void vsh_kernel_quarter_ref(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
 void vsh_kernel_lut_ref(const vsh_shader *shader, const uint32_t *voxels, uint32_t *rgba, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_SHADE_H */

@@ -34,6 +34,10 @@
 
 #include "volshade/types.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum vsh_layout {
     VSH_LAYOUT_PAPER768 = 1,
     VSH_LAYOUT_PAPER128 = 2,
@@ -78,5 +82,9 @@ vsh_q14 vsh_table_entry(int32_t k, int32_t d);
  * with cos(0) = 2^30 and cos(pi/2) = 0 exact.  Worst-case error against the
  * true cosine: stated and tested in tests/test_trig.c. */
 int32_t vsh_cos_q30(int32_t k);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_TABLES_H */

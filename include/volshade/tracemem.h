@@ -16,6 +16,10 @@
 #include "volshade/shade.h"
 #include "volshade/trad.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Defined by the program: one call per access, is_write 0 for a load. */
 void vsh_trace_access(const void *address, uint32_t bytes, uint32_t is_write);
 
@@ -29,5 +33,9 @@ vsh_status vsh_shade_trad_float_traced(const vsh_trad_float_shader *shader, cons
                                        uint32_t *rgba, size_t n);
 
 vsh_status vsh_plan_shade_traced(const vsh_plan *plan, const uint32_t *voxels, uint32_t *rgba, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_TRACEMEM_H */

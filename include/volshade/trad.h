@@ -22,6 +22,10 @@
 #include "volshade/material.h"
 #include "volshade/shade.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct vsh_trad_voxel {
     vsh_q15 n[3];      /* unit normal, or 0,0,0 for a zero gradient */
     uint8_t material;
@@ -64,5 +68,9 @@ vsh_status vsh_shade_trad_fixed(const vsh_trad_shader *shader, const vsh_trad_vo
  * Errors: NULL, ALIGN (voxels or nl not 2-byte aligned). */
 vsh_status vsh_shade_nl_trad_fixed(const vsh_trad_shader *shader, const vsh_trad_voxel *voxels,
                                    vsh_q14 *nl, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_TRAD_H */

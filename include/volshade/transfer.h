@@ -47,6 +47,10 @@
 
 #include "volshade/normalize.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define VSH_TF_VALUE_MIN (-32768)
 #define VSH_TF_VALUE_MAX 65535
 #define VSH_TF_MAX_POINTS 256u
@@ -100,5 +104,9 @@ size_t vsh_tf_opacity_table_size(uint32_t n_materials);
  * Nothing is written on an error. */
 vsh_status vsh_tf_opacity_table(const uint8_t *alpha, uint32_t n_materials, const vsh_tf_point *gradient,
                                 uint32_t n_gradient, uint8_t *table, size_t bytes);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_TRANSFER_H */

@@ -5,6 +5,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Q1.14: signed 16 bits, value = raw / 2^14, range [-2, 2).  Table entries
  * and N.L are in this format: 1.0 is 16384, exactly representable, and the
  * sum of two entries never leaves int32. */
@@ -35,5 +39,9 @@ typedef enum vsh_status {
 
 /* A short, static English name for a status ("VSH_ERR_SIZE"), for messages. */
 const char *vsh_status_name(vsh_status status);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_TYPES_H */

@@ -32,6 +32,10 @@
 
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define VSH_VOXEL_MATERIAL_SHIFT 24
 #define VSH_VOXEL_MAGNITUDE_SHIFT 16
 #define VSH_VOXEL_PHI_SHIFT 8
@@ -66,5 +70,9 @@ static inline uint32_t vsh_rgba_r(uint32_t c) { return c & 0xFFu; }
 static inline uint32_t vsh_rgba_g(uint32_t c) { return (c >> 8) & 0xFFu; }
 static inline uint32_t vsh_rgba_b(uint32_t c) { return (c >> 16) & 0xFFu; }
 static inline uint32_t vsh_rgba_a(uint32_t c) { return (c >> 24) & 0xFFu; }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* VSH_VOXEL_H */
