@@ -92,13 +92,35 @@ void vshi_gradient_at(const vsh_volume *v, const uint16_t w[3], uint32_t x, uint
     g[2] = (int32_t)w[2] * axis_diff(v, i, z, v->nz, sz);
 }
 
+static int filter_ok(vsh_gradient_filter filter)
+{
+    return filter == VSH_GRADIENT_CENTRAL || filter == VSH_GRADIENT_SOBEL;
+}
+
+static void filtered_gradient_at(const vsh_volume *v, const uint16_t w[3], vsh_gradient_filter filter, uint32_t x,
+                                 uint32_t y, uint32_t z, int32_t g[3])
+{
+    if (filter == VSH_GRADIENT_SOBEL)
+        vshi_sobel_gradient_at(v, w, x, y, z, g);
+    else
+        vshi_gradient_at(v, w, x, y, z, g);
+}
+
 vsh_status vsh_gradient(const vsh_volume *volume, const uint16_t weight[3],
                         uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
+{
+    return vsh_gradient_filtered(volume, weight, VSH_GRADIENT_CENTRAL, x, y, z, g);
+}
+
+vsh_status vsh_gradient_filtered(const vsh_volume *volume, const uint16_t weight[3], vsh_gradient_filter filter,
+                                 uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
 {
     size_t n;
     vsh_status st;
     if (volume == NULL || weight == NULL || g == NULL || volume->data == NULL)
         return VSH_ERR_NULL;
+    if (!filter_ok(filter))
+        return VSH_ERR_RANGE;
     st = vsh_volume_voxels(volume, &n);
     if (st != VSH_OK)
         return st;
@@ -106,7 +128,7 @@ vsh_status vsh_gradient(const vsh_volume *volume, const uint16_t weight[3],
         return VSH_ERR_RANGE;
     if (!data_aligned(volume))
         return VSH_ERR_ALIGN;
-    vshi_gradient_at(volume, weight, x, y, z, g);
+    filtered_gradient_at(volume, weight, filter, x, y, z, g);
     return VSH_OK;
 }
 
@@ -196,6 +218,13 @@ vsh_status vshi_normalize_slab_with(const vsh_volume *volume, const vsh_normaliz
                                     uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count,
                                     vshi_encoder encode)
 {
+    return vshi_normalize_slab_filter(volume, params, VSH_GRADIENT_CENTRAL, z_begin, z_end, out, out_count, encode);
+}
+
+vsh_status vshi_normalize_slab_filter(const vsh_volume *volume, const vsh_normalize_params *params,
+                                      vsh_gradient_filter filter, uint32_t z_begin, uint32_t z_end, uint32_t *out,
+                                      size_t out_count, vshi_encoder encode)
+{
     size_t n, slice;
     uint32_t x, y, z;
     vsh_status st;
@@ -204,7 +233,7 @@ vsh_status vshi_normalize_slab_with(const vsh_volume *volume, const vsh_normaliz
     st = check_params(volume, params, &n);
     if (st != VSH_OK)
         return st;
-    if (z_begin >= z_end || z_end > volume->nz)
+    if (z_begin >= z_end || z_end > volume->nz || !filter_ok(filter))
         return VSH_ERR_RANGE;
     slice = (size_t)volume->nx * volume->ny;
     if (out_count < slice * (z_end - z_begin))
@@ -220,13 +249,13 @@ vsh_status vshi_normalize_slab_with(const vsh_volume *volume, const vsh_normaliz
                 size_t i = (size_t)z * slice + (size_t)y * volume->nx + x;
                 int32_t g_q8[3], g[3];
                 uint32_t mag, phi, theta, material, shift;
-                vshi_gradient_at(volume, params->weight_q8, x, y, z, g_q8);
+                filtered_gradient_at(volume, params->weight_q8, filter, x, y, z, g_q8);
                 g_q8[0] = -g_q8[0]; /* the normal is -grad f */
                 g_q8[1] = -g_q8[1];
                 g_q8[2] = -g_q8[2];
                 shift = vshi_encoder_input(g_q8, params->mag_shift, g);
                 st = encode(g, shift, &mag, &phi, &theta);
-                VSH_ASSERT(st == VSH_OK); /* |g| <= 2^25, shift <= 24 by construction */
+                VSH_ASSERT(st == VSH_OK); /* |g| <= 2^25, shift <= 24 by construction (either filter: |g_q8| < 2^30) */
                 material = vshi_classify(volume, params, i);
                 *out++ = vsh_voxel_pack(material, mag, phi, theta);
             }
@@ -249,4 +278,21 @@ vsh_status vsh_normalize(const vsh_volume *volume, const vsh_normalize_params *p
     if (volume->nz == 0u)
         return VSH_ERR_RANGE;
     return vsh_normalize_slab(volume, params, 0u, volume->nz, out, out_count);
+}
+
+vsh_status vsh_normalize_slab_filtered(const vsh_volume *volume, const vsh_normalize_params *params,
+                                       vsh_gradient_filter filter, uint32_t z_begin, uint32_t z_end, uint32_t *out,
+                                       size_t out_count)
+{
+    return vshi_normalize_slab_filter(volume, params, filter, z_begin, z_end, out, out_count, vsh_encode_gradient);
+}
+
+vsh_status vsh_normalize_filtered(const vsh_volume *volume, const vsh_normalize_params *params,
+                                  vsh_gradient_filter filter, uint32_t *out, size_t out_count)
+{
+    if (volume == NULL)
+        return VSH_ERR_NULL;
+    if (volume->nz == 0u)
+        return VSH_ERR_RANGE;
+    return vsh_normalize_slab_filtered(volume, params, filter, 0u, volume->nz, out, out_count);
 }

@@ -13,6 +13,11 @@ vsh_status vshi_normalize_slab_with(const vsh_volume *volume, const vsh_normaliz
                                     uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count,
                                     vshi_encoder encode);
 
+/* The same with a choice of gradient filter (RANGE for an unknown one). */
+vsh_status vshi_normalize_slab_filter(const vsh_volume *volume, const vsh_normalize_params *params,
+                                      vsh_gradient_filter filter, uint32_t z_begin, uint32_t z_end, uint32_t *out,
+                                      size_t out_count, vshi_encoder encode);
+
 /* Checks volume and params as vsh_normalize does (out_count against the
  * whole volume); sets *count to the voxels. */
 vsh_status vshi_check_normalize(const vsh_volume *volume, const vsh_normalize_params *params,
@@ -24,6 +29,10 @@ int32_t vshi_sample(const vsh_volume *volume, size_t i);
 /* The doubled, weighted gradient at (x, y, z), Q8, unchecked (vsh_gradient checks). */
 void vshi_gradient_at(const vsh_volume *volume, const uint16_t weight_q8[3], uint32_t x, uint32_t y, uint32_t z,
                       int32_t g[3]);
+
+/* The 3x3x3 Sobel gradient of normalize.h at (x, y, z), Q8, unchecked (gradient_sobel.c). */
+void vshi_sobel_gradient_at(const vsh_volume *volume, const uint16_t weight_q8[3], uint32_t x, uint32_t y, uint32_t z,
+                            int32_t g[3]);
 
 /* The encoder's input from a Q8 gradient: g shifted right (rounded) by the
  * e in 0..8 that brings every |g_a| to <= 2^25 and mag_shift + 8 - e to <= 24;

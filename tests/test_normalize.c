@@ -355,6 +355,184 @@ static void test_gradient_exact(void **state)
     tu_tally_done(&t);
 }
 
+/* ---- the 3x3x3 Sobel filter ------------------------------------------------ */
+
+static uint32_t clamp_index(int64_t a, uint32_t n) { return a < 0 ? 0u : a >= (int64_t)n ? n - 1u : (uint32_t)a; }
+
+/* normalize.h's Sobel gradient in double: at each of the 3 x 3 positions
+ * across axis a (clamped to the volume), the doubled difference along a
+ * (one-sided and doubled at a border, 0 on an axis of one sample), weighted
+ * (1,2,1) x (1,2,1), summed, times w_a / 16, rounded half up. */
+static void ref_sobel(const vsh_volume *v, const uint16_t w[3], uint32_t x, uint32_t y, uint32_t z, int32_t g[3])
+{
+    const uint32_t n[3] = {v->nx, v->ny, v->nz};
+    const int64_t p[3] = {x, y, z};
+    const double smooth[3] = {1.0, 2.0, 1.0};
+    for (int a = 0; a < 3; a++) {
+        int b = (a + 1) % 3, c = (a + 2) % 3;
+        double sum = 0.0;
+        for (int j = -1; j <= 1; j++)
+            for (int k = -1; k <= 1; k++) {
+                uint32_t lo[3], hi[3];
+                lo[b] = hi[b] = clamp_index(p[b] + j, n[b]);
+                lo[c] = hi[c] = clamp_index(p[c] + k, n[c]);
+                lo[a] = clamp_index(p[a] - 1, n[a]);
+                hi[a] = clamp_index(p[a] + 1, n[a]);
+                double d = (double)sample(v, hi[0], hi[1], hi[2]) - (double)sample(v, lo[0], lo[1], lo[2]);
+                if (hi[a] - lo[a] == 1u) d *= 2.0; /* one-sided at a border */
+                sum += smooth[j + 1] * smooth[k + 1] * d;
+            }
+        g[a] = (int32_t)floor((double)w[a] * sum / 16.0 + 0.5);
+    }
+}
+
+/* vsh_gradient_filtered(SOBEL) against the double reference at every voxel,
+ * borders and size-1 / size-2 axes, every type, random and extreme weights;
+ * CENTRAL is vsh_gradient; an unknown filter is refused. */
+static void test_sobel_exact(void **state)
+{
+    (void)state;
+    tu_tally t;
+    tu_tally_init(&t, "vsh_gradient_filtered(SOBEL) == double reference");
+    tu_rng r;
+    tu_seed(&r, 0x736f6265u);
+    long checked = 0;
+    for (unsigned ti = 0; ti < 4; ti++) {
+        for (unsigned di = 0; di < N_DIMS; di++) {
+            vsh_volume v;
+            void *d = random_volume(&r, all_types[ti], dims[di][0], dims[di][1], dims[di][2], &v);
+            uint16_t w[3] = {random_weight(&r), random_weight(&r), random_weight(&r)};
+            if (di == 0) w[0] = w[1] = w[2] = VSH_WEIGHT_MAX; /* extreme weights on extreme values */
+            for (uint32_t z = 0; z < v.nz; z++)
+                for (uint32_t y = 0; y < v.ny; y++)
+                    for (uint32_t x = 0; x < v.nx; x++) {
+                        int32_t g[3] = {7, 7, 7}, e[3], c[3], cr[3];
+                        vsh_status st = vsh_gradient_filtered(&v, w, VSH_GRADIENT_SOBEL, x, y, z, g);
+                        ref_sobel(&v, w, x, y, z, e);
+                        TU_CHECK(&t, st == VSH_OK && g[0] == e[0] && g[1] == e[1] && g[2] == e[2],
+                                 "type %d dims %ux%ux%u w=(%u,%u,%u) at (%u,%u,%u): (%d,%d,%d) want (%d,%d,%d) st %d",
+                                 all_types[ti], v.nx, v.ny, v.nz, w[0], w[1], w[2], x, y, z, g[0], g[1], g[2], e[0],
+                                 e[1], e[2], st);
+                        st = vsh_gradient_filtered(&v, w, VSH_GRADIENT_CENTRAL, x, y, z, c);
+                        ref_gradient(&v, w, x, y, z, cr);
+                        TU_CHECK(&t, st == VSH_OK && c[0] == cr[0] && c[1] == cr[1] && c[2] == cr[2],
+                                 "CENTRAL differs from vsh_gradient at (%u,%u,%u)", x, y, z);
+                        checked++;
+                    }
+            int32_t g[3] = {7, 7, 7};
+            TU_CHECK(&t, vsh_gradient_filtered(&v, w, (vsh_gradient_filter)2, 0, 0, 0, g) == VSH_ERR_RANGE
+                             && g[0] == 7 && g[1] == 7 && g[2] == 7,
+                     "unknown filter accepted or wrote");
+            TU_CHECK(&t, vsh_gradient_filtered(&v, w, VSH_GRADIENT_SOBEL, v.nx, 0, 0, g) == VSH_ERR_RANGE,
+                     "x out of range accepted");
+            free(d);
+        }
+    }
+    print_message("%ld voxels checked\n", checked);
+    tu_tally_done(&t);
+}
+
+/* On a linear field the Sobel filter is the central difference inside the
+ * volume; on a noisy plane it is closer to the true gradient. */
+static void test_sobel_linear_and_noise(void **state)
+{
+    (void)state;
+    enum { N = 12 };
+    static uint16_t lin[N * N * N], noisy[N * N * N];
+    tu_rng r;
+    tu_seed(&r, 0x6e6f6973u);
+    for (uint32_t z = 0; z < N; z++)
+        for (uint32_t y = 0; y < N; y++)
+            for (uint32_t x = 0; x < N; x++) {
+                size_t i = ((size_t)z * N + y) * N + x;
+                lin[i] = (uint16_t)(1000u + 37u * x + 101u * y + 5u * z);
+                noisy[i] = (uint16_t)((int32_t)lin[i] + tu_range(&r, -20, 20));
+            }
+    vsh_volume vl = {lin, VSH_SCALAR_U16, N, N, N}, vn = {noisy, VSH_SCALAR_U16, N, N, N};
+    const uint16_t w[3] = {256, 256, 256};
+    double err_central = 0.0, err_sobel = 0.0;
+    for (uint32_t z = 1; z + 1 < N; z++)
+        for (uint32_t y = 1; y + 1 < N; y++)
+            for (uint32_t x = 1; x + 1 < N; x++) {
+                int32_t gs[3], gc[3];
+                assert_int_equal(vsh_gradient_filtered(&vl, w, VSH_GRADIENT_SOBEL, x, y, z, gs), VSH_OK);
+                assert_int_equal(vsh_gradient(&vl, w, x, y, z, gc), VSH_OK);
+                assert_int_equal(gs[0], gc[0]);
+                assert_int_equal(gs[1], gc[1]);
+                assert_int_equal(gs[2], gc[2]);
+                assert_int_equal(gs[0], 2 * 37 * 256);
+                assert_int_equal(vsh_gradient_filtered(&vn, w, VSH_GRADIENT_SOBEL, x, y, z, gs), VSH_OK);
+                assert_int_equal(vsh_gradient(&vn, w, x, y, z, gc), VSH_OK);
+                const double truth[3] = {2 * 37 * 256, 2 * 101 * 256, 2 * 5 * 256};
+                for (int a = 0; a < 3; a++) {
+                    err_central += (gc[a] - truth[a]) * (gc[a] - truth[a]);
+                    err_sobel += (gs[a] - truth[a]) * (gs[a] - truth[a]);
+                }
+            }
+    print_message("noise +-20 on a plane: gradient RMS error central %.1f, Sobel %.1f (Q8)\n",
+                  sqrt(err_central / (3.0 * 1000)), sqrt(err_sobel / (3.0 * 1000)));
+    assert_true(err_sobel < 0.5 * err_central);
+}
+
+/* vsh_normalize_filtered(SOBEL) words = the reference gradient encoded by
+ * the public steps; slabs of any size with their halo give the same words;
+ * CENTRAL gives vsh_normalize's words; bad filters write nothing. */
+static void test_sobel_normalize_and_slabs(void **state)
+{
+    (void)state;
+    tu_rng r;
+    tu_seed(&r, 0x736c6162u);
+    for (unsigned ti = 0; ti < 4; ti++) {
+        vsh_volume v;
+        void *d = random_volume(&r, all_types[ti], 6, 5, 7, &v);
+        size_t len, n = 6 * 5 * 7;
+        uint8_t *map = make_classify(v.type, 2, &len);
+        vsh_normalize_params p = {map, 2, {256, 512, 300}, 3};
+        uint32_t *whole = tu_alloc(n * 4), *central = tu_alloc(n * 4), *plain = tu_alloc(n * 4), *part = tu_alloc(n * 4);
+        assert_int_equal(vsh_normalize_filtered(&v, &p, VSH_GRADIENT_SOBEL, whole, n), VSH_OK);
+        assert_int_equal(vsh_normalize_filtered(&v, &p, VSH_GRADIENT_CENTRAL, central, n), VSH_OK);
+        assert_int_equal(vsh_normalize(&v, &p, plain, n), VSH_OK);
+        assert_memory_equal(central, plain, n * 4);
+        int differs = 0;
+        for (uint32_t z = 0; z < v.nz; z++)
+            for (uint32_t y = 0; y < v.ny; y++)
+                for (uint32_t x = 0; x < v.nx; x++) {
+                    size_t i = ((size_t)z * v.ny + y) * v.nx + x;
+                    int32_t gq[3], g[3];
+                    uint32_t shift, mag, phi, theta;
+                    ref_sobel(&v, p.weight_q8, x, y, z, gq);
+                    for (int a = 0; a < 3; a++) gq[a] = -gq[a];
+                    assert_int_equal(vsh_gradient_encoder_input(gq, p.mag_shift, g, &shift), VSH_OK);
+                    assert_int_equal(vsh_encode_gradient(g, shift, &mag, &phi, &theta), VSH_OK);
+                    uint32_t material = map[(uint32_t)(sample(&v, x, y, z) - type_min(v.type)) >> 2];
+                    assert_int_equal(whole[i], vsh_voxel_pack(material, mag, phi, theta));
+                    differs |= whole[i] != plain[i];
+                }
+        assert_true(differs);
+        for (uint32_t z0 = 0; z0 < v.nz; z0++)
+            for (uint32_t z1 = z0 + 1; z1 <= v.nz; z1++) {
+                uint32_t w0 = z0 > 0 ? z0 - 1 : 0, w1 = z1 + 1 < v.nz ? z1 + 1 : v.nz;
+                size_t slice = (size_t)v.nx * v.ny, bytes = type_bits(v.type) / 8u;
+                vsh_volume win = v;
+                win.data = (const char *)v.data + (size_t)w0 * slice * bytes;
+                win.nz = w1 - w0;
+                memset(part, 0xAB, n * 4);
+                assert_int_equal(vsh_normalize_slab_filtered(&win, &p, VSH_GRADIENT_SOBEL, z0 - w0, z1 - w0, part, n),
+                                 VSH_OK);
+                assert_memory_equal(part, whole + (size_t)z0 * slice, (z1 - z0) * slice * 4);
+            }
+        memset(part, 0xAB, n * 4);
+        assert_int_equal(vsh_normalize_filtered(&v, &p, (vsh_gradient_filter)7, part, n), VSH_ERR_RANGE);
+        for (size_t i = 0; i < n; i++) assert_int_equal(part[i], 0xABABABABu);
+        free(whole);
+        free(central);
+        free(plain);
+        free(part);
+        free(map);
+        free(d);
+    }
+}
+
 static void run_normalize(const vsh_volume *v, const vsh_normalize_params *p, uint32_t *out, size_t n, int use_float)
 {
     vsh_status st = use_float ? vsh_normalize_float(v, p, out, n) : vsh_normalize(v, p, out, n);
@@ -766,6 +944,9 @@ int main(void)
         cmocka_unit_test(test_encode_edges),
         cmocka_unit_test(test_encode_rules),
         cmocka_unit_test(test_gradient_exact),
+        cmocka_unit_test(test_sobel_exact),
+        cmocka_unit_test(test_sobel_linear_and_noise),
+        cmocka_unit_test(test_sobel_normalize_and_slabs),
         cmocka_unit_test(test_normalize_words),
         cmocka_unit_test(test_classify_indexing),
         cmocka_unit_test(test_volume_voxels),

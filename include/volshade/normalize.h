@@ -10,6 +10,18 @@
  *             16.0): for voxel spacing s_a, w_a = 256 s_max / s_a rounded
  *             (CT 1:1:2 -> 512, 512, 256; 0.957:0.957:1.5 mm -> 401, 401,
  *             256).  g is Q8, exact in int32: |g_a| <= 4096 * 2 * 65535 < 2^30.
+ *   or, by choice (vsh_gradient_filter, the *_filtered entry points), the
+ *             3x3x3 Sobel filter: along axis a the same doubled difference
+ *             at each of the 3 x 3 positions of the other two axes,
+ *             weighted (1, 2, 1) x (1, 2, 1), summed and divided by their
+ *             total 16, so a linear field gives exactly the central
+ *             difference and noise is smoothed across the axis.  Beyond a
+ *             border the border's sample is used; the difference itself is
+ *             one-sided and doubled there as above.  g_a = round(w_a S_a /
+ *             16), halves towards +infinity, formed as w_a q + (w_a r + 8) >> 4
+ *             with S_a = 16 q + r: |S_a| < 16 * 2 * 65535 < 2^21, so no
+ *             product leaves int32 and |g_a| < 2^30 as for central
+ *             differences.  Cost: 27 samples read per voxel instead of 6.
  *   magnitude code = round(|g| / 2^(mag_shift + 9)), i.e. |grad f| / 2^mag_shift
  *             for weights 1.0, saturating at 255; a non-zero gradient gets at
  *             least 1, so 0 means a zero gradient (voxel.h).  The encoder
@@ -51,6 +63,12 @@ typedef struct vsh_normalize_params {
     uint8_t mag_shift;        /* 0 .. 24 */
 } vsh_normalize_params;
 
+/* The gradient estimate (above): central differences, or the 3x3x3 Sobel filter. */
+typedef enum vsh_gradient_filter {
+    VSH_GRADIENT_CENTRAL = 0,
+    VSH_GRADIENT_SOBEL = 1
+} vsh_gradient_filter;
+
 #define VSH_WEIGHT_ONE 256u   /* gradient weight 1.0 in UQ8.8 */
 #define VSH_WEIGHT_MAX 4096u  /* 16.0 */
 #define VSH_MAG_SHIFT_MAX 24u
@@ -70,6 +88,11 @@ vsh_status vsh_volume_voxels(const vsh_volume *volume, size_t *count);
  * weight outside 1..4096), OVERFLOW, ALIGN (16-bit samples not 2-byte aligned). */
 vsh_status vsh_gradient(const vsh_volume *volume, const uint16_t weight_q8[3],
                         uint32_t x, uint32_t y, uint32_t z, int32_t g[3]);
+
+/* vsh_gradient with a choice of filter (VSH_GRADIENT_CENTRAL is vsh_gradient).
+ * Errors as vsh_gradient, and RANGE for an unknown filter. */
+vsh_status vsh_gradient_filtered(const vsh_volume *volume, const uint16_t weight_q8[3], vsh_gradient_filter filter,
+                                 uint32_t x, uint32_t y, uint32_t z, int32_t g[3]);
 
 /* The encoder's input for a Q8 gradient of vsh_gradient (the step
  * vsh_normalize takes): g = g_q8 / 2^e rounded, halves away from zero, with
@@ -110,5 +133,15 @@ vsh_status vsh_normalize_slab(const vsh_volume *volume, const vsh_normalize_para
                               uint32_t z_begin, uint32_t z_end, uint32_t *out, size_t out_count);
 vsh_status vsh_normalize(const vsh_volume *volume, const vsh_normalize_params *params,
                          uint32_t *out, size_t out_count);
+
+/* The same with a choice of gradient filter (VSH_GRADIENT_CENTRAL gives the
+ * words of vsh_normalize_slab / vsh_normalize).  The Sobel filter reads the
+ * same one-slice halo, so the streaming rule above holds unchanged.  Errors
+ * as above, and RANGE for an unknown filter. */
+vsh_status vsh_normalize_slab_filtered(const vsh_volume *volume, const vsh_normalize_params *params,
+                                       vsh_gradient_filter filter, uint32_t z_begin, uint32_t z_end, uint32_t *out,
+                                       size_t out_count);
+vsh_status vsh_normalize_filtered(const vsh_volume *volume, const vsh_normalize_params *params,
+                                  vsh_gradient_filter filter, uint32_t *out, size_t out_count);
 
 #endif /* VSH_NORMALIZE_H */
