@@ -448,3 +448,15 @@ uint32_t vsh_plan_depth_factor(const vsh_plan *plan, uint32_t k, uint32_t n_slic
     /* |back - front| <= 2^15 and k < 2^16: the product fits int32 */
     return (uint32_t)(front + (back - front) * (int32_t)k / (int32_t)(n_slices - 1u));
 }
+
+vsh_status vsh_plan_set_opacity(vsh_plan *plan, const uint8_t *table, size_t bytes)
+{
+    if (plan == NULL || table == NULL)
+        return VSH_ERR_NULL;
+    if (plan->opacity == NULL || (plan->effects & VSH_EFFECT_OPACITY) == 0u)
+        return VSH_ERR_RANGE;
+    if (bytes < ((size_t)plan->material_mask + 1u) * 256u)
+        return VSH_ERR_SIZE;
+    plan->opacity = table;
+    return VSH_OK;
+}

@@ -309,6 +309,49 @@ static void test_opacity_ramp(void **state)
     free(ws);
 }
 
+/* A caller's opacity table (a piecewise gradient ramp by vsh_tf_opacity_table)
+ * replaces the plan's: every voxel's alpha is the table's entry, 0 skipped. */
+static void test_opacity_table_replaced(void **state)
+{
+    vsh_scene_material m[2] = {{3277, 29491, 0, 1, 255, 255, 255, 200, 0, 1}, {3277, 29491, 0, 1, 255, 128, 0, 255, 0, 1}};
+    vsh_scene_light l = light_at(1, 1, 1, ONE, ONE, ONE, ONE);
+    vsh_scene s = scene_for(VSH_LAYOUT_QUARTER, &l, 1, m, 2, VSH_ONE_SIDED);
+    const vsh_tf_point ramp[4] = {{10, 0}, {40, 32768}, {90, 32768}, {200, 8192}};
+    const uint8_t alpha[2] = {200, 255};
+    static uint8_t table[256 * 256];
+    const size_t bytes = vsh_tf_opacity_table_size(2);
+    vsh_plan plan, flat;
+    void *ws = build(&plan, &s), *ws2;
+    tu_tally t;
+    uint32_t i;
+    (void)state;
+    s.effects = VSH_EFFECT_DIFFUSE;
+    ws2 = build(&flat, &s);
+    assert_true(bytes >= 512u && bytes <= sizeof table);
+    assert_int_equal(vsh_tf_opacity_table(alpha, 2, ramp, 4, table, bytes), VSH_OK);
+    assert_int_equal(vsh_plan_set_opacity(&plan, table, bytes - 1), VSH_ERR_SIZE);
+    assert_int_equal(vsh_plan_set_opacity(&plan, NULL, bytes), VSH_ERR_NULL);
+    assert_int_equal(vsh_plan_set_opacity(&flat, table, bytes), VSH_ERR_RANGE);
+    assert_int_equal(vsh_plan_set_opacity(&plan, table, bytes), VSH_OK);
+    assert_int_equal(vsh_plan_shade(&plan, voxels, out, NV), VSH_OK);
+    tu_tally_init(&t, "alpha = caller's table[material][magnitude], 0 -> skipped");
+    for (i = 0; i < NV; ++i) {
+        uint32_t mat = vsh_voxel_material(voxels[i]) & plan.material_mask, mag = vsh_voxel_magnitude(voxels[i]);
+        /* the ramp in double: 0 to 10, rising to 1 at 40, 1 to 90, falling to 0.25 at 200 and after */
+        double g = mag <= 10 ? 0.0 : mag < 40 ? (mag - 10) / 30.0 : mag <= 90 ? 1.0 : mag < 200 ? 1.0 - 0.75 * (mag - 90) / 110.0 : 0.25;
+        uint32_t expect = mat < 2 ? (uint32_t)floor(alpha[mat] * g + 0.5) : 0u;
+        TU_CHECK(&t, abs((int)(out[i] >> 24) - (int)expect) <= 1, "voxel %08x: alpha %u, expected %u", voxels[i],
+                 out[i] >> 24, expect);
+        TU_CHECK(&t, (out[i] >> 24) == table[(mat << 8) | mag], "voxel %08x: alpha %u, table %u", voxels[i], out[i] >> 24,
+                 table[(mat << 8) | mag]);
+        if ((out[i] >> 24) == 0u)
+            TU_CHECK(&t, out[i] == 0u, "voxel %08x: transparent but written %08x", voxels[i], out[i]);
+    }
+    tu_tally_done(&t);
+    free(ws);
+    free(ws2);
+}
+
 /* Depth cueing is a per-slice factor for the renderer, linear front to back. */
 static void test_depth_cue_factor(void **state)
 {
@@ -391,7 +434,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_ambient_only_skips_the_normal), cmocka_unit_test(test_one_light_diffuse_is_the_plain_kernel),
-        cmocka_unit_test(test_lights_loop), cmocka_unit_test(test_specular), cmocka_unit_test(test_opacity_ramp),
+        cmocka_unit_test(test_lights_loop), cmocka_unit_test(test_specular), cmocka_unit_test(test_opacity_ramp), cmocka_unit_test(test_opacity_table_replaced),
         cmocka_unit_test(test_depth_cue_factor), cmocka_unit_test(test_plans_multiply_nothing_per_voxel),
         cmocka_unit_test(test_plan_errors),
     };

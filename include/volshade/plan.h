@@ -135,6 +135,16 @@ size_t vsh_plan_workspace_size(const vsh_scene *scene);
  * written to the plan or the workspace on an error. */
 vsh_status vsh_plan_build(vsh_plan *plan, const vsh_scene *scene, void *workspace, size_t bytes);
 
+/* Replaces a built plan's opacity table (alpha = table[material][magnitude
+ * code], rows of 256 bytes, as many rows as the plan's material table) by
+ * the caller's, e.g. transfer.h's vsh_tf_opacity_table with a piecewise-linear
+ * gradient ramp, which the one-segment mag_lo/mag_hi ramp cannot express.
+ * The plan must use the opacity effect (built with a material ramp and
+ * VSH_EFFECT_OPACITY); the table is not copied and must outlive the plan's
+ * use.  Errors: NULL (plan, table), RANGE (a plan without the opacity
+ * effect), SIZE (bytes below rows * 256).  Nothing is changed on an error. */
+vsh_status vsh_plan_set_opacity(vsh_plan *plan, const uint8_t *table, size_t bytes);
+
 /* Shades n voxels with the plan's kernel.  Errors: NULL (plan, voxels,
  * rgba, or a plan never built), or vsh_shade's for a DIFFUSE1 plan. */
 vsh_status vsh_plan_shade(const vsh_plan *plan, const uint32_t *voxels, uint32_t *rgba, size_t n);
