@@ -151,6 +151,21 @@ void test_defaults_and_conversions(void **)
 }
 
 // Each kind of mistake, named at its JSON pointer with what is wrong.
+// "gradient_filter" and "supersample": the sampling keys of `vsh render` (docs/rings.md).
+void test_sampling_keys(void **)
+{
+    const SceneFile plain = parse_scene(scene_text(two_materials), temp_dir() / "plain.json");
+    assert_true(plain.gradient_filter.empty());
+    assert_int_equal(plain.supersample, 0);
+    const SceneFile s = parse_scene(scene_text(two_materials, R"("gradient_filter": "sobel", "supersample": 2)"),
+                                    temp_dir() / "sampled.json");
+    assert_string_equal(s.gradient_filter.c_str(), "sobel");
+    assert_int_equal(s.supersample, 2);
+    expect_error(scene_text(two_materials, R"("gradient_filter": "zucker")"), "/gradient_filter:");
+    expect_error(scene_text(two_materials, R"("supersample": 5)"), "/supersample:");
+    expect_error(scene_text(two_materials, R"("supersample": 1.5)"), "/supersample:");
+}
+
 void test_errors_name_the_pointer(void **)
 {
     const std::string m3 = R"([{"ka": 0, "kd": 0, "colour": [0, 0, 0]}, {"ka": 0, "kd": 1, "colour": [1, 1, 1]},
@@ -352,6 +367,7 @@ int main()
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_shipped_scenes_parse),     cmocka_unit_test(test_defaults_and_conversions),
+        cmocka_unit_test(test_sampling_keys),
         cmocka_unit_test(test_errors_name_the_pointer),  cmocka_unit_test(test_nrrd_volumes),
         cmocka_unit_test(test_plan_within_reference_bound), cmocka_unit_test(test_bad_input_regressions),
     };

@@ -176,9 +176,39 @@ void test_gradient_ramp(void **)
     assert_int_equal(w.materials[2].mag_lo, 10);
     assert_int_equal(w.materials[2].mag_hi, 40);
     expect_error([] { RenderScene x = make_render_scene(VSH_SCALAR_U8, {1, 1, 1}, "value", "t");
-                      apply_transfer(x, VSH_SCALAR_U8, spec_of("", "", "", "0:1,10:1")); }, "LO:0,HI:A");
+                      apply_transfer(x, VSH_SCALAR_U8, spec_of("", "", "", "0:0,300:1,400:0")); }, "magnitudes must be 0 .. 255");
     expect_error([] { RenderScene x = make_render_scene(VSH_SCALAR_S16, {1, 1, 1}, "value", "t");
                       apply_transfer(x, VSH_SCALAR_S16, spec_of("", "", "", "0:0,5:1")); }, "one magnitude code");
+}
+
+// --gradient-opacity M:A,... with more than one rising segment: the opacity table of transfer.h,
+// each material's alpha times the ramp, against the ramp evaluated in double.
+void test_gradient_piecewise(void **)
+{
+    // 16-bit, mag_shift 4: magnitudes 160, 640, 1600, 3200 are codes 10, 40, 100, 200
+    RenderScene s = make_render_scene(VSH_SCALAR_S16, {1, 1, 1}, "ct-hu", "t");
+    apply_transfer(s, VSH_SCALAR_S16, spec_of("", "", "", "160:0,640:1,1600:1,3200:0.25"));
+    assert_int_equal(s.gradient_table.size(), vsh_tf_opacity_table_size(uint32_t(s.materials.size())));
+    assert_true(s.has_ramp());
+    for (size_t m = 0; m < s.materials.size(); ++m) {
+        assert_int_equal(s.materials[m].mag_lo, 0);
+        assert_int_equal(s.materials[m].mag_hi, 0);
+        for (uint32_t g = 0; g < 256; ++g) {
+            const double f = g <= 10 ? 0.0 : g < 40 ? (g - 10) / 30.0 : g <= 100 ? 1.0
+                           : g < 200 ? 1.0 - 0.75 * (g - 100) / 100.0 : 0.25;
+            const double want = s.materials[m].a * f;
+            assert_true(std::fabs(s.alpha(uint32_t(m), g) - want) <= 1.0);
+        }
+    }
+    // a constant ramp (once refused: not LO:0,HI:A) keeps every alpha
+    RenderScene c = make_render_scene(VSH_SCALAR_U8, {1, 1, 1}, "value", "t");
+    apply_transfer(c, VSH_SCALAR_U8, spec_of("", "", "", "0:1,10:1"));
+    for (uint32_t g = 0; g < 256; ++g)
+        assert_int_equal(c.alpha(200, g), c.materials[200].a);
+    // LO:0,HI:A stays plan.h's per-material ramp
+    RenderScene o = make_render_scene(VSH_SCALAR_S16, {1, 1, 1}, "ct-hu", "t");
+    apply_transfer(o, VSH_SCALAR_S16, spec_of("", "", "", "160:0,640:1"));
+    assert_true(o.gradient_table.empty());
 }
 
 void test_parse_errors(void **)
@@ -337,6 +367,7 @@ int main()
         cmocka_unit_test(test_opacity_ramp_hu),
         cmocka_unit_test(test_window_and_colormap),
         cmocka_unit_test(test_gradient_ramp),
+        cmocka_unit_test(test_gradient_piecewise),
         cmocka_unit_test(test_parse_errors),
         cmocka_unit_test(test_mri_threshold),
         cmocka_unit_test(test_auto_picks),

@@ -52,7 +52,7 @@ FUZZ_LIB_OBJ := $(patsubst src/%.c,$(FUZZ_OUT)/obj/lib/%.o,$(CORE_SRC) $(HOSTONL
 FUZZ_TOOL_PARTS := anim_out atomic_file cmd_demo demo dicom_io dicom_nesting figures generate heatmap image_out kernel_table kernel_trad \
                    kernels layout_tables light_setup nifti_io nrrd_header_check nrrd_io nvol_io parse plan_volume raw_io raw_slab_reader \
                    preset_data reference render_frames render_png render_progress render_run render_scene scene scene_json stack_io stats \
-                   orientation sys_io text_table transfer_cli volume volume_stats
+                   orientation sys_io text_table transfer_cli value_units volume volume_stats
 FUZZ_TOOL_OBJ := $(patsubst %,$(FUZZ_OUT)/obj/vsh/%.o,$(FUZZ_TOOL_PARTS))
 FUZZ_ARCHIVE  := $(FUZZ_OUT)/libvsh_fuzz.a
 FUZZ_BINS     := $(addprefix $(FUZZ_OUT)/fuzz_,$(FUZZ_TARGETS))

@@ -21,6 +21,7 @@
 #include "parse.hpp"
 #include "render_frames.hpp"
 #include "render_run.hpp"
+#include "render_sampling.hpp"
 #include "render_scenefile.hpp"
 #include "scene_json.hpp"
 #include "render_source.hpp"
@@ -91,14 +92,21 @@ void add_render_options(CLI::App *r, RenderOptions &o)
                   "V:A,V:A,...: opacity piecewise linear over the value in the file's units (e.g. HU), A 0 .. 1, values "
                   "in increasing order (equal values: a step); replaces the preset's classification");
     r->add_option("--gradient-opacity", o.transfer.gradient_opacity,
-                  "LO:0,HI:A: opacity multiplied by a ramp over the gradient magnitude (value units per voxel): 0 up to "
-                  "LO, rising to A at HI (the renderer's ramp, plan.h)");
+                  "M:A,...: opacity multiplied by a ramp piecewise linear over the gradient magnitude M (value units "
+                  "per voxel), e.g. 16:0,160:1 (0 up to 16, rising to 1 at 160) or 16:0,160:1,800:1,1600:0.2");
     r->add_option("--color", o.transfer.colour, "V:#RRGGBB,...: colour piecewise linear over the value (with --opacity or --window)");
     r->add_option("--colormap", o.transfer.colormap,
                   "gray, bone, hot or viridis: colour over --window's range, else over --opacity's (instead of --color)");
     r->add_option("--window", o.transfer.window,
                   "CENTRE,WIDTH: opacity 0 at CENTRE - WIDTH/2 rising to 1 at CENTRE + WIDTH/2 (unless --opacity), "
                   "and the range --colormap spans");
+    r->add_option("--gradient-filter", o.gradient_filter,
+                  "central (default: differences of the two neighbours) or sobel (3x3x3 Sobel filter: smoother normals "
+                  "on noisy or terraced data, 27 samples per voxel instead of 6; table methods; docs/rings.md)");
+    r->add_option("--supersample", o.supersample,
+                  "N = 1 .. 4: interpolate the values N x along the view's principal axis before classifying, with the "
+                  "opacity corrected for the shorter step (fewer wood-grain rings, about N x the samples; default 1; "
+                  "docs/rings.md)");
     r->add_flag("--strict", o.strict, "exit with status 2 when nothing is visible in the image (still written)");
     r->add_flag("--two-sided", o.two_sided, "two-sided lighting |N.L|");
     r->add_option("--ert", o.ert, "opacity that ends a ray, 0 .. 1")->capture_default_str();
@@ -173,7 +181,28 @@ unsigned long peak_rss_kib()
 }
 
 // --slab: a raw file given by --dims and --type, read slab by slab, never whole.
-RenderInput slab_input(const RenderOptions &o, const TransferSpec &transfer, RenderScene &scene)
+// --supersample N: the held volume replaced by its values interpolated N x along the view's
+// principal axis, the scene following (render_sampling.hpp); returns what was done, for the report.
+std::string supersample_held(PreparedRender &p, uint32_t factor, const std::string &subject)
+{
+    if (!p.held || !p.held->has_scalar())
+        throw Error(subject, "needs the volume's values");
+    const Volume &v = p.held->volume();
+    const int axis = principal_axis(p.settings.view.dir, v.aspect);
+    Volume finer = supersample_volume(v, axis, factor, VSH_RENDER_DIM_MAX);
+    RenderScene scene = p.held->scene();
+    supersample_scene(scene, axis, factor, finer.aspect, subject);
+    const std::string what = "values interpolated " + std::to_string(factor) + "x along " + "xyz"[axis] + " before "
+                           + "classification: " + finer.dims_string() + ", spacing " + finer.aspect_string()
+                           + ", alphas corrected for the shorter step, gradient weights " + q8_triple(scene.weights);
+    p.aspect = finer.aspect;
+    p.scene = scene;
+    p.held.emplace(std::move(finer), scene);
+    return what;
+}
+
+RenderInput slab_input(const RenderOptions &o, const TransferSpec &transfer, RenderScene &scene,
+                       vsh_gradient_filter filter)
 {
     if (o.inputs.size() != 1 || is_scene_file_name(o.inputs[0]))
         throw Error("--slab", "streams one raw volume file (with --dims and --type); got "
@@ -196,6 +225,7 @@ RenderInput slab_input(const RenderOptions &o, const TransferSpec &transfer, Ren
     const std::array<double, 3> aspect = o.aspect.empty() ? std::array<double, 3>{1, 1, 1} : parse_aspect(o.aspect, "--aspect");
     scene = make_render_scene(in.type, aspect, transfer.classifies() && o.preset == "mri" ? "value" : o.preset, in.path);
     apply_transfer(scene, in.type, transfer);
+    scene.gradient_filter = filter;
     std::cout << "vsh render: " << in.name << ": raw " << o.dims << " " << o.type << ", streamed in slabs of " << in.slab
               << " slices (+1 of halo each side)\n";
     return RenderInput(std::move(in), scene);
@@ -226,6 +256,12 @@ void prepare_render(const RenderOptions &o, PreparedRender &p, const std::string
     if (o.renderer != "runs" && o.renderer != "slices")
         throw Error("--renderer", "expected runs or slices, got '" + o.renderer + "'");
     TransferSpec transfer = parse_transfer(o.transfer);
+    std::string filter_text = o.gradient_filter, filter_subject = "--gradient-filter";
+    std::string supersample_text = o.supersample, supersample_subject = "--supersample";
+    if (!filter_text.empty())
+        parse_gradient_filter(filter_text, filter_subject);
+    if (!supersample_text.empty())
+        parse_supersample(supersample_text, supersample_subject);
     if (!o.orient.empty())
         axes_of_code(o.orient, "--orient");
 
@@ -249,11 +285,21 @@ void prepare_render(const RenderOptions &o, PreparedRender &p, const std::string
         if (merged.colormap.empty()) merged.colormap = ft.colormap, merged.colormap_subject = ft.colormap_subject;
         if (merged.window.empty()) merged.window = ft.window, merged.window_subject = ft.window_subject;
         transfer = parse_transfer(merged);
+        if (filter_text.empty() && !file->gradient_filter.empty())
+            filter_text = file->gradient_filter, filter_subject = file->file.string() + ": /gradient_filter";
+        if (supersample_text.empty() && file->supersample > 0)
+            supersample_text = std::to_string(file->supersample), supersample_subject = file->file.string() + ": /supersample";
         if (!given("--method")) // the scene's layout
             method = file->layout == VSH_LAYOUT_PAPER768 ? RenderMethod::paper768
                    : file->layout == VSH_LAYOUT_PAPER128 ? RenderMethod::paper128 : RenderMethod::quarter;
     }
 
+    const vsh_gradient_filter filter = filter_text.empty() ? VSH_GRADIENT_CENTRAL : parse_gradient_filter(filter_text, filter_subject);
+    const uint32_t supersample = supersample_text.empty() ? 1 : parse_supersample(supersample_text, supersample_subject);
+    if (filter == VSH_GRADIENT_SOBEL && (is_trad_method(method) || !o.compare.empty()))
+        throw Error(filter_subject, "sobel is for the table methods; the trad methods (and --compare) take central differences");
+    if (supersample > 1 && o.slab > 0)
+        throw Error(supersample_subject, "needs the whole volume's values, which --slab never holds");
     RenderScene &scene = p.scene;
     std::array<double, 3> &aspect = p.aspect;
     std::optional<RenderInput> &streamed = p.streamed, &held = p.held;
@@ -261,7 +307,7 @@ void prepare_render(const RenderOptions &o, PreparedRender &p, const std::string
     if (o.slab > 0) {
         if (file)
             throw Error("--slab", "streams a raw volume file given with --dims and --type, not a scene file");
-        streamed.emplace(slab_input(o, transfer, scene));
+        streamed.emplace(slab_input(o, transfer, scene, filter));
         orientation = resolve_orientation(std::nullopt, "raw", o.orient);
     } else {
         std::optional<LoadedVolume> loaded;
@@ -287,6 +333,10 @@ void prepare_render(const RenderOptions &o, PreparedRender &p, const std::string
             scene = make_render_scene(p == "cthead" || p == "ct-hu" || p == "ct" ? VSH_SCALAR_S16 : VSH_SCALAR_U8, loaded->aspect, p, loaded->words->name);
         }
         apply_transfer(scene, loaded->volume ? loaded->volume->type : VSH_SCALAR_U8, transfer);
+        scene.gradient_filter = filter;
+        if (!loaded->volume && (supersample > 1 || filter != VSH_GRADIENT_CENTRAL))
+            throw Error(supersample > 1 ? supersample_subject : filter_subject,
+                        "a .vshn file holds normalized voxels, not values: nothing to resample or filter");
         aspect = loaded->aspect;
         orientation = resolve_orientation(loaded->volume ? loaded->volume->patient_axes : std::nullopt, loaded->kind,
                                           o.orient);
@@ -313,6 +363,8 @@ void prepare_render(const RenderOptions &o, PreparedRender &p, const std::string
     s.ert_threshold = static_cast<uint32_t>(std::clamp(std::lround(o.ert * 65536.0), 1L, long(VSH_RENDER_ERT_MAX)));
     s.progress = !o.no_progress;
     s.runs = o.renderer == "runs";
+    std::cout << "   sampling: gradient " << gradient_filter_name(filter) << ", "
+              << (supersample > 1 ? supersample_held(p, supersample, supersample_subject) : "one sample per slice") << "\n";
 
     if (s.lights.empty())
         std::cout << "   light: towards " << vector_string({s.light.requested.x, s.light.requested.y, s.light.requested.z})
@@ -438,6 +490,9 @@ void run_render(const RenderOptions &o)
         const RenderResult r = render_volume(input, s);
         report_view(r);
         report(r);
+        if (input.normalize_seconds() > 0)
+            std::cout << "   voxels normalized in " << fixed(input.normalize_seconds() * 1e3, 1) << " ms (gradient "
+                      << gradient_filter_name(input.scene().gradient_filter) << ")\n";
         check_visible(r.image);
         write_png(r.image, o.output);
     }

@@ -24,6 +24,8 @@ struct RenderOptions {
     std::string size = "512";
     std::string preset = "auto";
     TransferText transfer;           // --opacity, --gradient-opacity, --color, --colormap, --window (docs/transfer.md)
+    std::string gradient_filter;     // --gradient-filter central|sobel (empty: the scene's, else central)
+    std::string supersample;         // --supersample N: values interpolated N x along the principal axis (empty: the scene's, else 1)
     bool strict = false;             // --strict: exit 2 when nothing is visible
     bool two_sided = false;
     double ert = 0.95;

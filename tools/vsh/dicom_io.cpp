@@ -23,6 +23,7 @@
 
 #include "dicom_nesting.hpp"
 #include "error.hpp"
+#include "value_units.hpp"
 #include "orientation.hpp"
 #include "parse.hpp"
 #include "progress.hpp"
@@ -59,6 +60,19 @@ bool get_doubles(DcmDataset &ds, const DcmTagKey &tag, double *out, unsigned lon
         out[i] = v;
     }
     return true;
+}
+
+// The units of the modality values (after Rescale Slope/Intercept): Rescale Type (0028,1054) when
+// given, else "HU" for Modality (0008,0060) CT, whose rescaled values are Hounsfield units by
+// the standard; "" otherwise.
+std::string dicom_value_units(DcmDataset &ds)
+{
+    OFString text;
+    if (ds.findAndGetOFString(DCM_RescaleType, text).good() && !text.empty())
+        return names_hounsfield(text.c_str()) ? "HU" : std::string(text.c_str());
+    if (ds.findAndGetOFString(DCM_Modality, text).good() && text == "CT")
+        return "HU";
+    return "";
 }
 
 struct Slice {
@@ -327,7 +341,7 @@ Volume read_dicom_series(const std::vector<std::string> &files, const std::strin
 
     std::vector<Pixels> planes;
     unsigned long width = 0, height = 0;
-    std::string first_file;
+    std::string first_file, units;
     bool any_signed = false, all_eight = true;
     int32_t lo = std::numeric_limits<int32_t>::max(), hi = std::numeric_limits<int32_t>::min();
     for (size_t idx : order) {
@@ -340,6 +354,7 @@ Volume read_dicom_series(const std::vector<std::string> &files, const std::strin
             width = px.width;
             height = px.height;
             first_file = f;
+            units = dicom_value_units(*ff->getDataset());
         } else if (px.width != width || px.height != height) {
             throw Error(f, "slice is " + std::to_string(px.width) + "x" + std::to_string(px.height)
                                + ", but the first slice (" + first_file + ") is " + std::to_string(width) + "x"
@@ -402,6 +417,7 @@ Volume read_dicom_series(const std::vector<std::string> &files, const std::strin
         for (int32_t value : px.values)
             v.set(i++, value);
     v.patient_axes = axes;
+    v.units = units;
     return v;
 }
 

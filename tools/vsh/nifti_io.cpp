@@ -17,6 +17,7 @@
 #include <nifti2_io.h>
 
 #include "error.hpp"
+#include "value_units.hpp"
 #include "orientation.hpp"
 #include "parse.hpp"
 #include "text_table.hpp"
@@ -257,6 +258,11 @@ NiftiVolume read_nifti(const std::string &path)
         }
     }
     out.volume.patient_axes = lps_axes(h, path);
+    // NIfTI has no field for the values' units (xyzt_units are the spatial and time units): a
+    // descrip or intent_name naming HU (or Hounsfield) is taken as the statement.
+    const std::string intent(h.intent_name, strnlen(h.intent_name, sizeof h.intent_name));
+    const std::string descrip(h.descrip, strnlen(h.descrip, sizeof h.descrip));
+    out.volume.units = hounsfield_in_text(intent + " " + descrip);
     return out;
 }
 

@@ -196,6 +196,11 @@ Volume read_nrrd(const std::string &path)
     // Teem has already converted the samples to this host's byte order.
     std::memcpy(v.bytes.data(), n->data, v.bytes.size());
     v.patient_axes = nrrd_patient_axes(path, *n, first, axes);
+    if (n->sampleUnits) { // the NRRD field "sample units"; Teem writes it quoted and reads the quotes back
+        v.units = n->sampleUnits;
+        if (v.units.size() >= 2 && v.units.front() == '"' && v.units.back() == '"')
+            v.units = v.units.substr(1, v.units.size() - 2);
+    }
     return v;
 }
 
@@ -224,6 +229,8 @@ void write_nrrd(const Volume &v, const std::string &path, ByteOrder order)
     nrrdAxisInfoSet_nva(n.get(), nrrdAxisInfoSpacing, spacing);
     int centers[3] = {nrrdCenterCell, nrrdCenterCell, nrrdCenterCell};
     nrrdAxisInfoSet_nva(n.get(), nrrdAxisInfoCenter, centers);
+    if (!v.units.empty())
+        n->sampleUnits = airStrdup(v.units.c_str()); // "sample units"; freed with the nrrd (nrrdNix keeps data)
     io->format = nrrdFormatNRRD;
     io->encoding = nrrdEncodingRaw;
     // Teem writes nio->endian into the header but the samples as they are in memory: swap our

@@ -7,6 +7,7 @@
 #include "generate.hpp"
 #include "text_table.hpp"
 #include "transfer_cli.hpp"
+#include "value_units.hpp"
 #include "volume_stats.hpp"
 
 namespace vsh {
@@ -45,6 +46,22 @@ RenderScene make_mri_scene(const Volume &volume)
 }
 
 std::string auto_preset(const Volume &volume, std::string &why)
+{
+    if (names_hounsfield(volume.units)) {
+        why = "the header states the values' units: " + volume.units + " (Hounsfield units)";
+        return "ct-hu";
+    }
+    const std::string stated = volume.units.empty() ? "" : "the header's units '" + volume.units + "' are not HU; ";
+    if (!stated.empty()) {
+        std::string rest;
+        const std::string picked = auto_preset_by_values(volume, rest);
+        why = stated + rest;
+        return picked;
+    }
+    return auto_preset_by_values(volume, why);
+}
+
+std::string auto_preset_by_values(const Volume &volume, std::string &why)
 {
     const bool wide = scalar_bytes(volume.type) == 2;
     if (!wide) {

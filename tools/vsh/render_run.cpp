@@ -274,8 +274,8 @@ std::vector<uint8_t> opacity_table(const RenderScene &scene)
 // Normalizes slabs of a raw file: slices z0 .. z1-1 from a window holding them and their halo.
 class SlabNormalizer {
 public:
-    SlabNormalizer(const SlabInput &in, const vsh_normalize_params &params)
-        : in_(in), params_(params), reader_(in.path, in.dims, in.type, in.order)
+    SlabNormalizer(const SlabInput &in, const vsh_normalize_params &params, vsh_gradient_filter filter)
+        : in_(in), params_(params), filter_(filter), reader_(in.path, in.dims, in.type, in.order)
     {
     }
     uint32_t nz() const { return in_.dims[2]; }
@@ -293,13 +293,14 @@ public:
         v.ny = in_.dims[1];
         v.nz = w1 - w0;
         words.resize(plane() * (z1 - z0));
-        check(vsh_normalize_slab(&v, &params_, z0 - w0, z1 - w0, words.data(), words.size()), "vsh_normalize_slab",
-              in_.path);
+        check(vsh_normalize_slab_filtered(&v, &params_, filter_, z0 - w0, z1 - w0, words.data(), words.size()),
+              "vsh_normalize_slab", in_.path);
     }
 
 private:
     const SlabInput &in_;
     vsh_normalize_params params_;
+    vsh_gradient_filter filter_;
     RawSlabReader reader_;
     std::vector<uint8_t> raw_;
 };
@@ -309,9 +310,9 @@ private:
 // the words were written slice by slice to a scratch file, and slice k is read from it.
 class SlabStream {
 public:
-    SlabStream(const SlabInput &in, const vsh_normalize_params &params, const vsh_render_view &view,
-               const vsh_render_source &shading, bool progress)
-        : in_(in), norm_(in, params), view_(view), shading_(shading)
+    SlabStream(const SlabInput &in, const vsh_normalize_params &params, vsh_gradient_filter filter,
+               const vsh_render_view &view, const vsh_render_source &shading, bool progress)
+        : in_(in), norm_(in, params, filter), view_(view), shading_(shading)
     {
         if (view.axis != VSH_AXIS_Z)
             write_scratch(progress);
@@ -595,7 +596,10 @@ const std::vector<uint32_t> &RenderInput::packed()
         const vsh_volume view = v.view();
         const vsh_normalize_params p = scene_.params();
         packed_.resize(v.voxels());
-        check(vsh_normalize(&view, &p, packed_.data(), packed_.size()), "vsh_normalize", name_);
+        const auto start = std::chrono::steady_clock::now();
+        check(vsh_normalize_filtered(&view, &p, scene_.gradient_filter, packed_.data(), packed_.size()), "vsh_normalize",
+              name_);
+        normalize_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     return packed_;
 }
@@ -646,9 +650,11 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
 {
     // Without the opacity effect a material's alpha is its own at every magnitude (plan.h).
     RenderScene scene = input.scene();
-    if (!(s.effects & VSH_EFFECT_OPACITY))
+    if (!(s.effects & VSH_EFFECT_OPACITY)) {
         for (RenderMaterial &m : scene.materials)
             m.mag_lo = m.mag_hi = 0;
+        scene.gradient_table.clear();
+    }
     const std::string label = input.name() + " " + method_name(s.method);
     const auto dims = input.dims();
     if (s.lights.size() > VSH_PLAN_MAX_LIGHTS)
@@ -803,6 +809,8 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
                 x.a = m.a;
                 x.mag_lo = m.mag_lo;
                 x.mag_hi = m.mag_hi;
+                if (!scene.gradient_table.empty()) // a ramp that turns the opacity effect on; its table replaced below
+                    x.mag_lo = 0, x.mag_hi = 1;
                 plan_mats.push_back(x);
             }
             vsh_scene sc{};
@@ -826,6 +834,9 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
                 throw Error(label, "the shading plan rejects this scene (vsh_plan_workspace_size is 0)");
             plan_ws.resize(bytes / 4 + 1);
             check(vsh_plan_build(&plan, &sc, plan_ws.data(), bytes), "vsh_plan_build", label);
+            if (!scene.gradient_table.empty())
+                check(vsh_plan_set_opacity(&plan, scene.gradient_table.data(), scene.gradient_table.size()),
+                      "vsh_plan_set_opacity", label);
             have_plan = true;
             source.span = plan_span;
             source.span_ctx = &plan;
@@ -837,7 +848,8 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
         fn = vsh_render_shade_voxels;
         ctx = &source;
         if (input.streamed()) {
-            stream = std::make_unique<SlabStream>(input.slab(), scene.params(), result.view, source, s.progress);
+            stream = std::make_unique<SlabStream>(input.slab(), scene.params(), scene.gradient_filter, result.view, source,
+                                                  s.progress);
             fn = SlabStream::slice;
             ctx = stream.get();
             result.shading += ", streamed in slabs of " + std::to_string(input.slab().slab) + " slices"

@@ -100,6 +100,7 @@ public:
     const Volume &volume() const; // throws when only words are known
 
     const std::vector<uint32_t> &packed();                 // vsh_normalize (integer encoder)
+    double normalize_seconds() const { return normalize_seconds_; } // packed()'s vsh_normalize; 0 before it ran
     // The run-length volume of this classification (opacity: rows x 256 alphas, rle.h), built on
     // first use and again only when the classification changes; seconds: the build's time, 0
     // when the runs were kept.
@@ -114,6 +115,7 @@ private:
     std::optional<Volume> volume_;
     std::optional<SlabInput> slab_;
     std::vector<uint32_t> packed_;
+    double normalize_seconds_ = 0.0;
     std::vector<uint8_t> rle_opacity_;
     std::vector<uint32_t> rle_memory_;
     vsh_rle_volume rle_{};

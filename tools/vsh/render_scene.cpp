@@ -49,7 +49,8 @@ RenderMaterial material(const std::string &name, double ka, double kd, uint8_t r
 
 bool RenderScene::has_ramp() const
 {
-    return std::any_of(materials.begin(), materials.end(), [](const RenderMaterial &m) { return m.mag_hi != 0; });
+    return !gradient_table.empty()
+        || std::any_of(materials.begin(), materials.end(), [](const RenderMaterial &m) { return m.mag_hi != 0; });
 }
 
 vsh_normalize_params RenderScene::params() const
@@ -84,6 +85,8 @@ uint8_t RenderScene::alpha(uint32_t material, uint32_t magnitude) const
 {
     if (material >= materials.size())
         return 0;
+    if (!gradient_table.empty())
+        return gradient_table[size_t(material) * 256u + magnitude];
     const RenderMaterial &m = materials[material];
     if (m.mag_hi == 0 || magnitude >= m.mag_hi)
         return m.a;

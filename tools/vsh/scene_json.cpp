@@ -583,7 +583,7 @@ SceneFile parse_scene(const std::string &text, const std::filesystem::path &file
     const json doc = parse_strict(text, name);
     const Node root(name, doc, "");
     root.object({"description", "name", "volume", "classification", "materials", "lights", "view", "ambient", "sides",
-                 "effects", "depth_cue", "layout", "transfer"});
+                 "effects", "depth_cue", "layout", "transfer", "gradient_filter", "supersample"});
     SceneFile s;
     s.file = file;
     s.description = root.has("description") ? root.child("description").string() : std::string();
@@ -604,6 +604,10 @@ SceneFile parse_scene(const std::string &text, const std::filesystem::path &file
     read_classification(root.at("classification"), s);
     if (root.has("transfer"))
         read_transfer(root.child("transfer"), s);
+    if (root.has("gradient_filter"))
+        s.gradient_filter = root.child("gradient_filter").choice({"central", "sobel"});
+    if (root.has("supersample"))
+        s.supersample = uint32_t(root.child("supersample").integer(1, 4));
     if (root.has("lights"))
         read_lights(root.child("lights"), s);
     if (root.has("view")) {

@@ -90,6 +90,8 @@ struct SceneFile {
     vsh_uq15 depth_front = VSH_UQ15_ONE, depth_back = VSH_UQ15_ONE;
     vsh_layout layout = VSH_LAYOUT_QUARTER;
     TransferText transfer;                    // "transfer", checked; subjects name the file and key
+    std::string gradient_filter;              // "gradient_filter": "central" or "sobel"; empty: not given
+    uint32_t supersample = 0;                 // "supersample": 1 .. 4; 0: not given
 
     // The material of a scalar value by the ranges (the reference's own classification).
     uint32_t material_of(int32_t value) const;

@@ -113,12 +113,12 @@ struct CodeRamp {
     double factor = 1.0;
 };
 
+// LO:0,HI:A with A above 0: plan.h's own one-segment ramp (each material's mag_lo, mag_hi).
+bool one_segment(const std::vector<RampPoint> &g) { return g.size() == 2 && g[0].level == 0.0 && g[1].level > 0.0; }
+
 CodeRamp code_ramp(const std::vector<RampPoint> &g, uint8_t mag_shift)
 {
     const std::string subject = "--gradient-opacity";
-    if (g.size() != 2 || g[0].level != 0.0 || !(g[1].level > 0.0))
-        throw Error(subject, "the renderer's gradient ramp (plan.h) is 0 up to LO and rises linearly to A at HI: give "
-                             "LO:0,HI:A with A above 0, got " + ramp_text(g));
     const double unit = std::ldexp(1.0, mag_shift);
     const long lo = std::lround(g[0].value / unit), hi = std::lround(g[1].value / unit);
     if (lo < 0 || hi > 255 || lo >= hi)
@@ -130,6 +130,23 @@ CodeRamp code_ramp(const std::vector<RampPoint> &g, uint8_t mag_shift)
     c.hi = static_cast<uint8_t>(hi);
     c.factor = g[1].level;
     return c;
+}
+
+// Any other ramp: its points as magnitude codes round(M / 2^mag_shift), levels UQ1.15, for
+// transfer.h's vsh_tf_opacity_table (two points on one code make a step).
+std::vector<vsh_tf_point> code_points(const std::vector<RampPoint> &g, uint8_t mag_shift)
+{
+    const double unit = std::ldexp(1.0, mag_shift);
+    std::vector<vsh_tf_point> out;
+    for (const RampPoint &p : g) {
+        const long code = std::lround(p.value / unit);
+        if (code < 0 || code > 255)
+            throw Error("--gradient-opacity", "magnitudes must be 0 .. " + fixed(255 * unit, 0)
+                                                  + " value units per voxel (magnitude codes 0 .. 255, mag_shift "
+                                                  + std::to_string(mag_shift) + "), got " + ramp_text(g));
+        out.push_back({static_cast<int32_t>(code), uq15_level(p.level)});
+    }
+    return out;
 }
 
 } // namespace
@@ -299,7 +316,24 @@ void apply_transfer(RenderScene &scene, vsh_scalar type, const TransferSpec &spe
         scene.classification = "transfer function: " + how + "; " + std::to_string(classes.size())
                              + " materials (one per bin of the values between the ramps' first and last points)";
     }
-    if (!spec.gradient.empty()) {
+    if (!spec.gradient.empty() && !one_segment(spec.gradient)) {
+        const std::vector<vsh_tf_point> points = code_points(spec.gradient, scene.mag_shift);
+        std::vector<uint8_t> alpha;
+        for (RenderMaterial &m : scene.materials) {
+            alpha.push_back(m.a);
+            m.mag_lo = m.mag_hi = 0;
+        }
+        const uint32_t n = uint32_t(alpha.size());
+        scene.gradient_table.assign(vsh_tf_opacity_table_size(n), 0);
+        const vsh_status st = vsh_tf_opacity_table(alpha.data(), n, points.data(), uint32_t(points.size()),
+                                                   scene.gradient_table.data(), scene.gradient_table.size());
+        if (st != VSH_OK)
+            throw Error("--gradient-opacity", std::string("the library refused the ramp: ") + vsh_status_name(st));
+        std::string codes;
+        for (const vsh_tf_point &p : points)
+            codes += (codes.empty() ? "" : ",") + std::to_string(p.value) + ":" + fixed(p.level / double(VSH_UQ15_ONE), 3);
+        scene.classification += "; gradient opacity piecewise linear over magnitude codes " + codes;
+    } else if (!spec.gradient.empty()) {
         const CodeRamp c = code_ramp(spec.gradient, scene.mag_shift);
         for (RenderMaterial &m : scene.materials) {
             m.mag_lo = c.lo;

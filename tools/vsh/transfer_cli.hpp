@@ -48,8 +48,10 @@ std::vector<ColourPoint> colormap_over(const std::string &name, double lo, doubl
 // Replaces the scene's classification and materials by the spec's ramps (when it classifies) and
 // multiplies the gradient ramp in; keeps the spacing.  Precedence (docs/transfer.md): --opacity,
 // else --window's ramp (alpha 0 at centre - width/2 to 1 at centre + width/2); colour from
-// --color, else --colormap (over the window, else over the opacity ramp), else white.  The
-// gradient ramp must be LO:0,HI:A (plan.h's ramp: 0 up to LO, rising to A at HI, A after).
+// --color, else --colormap (over the window, else over the opacity ramp), else white.  A
+// gradient ramp LO:0,HI:A becomes plan.h's own per-material ramp (0 up to LO, rising to A at HI,
+// A after); any other one (M:A,... piecewise linear over the magnitude) the scene's
+// gradient_table, vsh_tf_opacity_table's product of each material's alpha and the ramp.
 void apply_transfer(RenderScene &scene, vsh_scalar type, const TransferSpec &spec);
 
 } // namespace vsh

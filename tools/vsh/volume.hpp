@@ -25,6 +25,7 @@ struct Volume {
     vsh_scalar type = VSH_SCALAR_U8;
     std::array<double, 3> aspect{1.0, 1.0, 1.0}; // voxel spacing x : y : z
     std::optional<std::array<std::array<double, 3>, 3>> patient_axes; // column a: unit direction of index axis a in LPS patient space (x left, y posterior, z superior); unset: unknown
+    std::string units;                           // the values' units as the header states them ("HU", ...); empty: not stated
     std::vector<uint8_t> bytes;                  // samples, x fastest, native byte order
 
     Volume() = default;
