@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "base/text_table.hpp"
+#include "base/value_units.hpp"
 #include "base/volume_stats.hpp"
 #include "io/generate.hpp"
 #include "scene/transfer_cli.hpp"
@@ -45,6 +46,22 @@ RenderScene make_mri_scene(const Volume &volume)
 }
 
 std::string auto_preset(const Volume &volume, std::string &why)
+{
+    if (names_hounsfield(volume.units)) {
+        why = "the header states the values' units: " + volume.units + " (Hounsfield units)";
+        return "ct-hu";
+    }
+    const std::string stated = volume.units.empty() ? "" : "the header's units '" + volume.units + "' are not HU; ";
+    if (!stated.empty()) {
+        std::string rest;
+        const std::string picked = auto_preset_by_values(volume, rest);
+        why = stated + rest;
+        return picked;
+    }
+    return auto_preset_by_values(volume, why);
+}
+
+std::string auto_preset_by_values(const Volume &volume, std::string &why)
 {
     const bool wide = scalar_bytes(volume.type) == 2;
     if (!wide) {
