@@ -379,6 +379,19 @@ static void test_normalize(void **state)
     BAD(VSH_ERR_RANGE, out, sizeof out, vsh_normalize_float(&v, &bp, out, NV));
     assert_int_equal(vsh_normalize(&v, &p, out, NV), VSH_OK);
     assert_int_equal(vsh_normalize_float(&v, &p, out, NV), VSH_OK);
+    /* the filtered entry points: the same checks, and RANGE for an unknown filter */
+    BAD(VSH_ERR_NULL, out, sizeof out, vsh_normalize_filtered(NULL, &p, VSH_GRADIENT_SOBEL, out, NV));
+    BAD(VSH_ERR_NULL, out, sizeof out, vsh_normalize_filtered(&v, NULL, VSH_GRADIENT_SOBEL, out, NV));
+    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_normalize_filtered(&v, &p, (vsh_gradient_filter)2, out, NV));
+    BAD(VSH_ERR_SIZE, out, sizeof out, vsh_normalize_filtered(&v, &p, VSH_GRADIENT_SOBEL, out, NV - 1u));
+    assert_int_equal(vsh_normalize_filtered(&v, &p, VSH_GRADIENT_SOBEL, out, NV), VSH_OK);
+    BAD(VSH_ERR_NULL, out, sizeof out, vsh_normalize_slab_filtered(&v, NULL, VSH_GRADIENT_SOBEL, 0, 1, out, NV));
+    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_normalize_slab_filtered(&v, &p, (vsh_gradient_filter)7, 0, 1, out, NV));
+    assert_int_equal(vsh_normalize_slab_filtered(&v, &p, VSH_GRADIENT_SOBEL, 0, 1, out, NV), VSH_OK);
+    BAD(VSH_ERR_NULL, g, sizeof g, vsh_gradient_filtered(NULL, p.weight_q8, VSH_GRADIENT_SOBEL, 0, 0, 0, g));
+    BAD(VSH_ERR_RANGE, g, sizeof g, vsh_gradient_filtered(&v, p.weight_q8, (vsh_gradient_filter)2, 0, 0, 0, g));
+    BAD(VSH_ERR_RANGE, g, sizeof g, vsh_gradient_filtered(&v, p.weight_q8, VSH_GRADIENT_SOBEL, NX, 0, 0, g));
+    assert_int_equal(vsh_gradient_filtered(&v, p.weight_q8, VSH_GRADIENT_SOBEL, 1, 1, 1, g), VSH_OK);
     {
         vsh_float_voxel *fv = tu_alloc(NV * sizeof *fv);
         vsh_trad_voxel *qv = tu_alloc(NV * sizeof *qv);
@@ -755,6 +768,27 @@ static void test_plan(void **state)
     BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_plan_shade_traced(&plan, NULL, rgba, 4));
     assert_int_equal(vsh_plan_shade_traced(&plan, vox, NULL, 4), VSH_ERR_NULL);
     assert_int_equal(vsh_plan_shade(&plan, vox, rgba, 4), VSH_OK);
+    {   /* vsh_plan_set_opacity: the caller's table replaces the plan's; nothing changes on an error */
+        static uint8_t op[VSH_MAX_MATERIALS * 256u];
+        const size_t need_op = ((size_t)plan.material_mask + 1u) * 256u;
+        vsh_plan before = plan, flat;
+        vsh_scene s2 = f.scene;
+        size_t b2;
+        void *ws2;
+        assert_int_equal(vsh_plan_set_opacity(NULL, op, sizeof op), VSH_ERR_NULL);
+        assert_int_equal(vsh_plan_set_opacity(&plan, NULL, sizeof op), VSH_ERR_NULL);
+        assert_int_equal(vsh_plan_set_opacity(&plan, op, need_op - 1u), VSH_ERR_SIZE);
+        assert_memory_equal(&before, &plan, sizeof plan);
+        s2.effects = VSH_EFFECTS_ALL & ~VSH_EFFECT_OPACITY;
+        b2 = vsh_plan_workspace_size(&s2);
+        ws2 = tu_alloc(b2 ? b2 : 4u);
+        assert_int_equal(vsh_plan_build(&flat, &s2, ws2, b2), VSH_OK);
+        assert_int_equal(vsh_plan_set_opacity(&flat, op, sizeof op), VSH_ERR_RANGE);
+        assert_int_equal(vsh_plan_set_opacity(&plan, op, need_op), VSH_OK);
+        assert_ptr_equal(plan.opacity, op);
+        free(ws2);
+        plan = before;
+    }
     /* cannot fail: NULL is 1.0, out of range slices are the front's factor */
     assert_int_equal(vsh_plan_depth_factor(NULL, 0, 10), VSH_UQ15_ONE);
     assert_int_equal(vsh_plan_depth_factor(&plan, 0, 1), VSH_UQ15_ONE);

@@ -229,7 +229,7 @@ Volume read_nrrd(const std::string &path)
         throw Error(path, "Teem's element count does not match the axes");
     // Teem has already converted the samples to this host's byte order.
     std::memcpy(v.bytes.data(), n->data, v.bytes.size());
-    v.patient_axes = nrrd_patient_axes(path, *n, first, axes);
+    v.patient_axes = nrrd_patient_axes(path, *n, s.first, s.axes);
     if (n->sampleUnits) { // the NRRD field "sample units"; Teem writes it quoted and reads the quotes back
         v.units = n->sampleUnits;
         if (v.units.size() >= 2 && v.units.front() == '"' && v.units.back() == '"')
