@@ -10,13 +10,13 @@
 #include <utility>
 
 #include "base/error.hpp"
+#include "base/fixed_point.hpp"
 #include "frames_volpack.hpp"
 #include "progress_line.hpp"
 
 namespace vsh::bench {
 namespace {
 
-vsh_uq15 uq15(double k) { return vsh_uq15(std::lround(k * VSH_UQ15_ONE)); }
 
 // A voxel VolPack keeps (its opacity reaches VP_MIN_VOXEL_OPACITY) is kept here, nothing else.
 bool volpack_keeps(const FrameVolume &v, uint32_t m, uint32_t g) { return v.opacity(m, g) >= frames_min_opacity; }
@@ -99,8 +99,8 @@ void VolshadeFrames::build_plan_scene()
     for (uint32_t m = 0; m < 256; ++m) {
         vsh_scene_material &s = plan_materials_[m];
         std::memset(&s, 0, sizeof s);
-        s.ka = uq15(frame_ka);
-        s.kd = uq15(frame_kd);
+        s.ka = to_uq15(frame_ka);
+        s.kd = to_uq15(frame_kd);
         s.ks = 0;
         s.shininess = 1;
         s.r = frame_colour[0];
@@ -146,8 +146,8 @@ void VolshadeFrames::build_table_shader(const LayoutTables &tables)
 {
     std::vector<vsh_material> m(256);
     for (uint32_t i = 0; i < 256; ++i) {
-        m[i].ka = uq15(frame_ka);
-        m[i].kd = uq15(frame_kd);
+        m[i].ka = to_uq15(frame_ka);
+        m[i].kd = to_uq15(frame_kd);
         m[i].r = frame_colour[0];
         m[i].g = frame_colour[1];
         m[i].b = frame_colour[2];

@@ -131,7 +131,7 @@ std::vector<vsh_tf_point> code_points(const std::vector<RampPoint> &g, uint8_t m
             throw Error("--gradient-opacity", "magnitudes must be 0 .. " + fixed(255 * unit, 0)
                                                   + " value units per voxel (magnitude codes 0 .. 255, mag_shift "
                                                   + std::to_string(mag_shift) + "), got " + ramp_text(g));
-        out.push_back({static_cast<int32_t>(code), uq15_level(p.level)});
+        out.push_back({static_cast<int32_t>(code), to_uq15(p.level)});
     }
     return out;
 }
