@@ -96,6 +96,7 @@ const char *family_name(Family f)
 {
     switch (f) {
     case Family::floor: return "floor";
+    case Family::lookup_floor: return "lookup floor";
     case Family::traditional: return "traditional";
     case Family::table: return "table (never rebuilt)";
     case Family::per_light: return "per-light table (rebuilt per move)";
@@ -121,7 +122,7 @@ Analysis analyse(const std::vector<VolumeInputs> &volumes, const Collector &coll
         s.notes = in.accuracy->notes;
         a.volumes.push_back(s);
 
-        double floor_ns = 0;
+        double floor_ns = 0, lookup_floor_ns = 0;
         for (const auto &m : in.run->methods) {
             const Measured *shade = collector.find(shade_name(v.label, m->name()));
             if (!shade)
@@ -137,6 +138,8 @@ Analysis analyse(const std::vector<VolumeInputs> &volumes, const Collector &coll
                 k.accuracy = acc->second;
             if (m->family() == Family::floor)
                 floor_ns = shade->per_voxel.median;
+            if (m->family() == Family::lookup_floor)
+                lookup_floor_ns = shade->per_voxel.median;
             a.kernels.push_back(k);
 
             const Measured *scenario = collector.find(move_name(v.label, m->name()));
@@ -153,9 +156,14 @@ Analysis analyse(const std::vector<VolumeInputs> &volumes, const Collector &coll
                 a.moves.push_back(r);
             }
         }
-        for (KernelRow &k : a.kernels)
-            if (k.volume == v.label && floor_ns > 0 && k.shade.per_voxel.median > 0)
+        for (KernelRow &k : a.kernels) {
+            if (k.volume != v.label || k.shade.per_voxel.median <= 0)
+                continue;
+            if (floor_ns > 0)
                 k.fraction_of_floor = floor_ns / k.shade.per_voxel.median;
+            if (lookup_floor_ns > 0)
+                k.fraction_of_lookup_floor = lookup_floor_ns / k.shade.per_voxel.median;
+        }
 
         // Crossovers: each per-light method against the fastest never-rebuilt table kernel.
         const KernelRow *never = fastest(a, v.label, [](const KernelRow &k) {
@@ -186,6 +194,18 @@ Analysis analyse(const std::vector<VolumeInputs> &volumes, const Collector &coll
             if (never)
                 t.measured += beside(fixed(100.0 * never->fraction_of_floor, 1) + "%");
             a.targets.push_back(t);
+
+            if (lookup_floor_ns > 0) {
+                Target l;
+                l.name = v.label + ": best volshade kernel at >= 80% of the lookup floor's throughput (issue 19)";
+                l.met = best->fraction_of_lookup_floor >= 0.8;
+                l.measured = best->name + " at " + fixed(100.0 * best->fraction_of_lookup_floor, 1) + "% (" +
+                             fixed(best->shade.per_voxel.median, 3) + " vs lookup floor " + fixed(lookup_floor_ns, 3) +
+                             " ns/voxel)";
+                if (never)
+                    l.measured += beside(fixed(100.0 * never->fraction_of_lookup_floor, 1) + "%");
+                a.targets.push_back(l);
+            }
         }
         if (best && vp) {
             Target t;

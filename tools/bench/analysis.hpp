@@ -15,6 +15,7 @@ struct KernelRow {
     std::string volume, name, family, timed;
     Measured shade;               // per-voxel figures of "<volume>/shade/<name>"
     double fraction_of_floor = 0; // floor's median ns/voxel / this one's: the share of the floor's throughput
+    double fraction_of_lookup_floor = 0; // the same against the lookup floor (two dependent loads per voxel)
     Accuracy accuracy;
 };
 

@@ -13,7 +13,8 @@
 namespace vsh::bench {
 
 enum class Family {
-    floor,       // moves the bytes, shades nothing
+    floor,        // moves the bytes, shades nothing
+    lookup_floor, // the bytes plus the two dependent table loads every table kernel needs, nothing else
     traditional, // a dot product per voxel, nothing to rebuild
     table,       // the paper's tables: a light move shifts indices, nothing is rebuilt
     per_light,   // a per-light table rebuilt at every light move (lut, VolPack)
@@ -48,7 +49,7 @@ private:
     std::string timed_;
 };
 
-// floor, trad_float, trad_fixed, paper768, paper128, quarter, lut, in that order.  The volume and
+// floor, lookup_floor, trad_float, trad_fixed, paper768, paper128, quarter, lut, in that order.  The volume and
 // the tables must outlive the methods.
 std::vector<std::unique_ptr<Method>> make_volshade_methods(const BenchVolume &volume, const LayoutTables &tables);
 

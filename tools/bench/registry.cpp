@@ -57,7 +57,7 @@ void register_volume(VolumeRun &run, const LightSetup &headline, const std::vect
             ->MinTime(plan.min_time)
             ->Unit(benchmark::kMillisecond);
 
-        if (m->family() == Family::floor)
+        if (m->family() == Family::floor || m->family() == Family::lookup_floor)
             continue;
 
         // One light move, alternating between two directions: offsets only, or a table rebuild.

@@ -21,18 +21,20 @@ void print_volume(std::ostream &out, const VolumeSummary &v, const Analysis &a)
     out << "\n== " << v.label << ": " << v.dims << ", spacing " << v.aspect << ", " << v.voxels << " voxels, "
         << v.nonzero << " with a non-zero gradient\n   source: " << v.source << "\n\n";
 
-    TextTable t({"kernel", "ns/voxel", "min-max", "cv", "of floor", "RMSE N·L", "max N·L", "RMSE RGB", "max RGB"});
+    TextTable t({"kernel", "ns/voxel", "min-max", "cv", "of floor", "of lookup floor", "RMSE N·L", "max N·L", "RMSE RGB", "max RGB"});
     for (const KernelRow &k : a.kernels) {
         if (k.volume != v.label)
             continue;
         const bool nl = k.accuracy.has_nl;
         t.add({k.name, fixed(k.shade.per_voxel.median, 3), range(k.shade.per_voxel, 3),
-               percent(k.shade.per_voxel.cv, 1), percent(k.fraction_of_floor, 1), nl ? fixed(k.accuracy.nl.rmse, 5) : "-",
+               percent(k.shade.per_voxel.cv, 1), percent(k.fraction_of_floor, 1),
+               percent(k.fraction_of_lookup_floor, 1), nl ? fixed(k.accuracy.nl.rmse, 5) : "-",
                nl ? fixed(k.accuracy.nl.max, 4) : "-", nl ? fixed(k.accuracy.rgb.rmse, 3) : "-",
                nl ? fixed(k.accuracy.rgb.max, 0) : "-"});
     }
     out << "   per-voxel shading, whole volume per iteration (median of the repetitions; \"of floor\" = the floor's\n"
-           "   median time / this kernel's = its share of the floor's throughput; errors against the exact-normal\n"
+           "   median time / this kernel's = its share of the floor's throughput; \"of lookup floor\" the same against\n"
+           "   the lookup floor (voxel, offset-table and output-table loads, one store); errors against the exact-normal\n"
            "   float reference over the voxels with a non-zero gradient)\n";
     t.print(out);
     out << "   normal-code accuracy, RMS error of max(0, N·L) against exact normals (same voxels, same light):\n"
@@ -87,10 +89,10 @@ void print_markdown(std::ostream &out, const Analysis &a, const RunInfo &info)
         << " interleaved repetitions.\n\n";
     out << "| kernel |";
     for (const std::string &v : volumes)
-        out << " " << v << " ns/voxel | of floor | RMSE N·L |";
+        out << " " << v << " ns/voxel | of floor | of lookup floor | RMSE N·L |";
     out << "\n|---|";
     for (size_t i = 0; i < volumes.size(); ++i)
-        out << "---:|---:|---:|";
+        out << "---:|---:|---:|---:|";
     out << "\n";
     std::vector<std::string> names;
     for (const KernelRow &k : a.kernels)
@@ -104,10 +106,11 @@ void print_markdown(std::ostream &out, const Analysis &a, const RunInfo &info)
                 if (k.volume == v && k.name == n)
                     row = &k;
             if (!row) {
-                out << " - | - | - |";
+                out << " - | - | - | - |";
                 continue;
             }
             out << " " << fixed(row->shade.per_voxel.median, 3) << " | " << percent(row->fraction_of_floor, 0) << " | "
+                << percent(row->fraction_of_lookup_floor, 0) << " | "
                 << (row->accuracy.has_nl ? fixed(row->accuracy.nl.rmse, 4) : "-") << " |";
         }
         out << "\n";

@@ -30,6 +30,7 @@ json kernel(const KernelRow &k)
               {"ns_per_voxel_spread", spread(k.shade.per_voxel, 1.0)},
               {"wall_s_per_pass_spread", spread(k.shade.wall_seconds, 1.0)},
               {"fraction_of_floor", k.fraction_of_floor},
+              {"fraction_of_lookup_floor", k.fraction_of_lookup_floor},
               {"repetitions", k.shade.repetitions},
               {"iterations_per_repetition", k.shade.iterations},
               {"ns_per_voxel_samples", k.shade.samples_ns}};

@@ -1,7 +1,8 @@
-// volshade_methods.cpp - the floor and volshade's kernels (trad_float, trad_fixed, paper768, paper128, quarter, lut, lut_levels, and the reference loops *_ref) as Methods.
+// volshade_methods.cpp - the floors and volshade's kernels (trad_float, trad_fixed, paper768, paper128, quarter, lut, lut_levels, and the reference loops *_ref) as Methods.
 #include <algorithm>
 
 #include "floor_pass.hpp"
+#include "lookup_floor.hpp"
 #include "method.hpp"
 
 namespace vsh::bench {
@@ -124,6 +125,13 @@ private:
 
 using KernelFn = void (*)(const vsh_shader *, const uint32_t *, uint32_t *, size_t);
 
+// The lookup floor over a LUT shader with its level table: its offsets index row 0 of the material
+// table (the material row is left out: that is arithmetic, not a load).
+void lookup_floor_kernel(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    lookup_floor_pass(in, out, n, s->lut_levels, s->materials);
+}
+
 struct TableSpec {
     const char *name;
     vsh_kernel kernel;
@@ -154,10 +162,23 @@ const TableSpec table_specs[] = {
     {"lut_ref", VSH_KERNEL_LUT, lut_source_layout, vsh_kernel_lut_ref, "reference loop of lut", false},
 };
 
+const TableSpec lookup_floor_spec = {
+    "lookup_floor", VSH_KERNEL_LUT, lut_source_layout, lookup_floor_kernel,
+    "loads the packed voxel, its entry of lut_levels' 65,536-entry offset table, the material word at that offset "
+    "(row 0), stores it; indexing only, 4 voxels per iteration (the least any table kernel does)",
+    true};
+
+Family family_of(const TableSpec &spec)
+{
+    if (spec.fn == lookup_floor_kernel)
+        return Family::lookup_floor;
+    return spec.kernel == VSH_KERNEL_LUT ? Family::per_light : Family::table;
+}
+
 class TableMethod final : public Method {
 public:
     TableMethod(const BenchVolume &v, const LayoutTables &tables, const TableSpec &spec)
-        : Method(spec.name, spec.kernel == VSH_KERNEL_LUT ? Family::per_light : Family::table, spec.timed),
+        : Method(spec.name, family_of(spec), spec.timed),
           v_(v), fn_(spec.fn)
     {
         vsh_shader_config config{};
@@ -189,6 +210,8 @@ public:
     void shade(uint32_t *rgba) override { fn_(&shader_, v_.packed.data(), rgba, v_.voxels()); }
     bool nl(std::vector<double> &out) override
     {
+        if (family() == Family::lookup_floor)
+            return false; // shades nothing
         nl_in_batches<vsh_q14>(v_.voxels(), out, [&](size_t first, size_t m, vsh_q14 *batch) {
             check(vsh_shade_nl(&shader_, v_.packed.data() + first, batch, m), "vsh_shade_nl", name());
         });
@@ -209,6 +232,7 @@ std::vector<std::unique_ptr<Method>> make_volshade_methods(const BenchVolume &vo
 {
     std::vector<std::unique_ptr<Method>> out;
     out.push_back(std::make_unique<FloorMethod>(volume));
+    out.push_back(std::make_unique<TableMethod>(volume, tables, lookup_floor_spec));
     out.push_back(std::make_unique<TradFloatMethod>(volume));
     out.push_back(std::make_unique<TradFixedMethod>(volume));
     for (const TableSpec &spec : table_specs)
