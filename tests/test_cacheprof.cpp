@@ -276,6 +276,13 @@ void test_base_cycles(void **)
     r.regions[index_of(Region::voxels)].fills = 4;
     r.regions[index_of(Region::tables)].fills = 2;
     assert_true(std::fabs(r.cycles_per_voxel(m) - (61.5 + 1.5 * 10.0)) < 1e-12);
+    // A 16-byte line is a 4-word block refill: the first word's penalty plus 3 further words.
+    m.refill_word = 2.0;
+    r.cache.line_bytes = 16;
+    assert_true(std::fabs(m.fill_penalty(16) - 16.0) < 1e-12);
+    assert_true(std::fabs(r.cycles_per_voxel(m) - (61.5 + 1.5 * 16.0)) < 1e-12);
+    r.cache.line_bytes = 4;
+    assert_true(std::fabs(r.cycles_per_voxel(m) - (61.5 + 1.5 * 10.0)) < 1e-12);
 }
 
 void test_caches_and_summary(void **)

@@ -121,11 +121,21 @@ private:
     uint64_t accesses_ = 0, other_ = 0;
 };
 
-// Cycles per voxel = base cycles of the layout's kernel + misses per voxel * miss penalty.
+// Cycles per voxel = base cycles of the layout's kernel + misses per voxel * the penalty of one
+// line fill.  A fill of a one-word line costs miss_penalty; a multi-word block refill (an R3000A
+// system configured for 4-word D-cache refill) delivers the first word after miss_penalty and each
+// further word refill_word cycles later, and the CPU waits for the whole line: 16-byte lines cost
+// miss_penalty + 3 * refill_word.  Both are stated assumptions (no classic system's figures are
+// confirmed: a few to about 10 cycles).
 struct CycleModel {
     double miss_penalty = 6.0;
+    double refill_word = 1.0;
     std::map<std::string, double> base; // per layout name
     double base_of(const std::string &layout) const;
+    double fill_penalty(uint32_t line_bytes) const
+    {
+        return miss_penalty + (line_bytes > 4 ? double(line_bytes / 4 - 1) * refill_word : 0.0);
+    }
 };
 
 // The documented defaults (MIPS I cycles per voxel with no miss; see cmd_cacheprof.cpp's help).
@@ -180,7 +190,7 @@ struct ProfileRow {
     double miss_rate() const { return accesses() ? double(misses()) / double(accesses()) : 0.0; }
     double cycles_per_voxel(const CycleModel &model) const
     {
-        return model.base_of(layout) + misses_per_voxel() * model.miss_penalty;
+        return model.base_of(layout) + misses_per_voxel() * model.fill_penalty(cache.line_bytes);
     }
 };
 

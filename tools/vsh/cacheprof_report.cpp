@@ -183,7 +183,9 @@ void print_report(std::ostream &out, const ReportContext &ctx, const std::vector
     out << "miss = a line fill (a load miss; with write-allocate also a store miss), what stalls an in-order CPU; "
            "stores that miss a no-allocate cache go to memory through the write buffer and are counted apart "
            "(write-around), never as misses\n";
-    out << "cycles/voxel = base + misses/voxel x " << fixed(m.miss_penalty, 1) << " (miss penalty); base cycles/voxel "
+    out << "cycles/voxel = base + misses/voxel x the fill penalty: " << fixed(m.miss_penalty, 1)
+        << " cycles for a 4 B line (miss penalty), " << fixed(m.fill_penalty(16), 1) << " for a 16 B block refill ("
+        << fixed(m.refill_word, 1) << " per further word); base cycles/voxel "
            "(MIPS I, all hits):";
     for (const std::string &l : layouts)
         out << " " << l << " " << fixed(m.base_of(l), 1);
@@ -318,12 +320,13 @@ nlohmann::json report_json(const ReportContext &ctx, const std::vector<ProfileRo
     doc["tool"] = "vsh cacheprof";
     doc["sides"] = ctx.sides;
     doc["miss_penalty"] = m.miss_penalty;
+    doc["refill_word"] = m.refill_word;
     doc["base_cycles"] = m.base;
     doc["definitions"] = {
         {"misses_per_voxel", "line fills per voxel: load misses, plus store misses where the cache allocates on write"},
         {"miss_rate", "misses / accesses"},
         {"write_arounds_per_voxel", "stores that missed a no-allocate cache (to memory via the write buffer, no stall)"},
-        {"cycles_per_voxel", "base_cycles + misses_per_voxel * miss_penalty"},
+        {"cycles_per_voxel", "base_cycles + misses_per_voxel * (miss_penalty + (line_bytes / 4 - 1) * refill_word)"},
         {"lines_touched", "distinct lines of the tables, LUT and material table touched, at the cache's line size"},
         {"placement", "naive: regions back to back; aligned: tables resident at a way boundary, streams coloured into "
                       "the sets the tables do not use"}};

@@ -29,7 +29,7 @@ struct ProfileSummary {
     double miss_rate = 0, write_arounds = 0, writebacks = 0; // per voxel except miss_rate
     std::array<double, region_count> region_misses{};         // per voxel
 
-    double cycles(const CycleModel &m) const { return m.base_of(layout) + misses * m.miss_penalty; }
+    double cycles(const CycleModel &m) const { return m.base_of(layout) + misses * m.fill_penalty(cache.line_bytes); }
     bool fits() const { return table_bytes + material_bytes <= cache.size_bytes; }
 };
 

@@ -42,8 +42,11 @@ const char *const help_footer = R"(What is measured
   fetch and the LUT's per-light rebuild are not simulated.
 
 Cycles
-  cycles/voxel = base + misses/voxel x --miss-penalty.  Default base cycles per voxel are the
-  MIPS I kernels with every access hitting, measured once: qemu-mips exec traces of the
+  cycles/voxel = base + misses/voxel x the fill penalty: --miss-penalty for a 4-byte line, and
+  for a line of k words (a block refill, as an R3000A system configured for 4-word D-cache
+  refill) --miss-penalty + (k - 1) x --refill-word, the CPU waiting for the whole line: 16-byte
+  lines cost 6 + 3 x 1 = 9 cycles by default.  Both are assumptions.
+  Default base cycles per voxel are the MIPS I kernels with every access hitting, measured once: qemu-mips exec traces of the
   r3000-be kernels over 16,384 voxels of the sphere's and the CT head's middle slices
   (one-sided, light 0.3,0.5,0.81), costed with tools/vsh/r3000_model (one cycle per
   instruction, 12-cycle MULT->MFLO interlock, R3010 FPU latencies), mean of the two volumes:
@@ -131,7 +134,10 @@ CLI::App *add_cacheprof_command(CLI::App &app, CacheprofOptions &o)
         ->capture_default_str();
     c->add_option("--placement", o.placement, "arena placement: naive, aligned or both")->capture_default_str();
     c->add_option("--layouts", o.layouts, "comma-separated layouts to profile")->capture_default_str();
-    c->add_option("--miss-penalty", o.miss_penalty, "cycles per miss in cycles/voxel")->capture_default_str();
+    c->add_option("--miss-penalty", o.miss_penalty, "cycles per miss of a 4-byte line (the first word of a longer one)")
+        ->capture_default_str();
+    c->add_option("--refill-word", o.refill_word, "cycles per further word of a multi-word line fill (see Cycles)")
+        ->capture_default_str();
     c->add_option("--base-cycles", o.base_cycles,
                   "LAYOUT=CYCLES,... base cycles per voxel with no miss, over the defaults (see below)");
     c->add_flag("--json", o.json, "print one JSON document instead of the tables");
@@ -147,6 +153,8 @@ void run_cacheprof(const CacheprofOptions &o)
     const vsh_sides sides = o.two_sided ? VSH_TWO_SIDED : VSH_ONE_SIDED;
     if (!(o.miss_penalty >= 0.0) || !std::isfinite(o.miss_penalty))
         throw Error("--miss-penalty", "must be a non-negative number of cycles");
+    if (!(o.refill_word >= 0.0) || !std::isfinite(o.refill_word))
+        throw Error("--refill-word", "must be a non-negative number of cycles");
     if (o.sweep < 0 || o.sweep > 4096)
         throw Error("--sweep", "must be 0 (use --light) or 1 ... 4096 directions, got " + std::to_string(o.sweep));
     if (o.jobs < 0)
@@ -172,6 +180,7 @@ void run_cacheprof(const CacheprofOptions &o)
 
     ReportContext ctx;
     ctx.model.miss_penalty = o.miss_penalty;
+    ctx.model.refill_word = o.refill_word;
     ctx.model.base = default_base_cycles();
     parse_base_cycles(o.base_cycles, "--base-cycles", ctx.model.base);
     ctx.sides = o.two_sided ? "two-sided |N·L|" : "one-sided max(0, N·L)";

@@ -19,6 +19,7 @@ struct CacheprofOptions {
     std::string placement = "both";
     std::string layouts = "paper768,paper128,quarter,lut,trad_fixed,trad_float";
     double miss_penalty = 6.0;
+    double refill_word = 1.0; // cycles per further word of a multi-word line fill (a 16 B line has 3 more)
     std::string base_cycles; // LAYOUT=N,... over the defaults
     bool json = false;
     std::string plot;        // PNG path, empty: none

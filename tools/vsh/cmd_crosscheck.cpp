@@ -71,6 +71,8 @@ void check_options(const CrosscheckOptions &o)
                                           + std::to_string(o.trace_voxels));
     if (o.miss_penalty < 0 || o.miss_penalty > 1000)
         throw Error("--miss-penalty", "must be 0 .. 1000 cycles, got " + std::to_string(o.miss_penalty));
+    if (o.refill_word < 0 || o.refill_word > 1000)
+        throw Error("--refill-word", "must be 0 .. 1000 cycles, got " + std::to_string(o.refill_word));
     if (o.jobs < 1 || o.jobs > 64)
         throw Error("--jobs", "must be 1 .. 64, got " + std::to_string(o.jobs));
     for (const std::string &v : split_list(o.volumes))
@@ -126,6 +128,10 @@ CLI::App *add_crosscheck_command(CLI::App &app, CrosscheckOptions &o)
         ->capture_default_str();
     c->add_option("--miss-penalty", o.miss_penalty, "R3000 data-cache miss penalty in cycles (an assumption)")
         ->capture_default_str();
+    c->add_option("--refill-word", o.refill_word,
+                  "cycles per further word of a 16-byte (4-word) block refill: such a miss costs "
+                  "--miss-penalty + 3 x this (an assumption)")
+        ->capture_default_str();
     c->add_option("--cache-slices", o.cache_slices,
                   "evenly spaced slices the data-cache simulator shades per volume (0: all)")
         ->capture_default_str();
@@ -162,6 +168,7 @@ void run_crosscheck(const CrosscheckOptions &o)
     tc.qemu = o.qemu;
     tc.jobs = o.jobs;
     tc.model.miss_penalty = o.miss_penalty;
+    tc.model.refill_word = o.refill_word;
     std::optional<Target> target;
     if (!o.no_target)
         target.emplace(tc); // fails now, before the long host half, if the runners are missing

@@ -44,6 +44,7 @@ struct CrosscheckOptions {
     int runs = 11;
     size_t trace_voxels = 65536;
     int miss_penalty = 6;
+    int refill_word = 1; // cycles per further word of a 16-byte block refill
     uint32_t cache_slices = 8; // slices the data-cache simulator shades (0: all)
     bool no_cache_sim = false;
     int jobs = 2;

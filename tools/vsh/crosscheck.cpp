@@ -295,12 +295,17 @@ VolumeFigures measure_host(const Scene &scene, const HostSetup &setup)
         const CacheMisses m = simulate_r3000_misses(scene, *setup.light, setup.sides, *setup.tables, names,
                                                     setup.cache_slices);
         v.cache = m.cache;
+        v.cache16 = m.cache16;
         v.cache_sampling = m.sampling;
         for (KernelFigures &k : v.kernels) {
             if (const auto it = m.naive.find(k.name); it != m.naive.end())
                 k.misses_naive = it->second;
             if (const auto it = m.aligned.find(k.name); it != m.aligned.end())
                 k.misses_aligned = it->second;
+            if (const auto it = m.naive16.find(k.name); it != m.naive16.end())
+                k.misses16_naive = it->second;
+            if (const auto it = m.aligned16.find(k.name); it != m.aligned16.end())
+                k.misses16_aligned = it->second;
         }
     }
 

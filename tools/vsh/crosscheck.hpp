@@ -74,6 +74,7 @@ struct KernelFigures {
     double input_words = 0.0;       // words of voxel input per voxel (streamed-miss estimate)
     // Data-cache misses per voxel from the cache simulator (crosscheck_cache.hpp), per placement.
     std::optional<double> misses_naive, misses_aligned;
+    std::optional<double> misses16_naive, misses16_aligned; // the same cache with 16-byte lines
 };
 
 struct VolumeFigures {
@@ -87,6 +88,7 @@ struct VolumeFigures {
     // every table kernel rounds it before the colour: the RGB a table kernel can reach at best.
     Fidelity levels_nl, levels_rgb;
     std::vector<KernelFigures> kernels;
+    std::string cache16;               // the same cache with 16-byte lines
     std::string cache, cache_sampling; // the simulated data cache, and what it was fed (empty: not run)
     std::filesystem::path sample_file, job_file;             // the traced sample
     std::filesystem::path setup_sample_file, setup_job_file; // one voxel: light moves, material tables

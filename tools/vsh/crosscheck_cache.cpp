@@ -1,4 +1,4 @@
-// crosscheck_cache.cpp - one call into the cache profiler per kernel, for the R3000 cache only.
+// crosscheck_cache.cpp - one call into the cache profiler per kernel, for the R3000 cache with 4- and 16-byte lines.
 #include "crosscheck_cache.hpp"
 
 #include <algorithm>
@@ -16,11 +16,14 @@ CacheMisses simulate_r3000_misses(const Scene &scene, const LightSetup &light, v
     r3000.line_bytes = 4;
     r3000.ways = 1;
     r3000.policy = WritePolicy::write_through_no_allocate;
-    const std::vector<CacheConfig> caches = {r3000};
+    CacheConfig r3000_16 = r3000;
+    r3000_16.line_bytes = 16;
+    const std::vector<CacheConfig> caches = {r3000, r3000_16};
     const std::vector<Placement> placements = {Placement::naive, Placement::aligned};
 
     CacheMisses m;
     m.cache = r3000.describe();
+    m.cache16 = r3000_16.describe();
     progress(scene.volume.name + ": data-cache simulation (" + m.cache + ")");
     const VolumeSample sample = sample_volume(scene, slices);
     m.sampling = sample.sampling();
@@ -28,8 +31,13 @@ CacheMisses simulate_r3000_misses(const Scene &scene, const LightSetup &light, v
     for (const std::string &k : kernels) {
         if (std::find(known.begin(), known.end(), k) == known.end())
             continue;
-        for (const ProfileRow &row : profile_layout(sample, k, light, 0, sides, tables, caches, placements))
-            (row.placement == Placement::naive ? m.naive : m.aligned)[k] = row.misses_per_voxel();
+        for (const ProfileRow &row : profile_layout(sample, k, light, 0, sides, tables, caches, placements)) {
+            const bool naive = row.placement == Placement::naive;
+            if (row.cache.line_bytes == 16)
+                (naive ? m.naive16 : m.aligned16)[k] = row.misses_per_voxel();
+            else
+                (naive ? m.naive : m.aligned)[k] = row.misses_per_voxel();
+        }
     }
     return m;
 }

@@ -63,6 +63,19 @@ double sim_cycles(const KernelFigures &k, const r3000::CostModel &m, bool aligne
     return traced(&k) && misses ? r3000::with_misses(core_cycles(k), *misses, m) : nan;
 }
 
+// Core cycles plus the simulator's misses with 16-byte lines, each a 4-word block refill.
+double sim16_cycles(const KernelFigures &k, const r3000::CostModel &m, bool aligned = false)
+{
+    const std::optional<double> &misses = aligned ? k.misses16_aligned : k.misses16_naive;
+    return traced(&k) && misses ? core_cycles(k) + *misses * r3000::fill_penalty(16, m) : nan;
+}
+
+// "a [b]": a figure and, when known, its aligned-placement twin in brackets.
+std::string with_aligned(double naive, double aligned, int decimals)
+{
+    return num(naive, decimals) + (std::isnan(aligned) ? std::string() : " [" + num(aligned, decimals) + "]");
+}
+
 // The modelled R3000 cycles per voxel: with the simulator's misses when it ran, else the stream estimate.
 double modelled(const KernelFigures &k, const r3000::CostModel &m)
 {
@@ -217,9 +230,12 @@ void print_times(std::ostream &out, const VolumeFigures &v, const RunInfo &info)
            "MIPS I trace (r3000_model.hpp): core = no cache miss; +misses = the cache simulator's misses";
     if (!v.cache.empty())
         out << " (" << v.cache << ", cold, " << v.cache_sampling << "; naive placement, aligned in brackets)";
-    out << " x " << info.model.miss_penalty << " cycles; +stream = one assumed miss per streamed input word\n";
+    out << " x " << info.model.miss_penalty << " cycles; 16B = the same cache with 16-byte lines, a miss a 4-word "
+           "block refill of "
+        << r3000::fill_penalty(16, info.model) << " cycles (" << info.model.miss_penalty << " + 3 x "
+        << info.model.refill_word << "); +stream = one assumed miss per streamed input word\n";
     TextTable t({"kernel", "host ns", "[min - max]", "instr", "loads", "nops", "stalls", "R3000 core", "misses",
-                 "R3000 +misses", "+stream", "us @40MHz"});
+                 "R3000 +misses", "16B misses", "R3000 16B", "+stream", "us @40MHz"});
     for (const KernelFigures &k : v.kernels) {
         const bool tr = traced(&k);
         const TraceCounts &c = k.dynamic.trace;
@@ -229,7 +245,10 @@ void print_times(std::ostream &out, const VolumeFigures &v, const RunInfo &info)
         t.add({k.name, fixed(k.host_ns.median, 3), "[" + fixed(k.host_ns.min, 3) + " - " + fixed(k.host_ns.max, 3) + "]",
                tr ? fixed(k.dynamic.per_unit(c.instructions), 2) : "-", tr ? fixed(k.dynamic.per_unit(c.loads), 2) : "-",
                tr ? fixed(k.dynamic.per_unit(c.nops), 2) : "-", tr ? fixed(k.dynamic.per_unit(c.stall_cycles), 2) : "-",
-               num(core_cycles(k), 2), misses, num(sim_cycles(k, info.model), 2), num(stream_cycles(k, info.model), 2),
+               num(core_cycles(k), 2), misses, with_aligned(sim_cycles(k, info.model), sim_cycles(k, info.model, true), 2),
+               k.misses16_naive ? with_aligned(*k.misses16_naive, k.misses16_aligned.value_or(nan), 3) : "-",
+               with_aligned(sim16_cycles(k, info.model), sim16_cycles(k, info.model, true), 2),
+               num(stream_cycles(k, info.model), 2),
                num(modelled(k, info.model) / info.model.clock_mhz, 3)});
     }
     t.print(out);
@@ -515,6 +534,7 @@ void write_json(std::ostream &out, const RunInfo &info, const std::vector<Volume
         .field("mult_latency", info.model.mult_latency)
         .field("div_latency", info.model.div_latency)
         .field("miss_penalty", info.model.miss_penalty)
+        .field("refill_word", info.model.refill_word)
         .field("clock_mhz", info.model.clock_mhz);
     j.key("assumptions").begin_array();
     for (const char *const *a = r3000::assumptions(); *a; ++a)
@@ -562,10 +582,14 @@ void write_json(std::ostream &out, const RunInfo &info, const std::vector<Volume
             j.field("r3000_cycles_per_voxel_core", core_cycles(k));
             j.field("r3000_cycles_per_voxel_sim_naive", sim_cycles(k, info.model));
             j.field("r3000_cycles_per_voxel_sim_aligned", sim_cycles(k, info.model, true));
+            j.field("r3000_cycles_per_voxel_sim16_naive", sim16_cycles(k, info.model));
+            j.field("r3000_cycles_per_voxel_sim16_aligned", sim16_cycles(k, info.model, true));
             j.field("r3000_cycles_per_voxel_stream", stream_cycles(k, info.model));
             j.field("r3000_misses_source", k.misses_naive ? "cache simulator" : "stream assumption");
             j.key("dcache_misses_per_voxel_naive").value(k.misses_naive);
             j.key("dcache_misses_per_voxel_aligned").value(k.misses_aligned);
+            j.key("dcache16_misses_per_voxel_naive").value(k.misses16_naive);
+            j.key("dcache16_misses_per_voxel_aligned").value(k.misses16_aligned);
             j.field("input_words_per_voxel", k.input_words);
             j.key("trace");
             json_counts(j, k.dynamic);
@@ -663,7 +687,7 @@ void write_json(std::ostream &out, const RunInfo &info, const std::vector<Volume
     for (const VolumeFigures &v : volumes) {
         j.begin_object().field("name", v.name).field("dims", v.dims).field("voxels", uint64_t(v.voxels));
         j.field("nonzero_gradient", uint64_t(v.nonzero)).field("traced_voxels", uint64_t(v.traced));
-        j.field("dcache", v.cache).field("dcache_sampling", v.cache_sampling);
+        j.field("dcache", v.cache).field("dcache16", v.cache16).field("dcache_sampling", v.cache_sampling);
         j.field("materials", v.materials).end_object();
     }
     j.end_array();

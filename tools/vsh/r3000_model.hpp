@@ -89,6 +89,7 @@ struct CostModel {
     int fp_move_latency = 1;
     int fp_cvt_latency = 1;
     int miss_penalty = 6; // cycles per data-cache miss (a stated assumption; see above)
+    int refill_word = 1;  // further cycles per word of a multi-word block refill (also an assumption)
     double clock_mhz = 40.0;
 };
 
@@ -119,6 +120,13 @@ private:
 inline double with_misses(double core_cycles_per_voxel, double misses_per_voxel, const CostModel &m)
 {
     return core_cycles_per_voxel + misses_per_voxel * m.miss_penalty;
+}
+
+// Cycles of one line fill of `line_bytes`: the first word after miss_penalty, each further word
+// refill_word later (16-byte lines: miss_penalty + 3 x refill_word).
+inline double fill_penalty(uint32_t line_bytes, const CostModel &m)
+{
+    return m.miss_penalty + (line_bytes > 4 ? double(line_bytes / 4 - 1) * m.refill_word : 0.0);
 }
 
 // The model's assumptions, one sentence each, for the printed notes and the JSON.
