@@ -48,7 +48,7 @@ HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix $(VSH_DEFS)
 TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(VSH_DEFS) $(SAN_FLAGS)
 # nifti2_io.h includes its siblings (znzlib.h) by bare name.
 NIFTI_CFLAGS := -isystem /usr/include/nifti
-CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh $(NIFTI_CFLAGS) $(SAN_FLAGS)
+CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh $(NIFTI_CFLAGS) $(VSH_DEFS) $(SAN_FLAGS)
 
 # The firmware core: freestanding, integer-only.
 CORE_SRC := $(wildcard src/*.c)
@@ -99,7 +99,7 @@ TEST_SUPPORT_SRC := $(wildcard tests/support/*.c)
 # The test oracles, compiled once and linked into every C test.
 TEST_SUPPORT := $(patsubst tests/support/%.c,$(HOST)/obj/support/%.o,$(TEST_SUPPORT_SRC))
 
-.PHONY: all lib tools deps check test demo install clean firmware cross intcheck target-test size layer-check
+.PHONY: all lib tools deps check test c-test demo install clean firmware cross intcheck target-test size layer-check
 ifeq ($(TARGET),host)
 .DEFAULT_GOAL := all
 else
@@ -361,7 +361,7 @@ install: $(HOST_LIB)
 	install -m 644 $(HOST_LIB) $(DESTDIR)$(PREFIX)/lib/libvolshade.a
 	install -m 644 include/volshade.h $(DESTDIR)$(PREFIX)/include/volshade.h
 	install -m 644 $(filter-out include/volshade/config.h,$(wildcard include/volshade/*.h)) $(DESTDIR)$(PREFIX)/include/volshade/
-	sh tools/gen-config.sh $(DESTDIR)$(PREFIX)/include/volshade/config.h $(CC) -Iport -Iport/posix $(VSH_DEFS) -DVSH_OPT_ROM_TABLES=1
+	VSH_CC="$(CC)" sh tools/gen-config.sh $(DESTDIR)$(PREFIX)/include/volshade/config.h -Iport -Iport/posix $(VSH_DEFS) -DVSH_OPT_ROM_TABLES=1
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(shell sed -n 's/.*VSH_VERSION_STRING "\(.*\)"/\1/p' include/volshade.h)|g' \
 	    tools/volshade.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/volshade.pc
 

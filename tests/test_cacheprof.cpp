@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 // cmocka.h declares its functions without C linkage for C++.
 extern "C" {
 #include <cmocka.h>
@@ -316,7 +318,8 @@ void test_plot_png(void **)
     assert_true(nice_step(0.9, 5) == 0.2);
     assert_true(std::fabs(nice_step(0.021, 5) - 0.005) < 1e-15);
 
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "vsh_test_cacheprof_plot";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("vsh_test_cacheprof_plot_" + std::to_string(getpid()));
     std::filesystem::create_directories(dir);
     const std::filesystem::path png = dir / "p.png";
     PlotSpec spec;

@@ -3,9 +3,14 @@
 #include <cstdio>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
+#include <unistd.h>
+
 #include "base/error.hpp"
+#include "base/parse.hpp"
 #include "base/value_units.hpp"
 #include "io/nrrd_io.hpp"
 #include "render/render_sampling.hpp"
@@ -101,6 +106,30 @@ void test_principal_axis(void **)
     assert_int_equal(vsh::principal_axis({0.0, 0.6, 0.8}, {1, 1, 1}), 2);
     // spacing counts: 0.8 / 2 < 0.6 / 1
     assert_int_equal(vsh::principal_axis({0.0, 0.6, 0.8}, {1, 1, 2}), 1);
+    // ties go to the later axis, as the renderer slices (render.h): resampling x here would
+    // cost 4x the memory and cure nothing
+    assert_int_equal(vsh::principal_axis({1, 0, 1}, {1, 1, 1}), 2);
+    assert_int_equal(vsh::principal_axis({-1, 1, 0}, {1, 1, 1}), 1);
+    assert_int_equal(vsh::principal_axis({2, 0, 1}, {1, 1, 0.5}), 2);
+}
+
+// The supersampled volume is held whole, so the readers' voxel limit holds for it too.
+void test_supersample_voxel_limit(void **)
+{
+    const vsh::Volume v("cube", 8, 8, 8, VSH_SCALAR_U8, {1.0, 1.0, 1.0});
+    const uint64_t before = vsh::max_voxels();
+    vsh::set_max_voxels(8 * 8 * 29 - 1); // 4x along z: 8 x 8 x 29 voxels, one over the limit
+    bool refused = false;
+    try {
+        (void)vsh::supersample_volume(v, 2, 4, VSH_RENDER_DIM_MAX);
+    } catch (const vsh::Error &e) {
+        refused = std::string(e.what()).find("over the limit") != std::string::npos;
+    }
+    vsh::set_max_voxels(8 * 8 * 29);
+    const vsh::Volume ok = vsh::supersample_volume(v, 2, 4, VSH_RENDER_DIM_MAX);
+    vsh::set_max_voxels(before);
+    assert_true(refused);
+    assert_int_equal(ok.nz, 29);
 }
 
 void test_filter_and_factor_text(void **)
@@ -145,10 +174,21 @@ void test_units_pick_auto(void **)
     v.units = "a.u.";
     assert_string_equal(vsh::auto_preset(v, why).c_str(), "cthead");
     assert_true(why.find("'a.u.' are not HU") != std::string::npos);
-    // the units travel through an NRRD file's "sample units"
-    const std::filesystem::path file = std::filesystem::temp_directory_path() / "vsh_test_units.nrrd";
-    v.units = "HU";
+    // the units come in through an NRRD file's "sample units" (the field is added to a written
+    // file's header by hand: write_nrrd leaves it out, see nrrd_io.cpp)
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() / ("vsh_test_units_" + std::to_string(getpid()) + ".nrrd");
+    v.units.clear();
     vsh::write_nrrd(v, file.string(), vsh::native_byte_order());
+    {
+        std::ifstream in(file, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const size_t first_line = bytes.find('\n');
+        assert_true(first_line != std::string::npos);
+        bytes.insert(first_line + 1, "sample units: HU\n");
+        std::ofstream out(file, std::ios::binary | std::ios::trunc);
+        out << bytes;
+    }
     const Volume back = vsh::read_nrrd(file.string());
     if (back.units != "HU")
         std::printf("  %s kept for a look: units '%s'\n", file.c_str(), back.units.c_str());
@@ -166,6 +206,7 @@ int main(void)
         cmocka_unit_test(test_supersample_values),
         cmocka_unit_test(test_supersample_scene),
         cmocka_unit_test(test_principal_axis),
+        cmocka_unit_test(test_supersample_voxel_limit),
         cmocka_unit_test(test_filter_and_factor_text),
         cmocka_unit_test(test_units_pick_auto),
     };

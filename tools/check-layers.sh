@@ -30,21 +30,39 @@ files=$(find "$root" -mindepth 2 -maxdepth 2 -type f \( -name '*.cpp' -o -name '
 [ -n "$files" ] || { echo "check-layers: no sources under $root" >&2; exit 1; }
 # One awk over every file: rank the layers, then judge each quoted include.
 if ! printf '%s\n' $files | awk -v root="$root" -v layers="$layers" '
+    # The path with "." and "name/.." parts taken out (a leading "../" stays).
+    function normal(path,    parts, n, i, out, k) {
+        n = split(path, parts, "/"); k = 0
+        for (i = 1; i <= n; i++) {
+            if (parts[i] == "." || parts[i] == "") continue
+            if (parts[i] == ".." && k > 0 && out[k] != "..") { k--; continue }
+            out[++k] = parts[i]
+        }
+        path = ""
+        for (i = 1; i <= k; i++) path = path (i > 1 ? "/" : "") out[i]
+        return path
+    }
     BEGIN { n = split(layers, L, "\n"); for (i = 1; i <= n; i++) rank[L[i]] = i; bad = 0 }
     {
         file = $0; rel = substr(file, length(root) + 2); own = rel; sub(/\/.*/, "", own)
         line = 0
         while ((getline text < file) > 0) {
             line++
+            if (text ~ /^[ \t]*#[ \t]*include[ \t]*</) {
+                # <...> is for system and library headers; a tool header this way would dodge the rule
+                inc = text; sub(/^[^<]*</, "", inc); sub(/>.*$/, "", inc)
+                layer = inc; sub(/\/.*/, "", layer)
+                if (inc ~ /\// && (layer in rank)) { print file ":" line ": <" inc "> is a tool header: write \"" inc "\""; bad = 1 }
+                continue
+            }
             if (text !~ /^[ \t]*#[ \t]*include[ \t]*"/) continue
             inc = text; sub(/^[^"]*"/, "", inc); sub(/".*$/, "", inc)
             incs++
             if (inc ~ /^volshade(\.h|\/)/ || inc == "vsh_port.h") continue
             if (inc ~ /^\.\.\//) {
                 dir = file; sub(/\/[^\/]*$/, "", dir)
-                path = dir "/" inc
-                while (path ~ /[^\/]+\/\.\.\//) sub(/[^\/.][^\/]*\/\.\.\//, "", path)
-                if (index(path, root "/") == 1) { print file ":" line ": \"" inc "\" goes back into " root " by a relative path; name the layer"; bad = 1 }
+                path = normal(dir "/" inc)
+                if (index(path "/", normal(root) "/") == 1) { print file ":" line ": \"" inc "\" goes back into " root " by a relative path; name the layer"; bad = 1 }
                 continue
             }
             layer = inc; if (sub(/\/.*/, "", layer) == 0 || !(layer in rank)) {

@@ -3,19 +3,23 @@
 # value the archive was built with, and an #error for a build that asks for another value of an
 # option options.h marks "ABI: yes".
 #
-#   sh tools/gen-config.sh OUT CC [CFLAGS...]     CFLAGS: the library's own (-I..., VSH_DEFS)
+#   VSH_CC="$(CC)" sh tools/gen-config.sh OUT [CFLAGS...]   CFLAGS: the library's own (-I..., VSH_DEFS)
+#
+# VSH_CC may be several words (ccache gcc); default cc.
 set -eu
-[ $# -ge 2 ] || { echo "usage: gen-config.sh OUT CC [CFLAGS...]" >&2; exit 2; }
+[ $# -ge 1 ] || { echo "usage: VSH_CC=compiler gen-config.sh OUT [CFLAGS...]" >&2; exit 2; }
 out=$1; shift
-cc=$1; shift
+cc=${VSH_CC:-cc}
 here=$(dirname "$0")/..
 options="$here/include/volshade/options.h"
 tmp="$out.tmp.$$"
 trap 'rm -f "$tmp" "$tmp.v"' EXIT
 # The values as the compiler sees them with the library's flags (defaults included).
-printf '#include "volshade/options.h"\n' | "$cc" -E -dM -I"$here/include" "$@" -x c - \
-    | awk '$1 == "#define" && $2 ~ /^VSH_OPT_[A-Z0-9_]+$/ { print $2, $3 }' | sort > "$tmp.v"
-[ -s "$tmp.v" ] || { echo "gen-config.sh: no VSH_OPT_ values from $cc" >&2; exit 1; }
+# shellcheck disable=SC2086 # the compiler may be several words
+printf '#include "volshade/options.h"\n' | $cc -E -dM -I"$here/include" "$@" -x c - \
+    | awk '$1 == "#define" && $2 ~ /^VSH_OPT_[A-Z0-9_]+$/ { name = $2; sub(/^#define[ \t]+[A-Z0-9_]+[ \t]+/, ""); print name, $0 }' \
+    | sort > "$tmp.v"
+[ -s "$tmp.v" ] || { echo "gen-config.sh: no VSH_OPT_ values from '$cc'" >&2; exit 1; }
 # The options whose comment in options.h says "ABI: yes".
 abi=$(awk '/^\/\* VSH_OPT_[A-Z0-9_]+:/ { name = $2; sub(/:$/, "", name) }
            /ABI: yes/ && name != "" { print name; name = "" }
@@ -25,7 +29,7 @@ abi=$(awk '/^\/\* VSH_OPT_[A-Z0-9_]+:/ { name = $2; sub(/:$/, "", name) }
     echo " * Options marked ABI in options.h stop a build that asks for another value. */"
     echo "#ifndef VSH_CONFIG_H"
     echo "#define VSH_CONFIG_H"
-    while read -r name value; do
+    while read -r name value; do  # value: the rest of the line, spaces included
         if echo "$abi" | grep -qx "$name"; then
             echo "#if defined($name) && ($name) != ($value)"
             echo "#error \"this volshade was built with $name=$value: compile with that value\""
@@ -37,6 +41,8 @@ abi=$(awk '/^\/\* VSH_OPT_[A-Z0-9_]+:/ { name = $2; sub(/:$/, "", name) }
     done < "$tmp.v"
     echo "#endif /* VSH_CONFIG_H */"
 } > "$tmp"
-mv "$tmp" "$out"
+# The other headers are installed 0644 whatever the umask: so is this one.
+install -m 644 "$tmp" "$out"
+rm -f "$tmp"
 trap - EXIT
 rm -f "$tmp.v"

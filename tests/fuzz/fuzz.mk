@@ -31,7 +31,7 @@ FUZZ_SAN      := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-
 FUZZ_INSTR    := $(FUZZ_SAN) -fsanitize=fuzzer-no-link
 FUZZ_INC      := -Iinclude -Iport -Iport/posix
 FUZZ_LIB_CFLAGS := -std=c99 -Wall -Wextra $(FUZZ_INC) -DVSH_OPT_ROM_TABLES=1 $(VSH_DEFS) $(FUZZ_INSTR)
-FUZZ_CXXFLAGS   := -std=c++17 -Wall -Wextra $(FUZZ_INC) -Itools/vsh $(OIIO_CFLAGS) $(NIFTI_CFLAGS) $(FUZZ_INSTR)
+FUZZ_CXXFLAGS   := -std=c++17 -Wall -Wextra $(FUZZ_INC) -Itools/vsh $(OIIO_CFLAGS) $(NIFTI_CFLAGS) $(VSH_DEFS) $(FUZZ_INSTR)
 # libFuzzer's own limits: an input may take 20 s (a hang beyond), 2 GB of memory in all.
 FUZZ_RUN_FLAGS := -timeout=20 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1
 # Teem 1.12 leaks on several error paths (its gzip state, airArrays of failed parses); it is

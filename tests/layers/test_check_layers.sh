@@ -16,7 +16,7 @@ make_tree() {  # a two-layer tree: low/a.hpp, high/b.cpp including low/a.hpp
 }
 expect() {  # expect pass|fail NAME WANTED_TEXT
     want=$1 name=$2 text=$3
-    if sh "$check" "$tmp/t" > "$tmp/out" 2>&1; then got=pass; else got=fail; fi
+    if timeout 20 sh "$check" "$tmp/t" > "$tmp/out" 2>&1; then got=pass; else got=fail; fi
     if [ "$got" != "$want" ] || ! grep -q -- "$text" "$tmp/out"; then
         echo "FAIL $name: expected $want with '$text', got $got:"; sed 's/^/    /' "$tmp/out"; fails=$((fails + 1))
     else
@@ -32,6 +32,10 @@ make_tree; printf '#include "a.hpp"\n' >> "$tmp/t/high/b.cpp"
 expect fail bare-include 'names no layer'
 make_tree; printf '#include "../low/a.hpp"\n' >> "$tmp/t/high/b.cpp"
 expect fail relative-back-in 'by a relative path'
+make_tree; printf '#include <high/b.hpp>\n' >> "$tmp/t/low/a.hpp"
+expect fail angle-include 'is a tool header'
+make_tree; printf '#include "../../../../x.h"\n#include "../.hidden/../low/a.hpp"\n' >> "$tmp/t/high/b.cpp"
+expect fail dotted-paths 'by a relative path'
 make_tree; printf '#include "low/missing.hpp"\n' >> "$tmp/t/high/b.cpp"
 expect fail missing-header 'low/missing.hpp does not exist'
 make_tree; mkdir "$tmp/t/stray"; printf '#pragma once\n' > "$tmp/t/stray/c.hpp"

@@ -38,7 +38,7 @@ FRAMES_BIN     := $(BENCH_DIR)/frames
 FRAMES_ARGS    ?=
 BENCH_SIMD     := $(BENCH_DIR)/trad_float_simd.txt
 BENCH_JSON     := $(BENCH_DIR)/results.json
-BENCH_CXXFLAGS := -std=c++17 $(BENCH_OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh -Itools/bench
+BENCH_CXXFLAGS := -std=c++17 $(BENCH_OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh -Itools/bench $(VSH_DEFS)
 BENCH_LIBS     := -lvolpack -lbenchmark -lpthread -lm
 BENCH_ARGS     ?=
 BENCH_BUILD_TEXT = bench: $(CXX) -std=c++17 $(BENCH_OPT) (no -march); library under test: $(HOST_LIB), $(CC) $(OPT) (no -march); VolPack: the distribution's libvolpack (vpNormalIndex, vpShadeTable), its lookup loop compiled with the bench

@@ -263,8 +263,9 @@ void write_nrrd(const Volume &v, const std::string &path, ByteOrder order)
     nrrdAxisInfoSet_nva(n.get(), nrrdAxisInfoSpacing, spacing);
     int centers[3] = {nrrdCenterCell, nrrdCenterCell, nrrdCenterCell};
     nrrdAxisInfoSet_nva(n.get(), nrrdAxisInfoCenter, centers);
-    if (!v.units.empty())
-        n->sampleUnits = airStrdup(v.units.c_str()); // "sample units"; freed with the nrrd (nrrdNix keeps data)
+    // The units are not written: Teem 1.12's writer overflows its buffer printing "sample units"
+    // (AddressSanitizer: heap-buffer-overflow in _nrrdFprintFieldInfo, test_render_sampling), so a
+    // written .nrrd carries sizes, type and spacing only; reading the field is safe.
     io->format = nrrdFormatNRRD;
     io->encoding = nrrdEncodingRaw;
     // Teem writes nio->endian into the header but the samples as they are in memory: swap our

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "base/error.hpp"
+#include "base/parse.hpp"
+#include "base/vsh_api.hpp"
 
 namespace vsh {
 
@@ -31,11 +33,27 @@ uint32_t parse_supersample(const std::string &text, const std::string &subject)
 
 int principal_axis(const std::array<double, 3> &dir, const std::array<double, 3> &spacing)
 {
-    int best = 0;
-    for (int a = 1; a < 3; ++a)
-        if (std::fabs(dir[size_t(a)]) / spacing[size_t(a)] > std::fabs(dir[size_t(best)]) / spacing[size_t(best)])
-            best = a;
-    return best;
+    // Ask the renderer itself, with the integers vsh render passes it (render_run.cpp): its
+    // rounding and its tie rule decide, so the axis resampled is the axis it slices along.
+    const double m = std::max({std::fabs(dir[0]), std::fabs(dir[1]), std::fabs(dir[2])});
+    if (!(m > 0.0))
+        throw Error("--view", "the zero vector has no direction");
+    vsh_render_params params{};
+    params.nx = params.ny = params.nz = 2;
+    const std::array<uint16_t, 3> sp = render_spacing(spacing, "spacing");
+    size_t least = 0;
+    for (size_t a = 0; a < 3; ++a) {
+        params.spacing[a] = sp[a];
+        params.dir[a] = static_cast<int32_t>(std::lround(dir[a] / m * VSH_RENDER_VEC_MAX));
+        if (std::fabs(dir[a]) < std::fabs(dir[least]))
+            least = a;
+    }
+    params.up[least] = 1; // any up that is not parallel to the direction
+    params.width = params.height = 16;
+    params.ert_threshold = VSH_RENDER_ERT_DEFAULT;
+    vsh_render_view view;
+    check(vsh_render_view_init(&params, &view), "vsh_render_view_init", "the supersampling axis");
+    return static_cast<int>(view.axis);
 }
 
 Volume supersample_volume(const Volume &v, int axis, uint32_t factor, uint32_t max_axis)
@@ -48,6 +66,8 @@ Volume supersample_volume(const Volume &v, int axis, uint32_t factor, uint32_t m
                                 + std::to_string(longer) + " samples there, above the renderer's " + std::to_string(max_axis));
     std::array<uint32_t, 3> m = n;
     m[size_t(axis)] = uint32_t(longer);
+    // The finer volume is held whole like any input: the same voxel limit (--max-voxels).
+    check_voxel_count(v.name + " supersampled " + std::to_string(factor) + "x", m[0], m[1], m[2], scalar_bytes(v.type));
     std::array<double, 3> spacing = v.aspect;
     spacing[size_t(axis)] /= factor;
     Volume out(v.name, m[0], m[1], m[2], v.type, spacing);

@@ -19,8 +19,9 @@ constexpr uint32_t max_supersample = 4;
 // "1" .. "4".  Throws Error(subject, ...) for anything else.
 uint32_t parse_supersample(const std::string &text, const std::string &subject);
 
-// The renderer's principal axis for a view direction and voxel spacing (render.h: the axis of
-// the largest |dir_a| / spacing_a; ties to the lower axis): 0, 1 or 2.
+// The renderer's principal axis for a view direction and voxel spacing, as vsh_render_view_init
+// computes it from the integers vsh render gives it (render.h: the largest |dir_a| / spacing_a,
+// a tie to the later axis): 0, 1 or 2.  Throws Error for the zero vector.
 int principal_axis(const std::array<double, 3> &dir, const std::array<double, 3> &spacing);
 
 // The volume with factor - 1 samples linearly interpolated between each two neighbours along
