@@ -118,8 +118,6 @@ static void warp_edge(const vsh_render_view *v, const uint16_t *inter, warp_pos 
     }
 }
 
-/* Channel ch of a pixel whose four neighbours are inside: q at the top-left
- * one, the bottom row `row` values further. */
 /* One channel from its four neighbours c00 (top left), c10, c01, c11. */
 static VSH_ALWAYS_INLINE uint8_t bilinear(uint32_t c00, uint32_t c10, uint32_t c01, uint32_t c11, uint32_t fx,
                                           uint32_t fy)
