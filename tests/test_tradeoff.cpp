@@ -64,6 +64,7 @@ void test_json_shape(void **)
             f.volume = v;
             f.rmse_nl = v == "cthead" ? 0.002 : 0.003;
             f.host_ns = 2.0;
+            f.host_wall_ns = 4.5;
             f.r3000_cycles = c.family == "spherical" ? 50.0 : not_measured;
             r.volumes.push_back(f);
         }
@@ -81,6 +82,11 @@ void test_json_shape(void **)
         assert_true(c["pareto"].is_boolean());
         assert_true(c["rmse_nl"].get<double>() == 0.002); // the headline volume's
         assert_int_equal(c["per_volume"].size(), 2);
+        // the host column is CPU time; the wall-clock median of the same runs is kept beside it
+        for (const nlohmann::json &v : c["per_volume"]) {
+            assert_true(v["host_ns_per_voxel"].get<double>() == 2.0);
+            assert_true(v["host_wall_ns_per_voxel"].get<double>() == 4.5);
+        }
     }
     // an unmeasured cycle count is null, never a number, and never on the front
     for (const nlohmann::json &c : j["configs"])

@@ -40,8 +40,9 @@ struct VolumeFigures10 {
     std::string volume;
     double rmse_nl = 0.0, max_err_nl = 0.0; // N.L against float shading of the exact normal
     double psnr_db = 0.0;                   // rendered image against the float render
-    double host_ns = 0.0;                   // median of interleaved runs, ns per voxel
+    double host_ns = 0.0;                   // median of interleaved runs, thread CPU ns per voxel
     double host_ns_min = 0.0, host_ns_max = 0.0;
+    double host_wall_ns = 0.0;              // median wall-clock ns per voxel of the same runs (JSON only)
     double mults_per_voxel = not_measured;  // counted (trad) or executed in the MIPS trace
     std::string mults_source;               // "counted", "MIPS trace"
     double core_cycles = not_measured;      // modelled R3000 cycles per voxel without misses

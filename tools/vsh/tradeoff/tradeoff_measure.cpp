@@ -1,6 +1,8 @@
 // tradeoff_measure.cpp - one volume through every configuration: codes, N.L errors, image PSNR, interleaved host times, cache misses, MIPS files.
 #include "tradeoff/tradeoff_measure.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,6 +32,15 @@ extern "C" {
 
 namespace vsh {
 namespace {
+
+// CPU time of this thread in ns, what the host column reports, as make bench (CPU time of the
+// process) and bench/frames do: time spent waiting for a CPU on a shared machine is not counted.
+double thread_cpu_ns()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e9 * double(t.tv_sec) + double(t.tv_nsec);
+}
 
 constexpr double pi = 3.14159265358979323846;
 
@@ -346,19 +357,23 @@ void measure_volume(const Scene &scene, const TradeoffSettings &s, std::vector<C
     // Host time: every configuration once per round, `runs` rounds, the median of each.
     progress(name + ": host time, " + std::to_string(s.runs) + " interleaved rounds of " + std::to_string(results.size())
              + " configurations");
-    std::vector<std::vector<double>> ns(results.size());
+    std::vector<std::vector<double>> ns(results.size()), wall_ns(results.size());
     for (int r = 0; r < std::max(1, s.runs); ++r)
         for (size_t ci = 0; ci < results.size(); ++ci) {
-            const auto t0 = std::chrono::steady_clock::now();
+            const auto w0 = std::chrono::steady_clock::now();
+            const double c0 = thread_cpu_ns();
             prep[ci].shade(rgba.data());
-            const auto t1 = std::chrono::steady_clock::now();
-            ns[ci].push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / double(n));
+            const double c1 = thread_cpu_ns();
+            const auto w1 = std::chrono::steady_clock::now();
+            ns[ci].push_back((c1 - c0) / double(n));
+            wall_ns[ci].push_back(std::chrono::duration<double, std::nano>(w1 - w0).count() / double(n));
         }
     for (size_t ci = 0; ci < results.size(); ++ci) {
         const Spread sp = spread_of(ns[ci]);
         figs[ci].host_ns = sp.median;
         figs[ci].host_ns_min = sp.min;
         figs[ci].host_ns_max = sp.max;
+        figs[ci].host_wall_ns = spread_of(wall_ns[ci]).median;
     }
 
     // Data-cache misses: the traced kernels over evenly spaced whole slices.

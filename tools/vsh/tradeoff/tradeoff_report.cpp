@@ -67,7 +67,8 @@ void print_tradeoff(const TradeoffRun &run, std::ostream &out)
     for (size_t v = 0; v < run.volumes.size(); ++v) {
         out << "\n" << run.volumes[v] << ": N.L against float shading of the exact normal; PSNR of the render"
             << " against the float render; R3000 = modelled cycles/voxel (64 KiB direct-mapped data cache, "
-            << run.miss_penalty << "-cycle miss)\n\n";
+            << run.miss_penalty << "-cycle miss); host ns/voxel = thread CPU time, median of the interleaved"
+            << " rounds (wall-clock medians in the JSON)\n\n";
         TextTable t({"config", "angle bits", "entry bits", "layout", "table bytes", "RMSE N.L", "max N.L", "PSNR dB",
                      "host ns/voxel", "R3000 core", "misses/voxel", "R3000 cycles", "mults/voxel", "host = qemu",
                      "front R3000", "front host"});
@@ -141,6 +142,7 @@ nlohmann::json tradeoff_json(const TradeoffRun &run)
             v["host_ns_per_voxel"] = number(f.host_ns);
             v["host_ns_min"] = number(f.host_ns_min);
             v["host_ns_max"] = number(f.host_ns_max);
+            v["host_wall_ns_per_voxel"] = number(f.host_wall_ns);
             v["r3000_core_cycles_per_voxel"] = number(f.core_cycles);
             v["r3000_misses_per_voxel"] = number(f.misses_per_voxel);
             v["r3000_misses_per_voxel_aligned"] = number(f.misses_aligned);
@@ -205,7 +207,7 @@ void write_tradeoff_plot(const TradeoffRun &run, const std::string &path)
     for (int which = 0; which < 2; ++which) {
         PlotPanel panel;
         panel.title = which == 0 ? "modelled R3000 cycles per voxel (64 KiB direct-mapped cache)"
-                                 : "host ns per voxel (median of interleaved runs)";
+                                 : "host ns per voxel (thread CPU time, median of interleaved runs)";
         std::vector<std::pair<double, double>> front;
         for (const ConfigResult &r : run.results) {
             const VolumeFigures10 &f = r.volumes[h];
