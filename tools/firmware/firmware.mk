@@ -85,7 +85,7 @@ $(FWD)/demo-%.bin: $(FWD)/demo-%.elf
 # The static stack bound of an image (bm_main's reach; the renderer's span callback bound to
 # the one the demo passes), and the whole table of public entry points.
 FWD_CI = $(FWD_LIB_OBJ:.o=.ci) $(FWD_ROM_OBJ:.o=.ci) $(FWD_RT_OBJ:.o=.ci)
-FWD_BIND := --bind src/render_rle.c:231=vsh_rle_span_shader
+FWD_BIND := --bind src/render_rle.c:300=vsh_rle_span_shader
 
 .PHONY: firmware-stack firmware-map
 firmware-stack: $(FWD_IMAGES)

@@ -13,15 +13,15 @@
 # e.g. libgcc) makes the bound "unbounded" and is named.  Prints every public entry point (vsh_*)
 # the files define, then the image root if given.  Exit status 1 if an entry point of the image
 # root's reach is unbounded.  --bind replaces a site's targets (the demo: --bind
-# src/render_rle.c:231=vsh_rle_span_shader, the one span function it passes).  --root-only
+# src/render_rle.c:300=vsh_rle_span_shader, the one span function it passes).  --root-only
 # prints just the image root's bound in bytes (for the make step's comparison).
 import re
 import sys
 
 # site (file:line) -> the functions an indirect call there can reach, and why.
 INDIRECT_TARGETS = {
-    "src/render_rle.c:231": (["vsh_rle_span_shader", "vsh_rle_span_plan"], "the span callback: the library's two"),
-    "src/normalize.c:228": (["vsh_encode_gradient", "src/octa_encode.c:octa_encoder"], "vsh_normalize's or the octa encoder"),
+    "src/render_rle.c:300": (["vsh_rle_span_shader", "vsh_rle_span_plan"], "the span callback: the library's two"),
+    "src/normalize.c:257": (["vsh_encode_gradient", "src/octa_encode.c:octa_encoder"], "vsh_normalize's or the octa encoder"),
     "src/render_slice.c:17": (["vsh_rle_span_shader", "vsh_rle_span_plan"], "a span callback of the caller's (bounded by the library's)"),
     "src/render_composite.c:83": (["vsh_render_shade_voxels"], "the slice callback: the library's"),
 }
