@@ -10,11 +10,14 @@
  *             the call's cost is not paid per stretch);
  *   then per sample row r1 = 0 .. nj:
  *   scatter   row r1's colours into its scanline buffer;
- *   sample    the union of sample columns [s, e + 1] of the runs of rows
- *             r1 - 1 and r1, the open pixels only, with render_sample.h's
- *             separable arithmetic (the same sums, so the same bits as the
- *             full-slice compositor's sample): a column's vertical sums are
- *             formed once for the two samples that read it;
+ *   sample    the union of the sample columns that the gathered stretches
+ *             of rows r1 - 1 and r1 reach, the open pixels only, with
+ *             render_sample.h's separable arithmetic (the same sums, so the
+ *             same bits as the full-slice compositor's sample): a column's
+ *             vertical sums are formed once for the two samples that read
+ *             it.  Every other sample reads four zero words, so its qs is 0
+ *             and it changes nothing: a sample row whose two rows gathered
+ *             nothing costs no walk at all;
  *   clear     what row r1 - 1's stretches wrote, so the buffer is zero
  *             again wherever the next row has no colour (a dropped voxel
  *             reads 0, as its alpha would be).  A kept voxel left unshaded
@@ -26,9 +29,10 @@
  * intermediate pixel: 0 while the pixel is open, else a distance to jump
  * (at least 1, at most inter_w); every search compresses the path it took, so
  * a terminated run of pixels costs about one jump per visit.  Runs and links
- * are walked in lockstep: both the gather and the sampling keep the first
- * open pixel found, and pass every run (or interval) that ends before it
- * without a search and without reading its voxels.
+ * are walked in lockstep: the gather keeps the first open pixel found, and
+ * passes every run that ends before it without a search and without reading
+ * its voxels; the sampling does the same over the stretches' intervals.
+ * Each line's runs are read once per slice, by the gather.
  */
 #include "volshade/rle.h"
 #include "volshade/plan.h"
@@ -113,7 +117,9 @@ static void gather_row(rle_frame *f, uint32_t line, uint32_t ou, uint32_t row0)
     uint16_t *l0 = f->links + (size_t)row0 * w, *l1 = l0 + w;
     uint32_t p = VSH_LD(&l->line_pair[line]), p_end = VSH_LD(&l->line_pair[line + 1u]);
     const uint32_t *words = l->words + VSH_LD(&l->line_word[line]);
+    uint32_t *gather = f->gather + f->n_gather, *segs = f->segs + f->n_segs; /* locals: no reload after a store */
     uint32_t c = 0, o = 0, i;
+    uint64_t visited = 0;
     for (; p < p_end; ++p) {
         const uint32_t s = c + VSH_LD(&l->pairs[2u * p]), n = VSH_LD(&l->pairs[2u * p + 1u]), e = s + n - 1u;
         uint32_t x = s;
@@ -137,15 +143,18 @@ static void gather_row(rle_frame *f, uint32_t line, uint32_t ou, uint32_t row0)
                 next_col_open = far_open;
             }
             for (i = x; i <= end; ++i)
-                VSH_ST(&f->gather[f->n_gather++], VSH_LD(&words[i - s]));
-            VSH_ST(&f->segs[f->n_segs++], (x + 1u) << 16 | (end - x + 1u));
-            f->st.visited += end - x + 1u + (end < e ? 1u : 0u);
+                VSH_ST(gather++, VSH_LD(&words[i - s]));
+            VSH_ST(segs++, (x + 1u) << 16 | (end - x + 1u));
+            visited += end - x + 1u + (end < e ? 1u : 0u);
             /* voxel end + 1 feeds no open pixel: columns end + 1 and end + 2 are terminated */
             x = end + 2u;
         }
         c = e + 1u;
         words += n;
     }
+    f->n_gather = (uint32_t)(gather - f->gather);
+    f->n_segs = (uint32_t)(segs - f->segs);
+    f->st.visited += visited;
 }
 
 /* Copies row r's shaded colours into its scanline buffer; from: the first colour. */
@@ -173,42 +182,46 @@ static void clear_row(const rle_frame *f, uint32_t r, uint32_t *buf)
     }
 }
 
-/* A cursor over one line's runs, as sample-column intervals [s, e + 1]. */
-typedef struct run_cursor {
-    const uint16_t *pair, *end;
-    uint32_t c;            /* column after the previous run */
+/* A cursor over one row's gathered stretches, as the sample columns they
+ * reach.  The stretch of voxels x .. end sits at buffer indices x + 1 ..
+ * end + 1, and sample c1 reads indices c1 and c1 + 1, so it reaches sample
+ * columns [x, end + 1] = [at - 1, at + len - 1]. */
+typedef struct seg_cursor {
+    const uint32_t *seg, *end;
     uint32_t lo, hi;       /* the current interval; lo > hi when exhausted */
-} run_cursor;
+} seg_cursor;
 
-static void cursor_next(run_cursor *r)
+static void cursor_next(seg_cursor *r)
 {
-    if (r->pair == r->end) {
+    uint32_t sg, at;
+    if (r->seg == r->end) {
         r->lo = 1u;
         r->hi = 0u;
         return;
     }
-    r->lo = r->c + VSH_LD(&r->pair[0]);
-    r->c = r->lo + VSH_LD(&r->pair[1]);
-    r->hi = r->c; /* e + 1 */
-    r->pair += 2;
+    sg = VSH_LD(r->seg);
+    at = sg >> 16;
+    r->lo = at - 1u;
+    r->hi = at + (sg & 0xFFFFu) - 1u;
+    r->seg++;
 }
 
-static void cursor_init(run_cursor *r, const vsh_rle_lines *l, uint32_t line, int present)
+/* Row r's stretches (none when !present). */
+static void cursor_init(seg_cursor *r, const rle_frame *f, uint32_t row, int present)
 {
-    r->c = 0;
-    r->pair = r->end = l->pairs;
+    r->seg = r->end = f->segs;
     if (present) {
-        r->pair = l->pairs + 2u * VSH_LD(&l->line_pair[line]);
-        r->end = l->pairs + 2u * VSH_LD(&l->line_pair[line + 1u]);
+        r->seg = f->segs + VSH_LD(&f->row_seg[row]);
+        r->end = f->segs + VSH_LD(&f->row_seg[row + 1u]);
     }
     cursor_next(r);
 }
 
-/* Samples intermediate row `row` over the union of both lines' intervals,
+/* Samples intermediate row `row` over the union of both rows' stretch intervals,
  * with render_sample.h's separable arithmetic: a buffer column's vertical
  * sums are formed once and kept for the next sample when it is the next
  * pixel (sample c1 reads columns c1 and c1 + 1 of the buffers). */
-static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, uint32_t fi, run_cursor *a, run_cursor *b)
+static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, uint32_t fi, seg_cursor *a, seg_cursor *b)
 {
     const uint32_t w = f->v->inter_w, thr = f->v->ert_threshold;
     uint16_t *links = f->links + (size_t)row * w;
@@ -220,7 +233,7 @@ static void sample_row(rle_frame *f, uint32_t row, uint32_t ou, uint32_t fi, run
     uint64_t composited = 0;
     column_sums left = {0, 0, 0, 0}, right = {0, 0, 0, 0};
     for (;;) {
-        run_cursor *r;
+        seg_cursor *r;
         uint32_t lo, hi, u;
         if (a->lo <= a->hi && (b->lo > b->hi || a->lo <= b->lo))
             r = a;
@@ -302,15 +315,14 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
             return st;
         f->st.shaded += f->n_gather;
     }
-    for (r1 = 0, line = line0; r1 <= v->nj; ++r1, line += f->line_step) {
+    for (r1 = 0; r1 <= v->nj; ++r1) {
         const int has_a = r1 > 0u, has_b = r1 < v->nj;
-        const uint32_t line_a = line - f->line_step; /* used only when has_a */
-        run_cursor ca, cb;
+        seg_cursor ca, cb;
         uint32_t *t;
         if (has_b)
             from = scatter_row(f, r1, f->row_b, from);
-        cursor_init(&ca, l, line_a, has_a);
-        cursor_init(&cb, l, line, has_b);
+        cursor_init(&ca, f, r1 - 1u, has_a);
+        cursor_init(&cb, f, r1, has_b);
         sample_row(f, p.ov + r1, p.ou, p.fi, &ca, &cb);
         if (has_a)
             clear_row(f, r1 - 1u, f->row_a);
