@@ -2,19 +2,30 @@
  *
  * The core includes this file only.  It includes the target's
  * vsh_port_target.h (found through -Iport/<target>) and checks that the port
- * gave every required fact.  A port must define:
+ * gave every required fact.  A port must define these, and each has a reader:
  *
- *   VSH_PORT_NAME            a string naming the port
- *   VSH_PORT_BIG_ENDIAN      1 or 0: the target's byte order
- *   VSH_PORT_DCACHE_BYTES    data-cache size the table layouts are sized against
- *   VSH_PORT_DCACHE_LINE     its line size in bytes
- *   VSH_PORT_ASSERT_FAIL(file, line)  called when an internal invariant fails
- *                            (only with VSH_OPT_ASSERT=1); may expand to nothing
+ *   VSH_PORT_NAME            a string naming the port; the MIPS self-test
+ *                            (tests/target/selftest.c) prints it
+ *   VSH_PORT_BIG_ENDIAN      1 or 0: the target's byte order; the self-test
+ *                            prints it
+ *   VSH_PORT_DCACHE_BYTES    the data-cache size; src/budget.c budgets the
+ *                            N.L tables against it unless the port sets
+ *                            VSH_PORT_TABLE_BUDGET
+ *   VSH_PORT_ASSERT_FAIL(file, line)  what VSH_ASSERT (src/internal.h) calls
+ *                            when an internal invariant fails (only with
+ *                            VSH_OPT_ASSERT=1); may expand to nothing
  *
- * and may define VSH_PORT_HAVE_CYCLES 1 with uint32_t vsh_port_cycles(void),
- * and VSH_PORT_TABLE_BUDGET, the bytes the N.L tables may occupy (budget.h;
- * with VSH_PORT_TABLE_BUDGET_BEYOND_CACHE 1 when that is a level beyond the
- * data cache, e.g. an L2).
+ * and may define VSH_PORT_TABLE_BUDGET, the bytes the N.L tables may occupy
+ * (src/budget.c, volshade/budget.h; with VSH_PORT_TABLE_BUDGET_BEYOND_CACHE 1
+ * when that is a level beyond the data cache, e.g. an L2, which budget.c's
+ * compile-time check then allows).
+ *
+ * Nothing else is asked for, because nothing else is read.  The cache's line
+ * size and associativity change no code (`vsh cacheprof` simulates a set of
+ * geometries of its own, docs/cache-budget.md).  A cycle counter is a fact
+ * of the machine, not of the port (the same R3000 code has none on gxemul
+ * and CP0 Count on qemu's Malta): the bare-metal runtime's board file gives
+ * it (bm_cycle_counter, port/baremetal/bm_runtime.h).
  */
 #ifndef VSH_PORT_H
 #define VSH_PORT_H
@@ -30,14 +41,8 @@
 #ifndef VSH_PORT_DCACHE_BYTES
 #error "VSH_PORT_DCACHE_BYTES missing: define the data-cache size in port/<target>/vsh_port_target.h"
 #endif
-#ifndef VSH_PORT_DCACHE_LINE
-#error "VSH_PORT_DCACHE_LINE missing: define the data-cache line size in port/<target>/vsh_port_target.h"
-#endif
 #ifndef VSH_PORT_ASSERT_FAIL
 #error "VSH_PORT_ASSERT_FAIL(file, line) missing: define it (it may expand to nothing) in port/<target>/vsh_port_target.h"
-#endif
-#ifndef VSH_PORT_HAVE_CYCLES
-#define VSH_PORT_HAVE_CYCLES 0
 #endif
 #ifndef VSH_PORT_TABLE_BUDGET_BEYOND_CACHE
 #define VSH_PORT_TABLE_BUDGET_BEYOND_CACHE 0

@@ -10,12 +10,9 @@
 #define VSH_PORT_BIG_ENDIAN 0
 #endif
 
-/* A modern L1 data cache: 32 KiB, 64-byte lines. */
+/* A modern L1 data cache: 32 KiB. */
 #ifndef VSH_PORT_DCACHE_BYTES
 #define VSH_PORT_DCACHE_BYTES 32768u
-#endif
-#ifndef VSH_PORT_DCACHE_LINE
-#define VSH_PORT_DCACHE_LINE 64u
 #endif
 
 /* Tables are budgeted against a modern core's 256 KiB L2 (none fits the

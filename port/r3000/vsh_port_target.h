@@ -14,19 +14,12 @@
 
 /* The R3000 has no on-chip cache: systems put external direct-mapped,
  * write-through caches beside it (DECstation 3100: 64 KiB data cache with
- * one-word lines and a 4-entry write buffer).  Override for your board with
- * -D or in your VSH_CONFIG_FILE. */
+ * one-word lines and a 4-entry write buffer; `vsh cacheprof` simulates that
+ * geometry).  Override the size for your board with -D or in your
+ * VSH_CONFIG_FILE. */
 #ifndef VSH_PORT_DCACHE_BYTES
 #define VSH_PORT_DCACHE_BYTES 65536u
 #endif
-#ifndef VSH_PORT_DCACHE_LINE
-#define VSH_PORT_DCACHE_LINE 4u
-#endif
-#define VSH_PORT_DCACHE_WAYS 1u
-#define VSH_PORT_DCACHE_WRITE_THROUGH 1
-
-/* No cycle counter: the CP0 Count register arrived with the R4000. */
-#define VSH_PORT_HAVE_CYCLES 0
 
 /* Diagnostics default to nothing (no stdio in firmware); define your own
  * VSH_PORT_ASSERT_FAIL(file, line) with -D to route them. */
