@@ -82,10 +82,12 @@ $(FWD)/demo-%.elf: $(FWD)/demo-%.o $(FWD_RT_OBJ) $(FWD)/libvolshade-fw.a $(FWD_L
 $(FWD)/demo-%.bin: $(FWD)/demo-%.elf
 	$(CROSS_COMPILE)objcopy -O binary $< $@
 
-# The static stack bound of an image (bm_main's reach; the renderer's span callback bound to
-# the one the demo passes), and the whole table of public entry points.
+# The static stack bound of an image (bm_main's reach; the renderer's span callback, called by
+# vsh_render_rle_composite, bound to the one the demo passes), and the whole table of public
+# entry points.  The bindings are keyed by calling function, not line: edits that move lines
+# leave them alone, and firmware-boot first proves that (and that a new indirect call is refused).
 FWD_CI = $(FWD_LIB_OBJ:.o=.ci) $(FWD_ROM_OBJ:.o=.ci) $(FWD_RT_OBJ:.o=.ci)
-FWD_BIND := --bind src/render_rle.c:300=vsh_rle_span_shader
+FWD_BIND := --bind vsh_render_rle_composite=vsh_rle_span_shader
 
 .PHONY: firmware-stack firmware-map
 firmware-stack: $(FWD_IMAGES)
@@ -119,6 +121,8 @@ endif
 
 firmware-boot: $(FWD_IMAGES) $(FWD_IMAGES:.elf=.bin)
 	@$(MAKE) --no-print-directory TARGET=host $(FWCHECK)
+	@python3 tools/firmware/stack_bound.py --prove-it-fails --cc "$(FW_CC) $(FWD_CFLAGS)" \
+	    $(filter-out $(FWD)/rt/crt0.ci,$(FWD_CI)) $(FWD)/demo-rom.ci
 	@for v in rom ram; do \
 	    bound=$$(python3 tools/firmware/stack_bound.py --image-root bm_main --root-only $(FWD_BIND) \
 	             $(filter-out $(FWD)/rt/crt0.ci,$(FWD_CI)) $(FWD)/demo-$$v.ci) || exit 1; \
