@@ -12,8 +12,8 @@
  * `make check` builds and tests every option at a non-default value
  * (option-matrix; VSH_OPT_ROM_TABLES=0 in the RAM-table firmware images).
  *
- * Facts about the platform (byte order, caches, cycle counter, assert hook) are
- * not options: they live in port/<target>/vsh_port_target.h.
+ * Facts about the platform (byte order, cache size and table budget, assert
+ * hook) are not options: they live in port/<target>/vsh_port_target.h.
  */
 #ifndef VSH_OPTIONS_H
 #define VSH_OPTIONS_H
