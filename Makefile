@@ -8,6 +8,7 @@
 #                   modelled R3000 cycles, the paper's table 1
 #   make cacheprof  every kernel's access stream through simulated caches
 #   make bench      every kernel against the floor and VolPack (Google Benchmark)
+#   make results    every measurement again, then docs/results.md and the README's figures
 #   make plan-cost  the shading plans' cost table (tools/scenes/cost_*.json)
 #   make install    PREFIX=/usr/local DESTDIR= : library, headers, pkg-config
 #   make clean
@@ -354,6 +355,7 @@ CHECK_STEPS :=
 -include tests/options/options.mk
 -include tools/firmware/firmware.mk
 -include tests/view/view.mk
+-include tools/results/results.mk
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)
