@@ -1,7 +1,7 @@
 # tools/results/results.mk - make results: run every measuring target, then write docs/results.md and the README's figure rows.
 #
 #   make results            framecost, bench (with bench-frames), crosscheck, cacheprof, then
-#                           tools/results/results.py (about 15 minutes on 2 cores)
+#                           tools/results/results.py (31 minutes on 2 busy cores, 18 Dec)
 #   make results-write      only the last step, from the JSON already in build/
 #   make results-selftest   the generator against made-up JSON (part of make check)
 RESULTS_PY := tools/results/results.py
