@@ -16,34 +16,122 @@
 #include "shade_word.h"
 #include "tuned_kernel.h"
 
-#define LUT_REF_SETUP const vsh_q14 *lut = s->lut;
-#define LUT_REF_NL (int32_t)VSH_LD(&lut[vsh_voxel_normal_code(w)])
+/* The reference loop: one voxel at a time, the LUT's N.L and shade_word.h's tail. */
+static VSH_ALWAYS_INLINE void lut_ref(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n, int two_sided)
+{
+    const uint32_t *materials = s->materials;
+    const uint32_t mask = s->material_mask;
+    const vsh_q14 *lut = s->lut;
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const uint32_t w = VSH_LD(&in[i]);
+        const int32_t raw = (int32_t)VSH_LD(&lut[vsh_voxel_normal_code(w)]);
+        VSH_ST(&out[i], vshi_shade_word(vshi_voxel_nl(raw, w, two_sided), w, materials, mask));
+    }
+}
 
-VSHI_DEFINE_KERNEL(vsh_kernel_lut_ref, LUT_REF_SETUP, LUT_REF_NL)
+void VSH_VARIANT(vsh_kernel_lut_ref)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    if (s->sides == VSH_TWO_SIDED)
+        lut_ref(s, in, out, n, 1);
+    else
+        lut_ref(s, in, out, n, 0);
+}
 
 #if VSH_OPT_TUNED
 #ifndef LUT_UNROLL
-#define LUT_UNROLL 4 /* voxels per iteration of the tuned loops */
+#define LUT_UNROLL 4 /* voxels per block of the tuned loops: 4, or 1 for no block */
 #endif
-/* LUT entries are clamped to [-2^14, 2^14] (set_light), inside the tuned tail's range. */
-#define LUT_LEVEL(w) vshi_tuned_level((int32_t)VSH_LD(&lut[(w) & 0xFFFFu]), (w), two_sided)
-VSHI_DEFINE_TUNED_LOOP(lut_tuned, LUT_UNROLL, const vsh_q14 *lut = s->lut;, LUT_LEVEL, vshi_tuned_word)
+#if LUT_UNROLL != 1 && LUT_UNROLL != 4
+#error "LUT_UNROLL must be 4 (the default) or 1"
+#endif
+#define LUT_STEP VSHI_TUNED_UNROLL(LUT_UNROLL) /* 1 in the traced build */
 
-/* The level table already holds the sided, rounded level as a byte offset in
- * the material row: only the zero-gradient rule is left. */
-#define LUT_LEVELS_LEVEL(w) ((uint32_t)VSH_LD(&levels[(w) & 0xFFFFu]) & vshi_gradient_mask(w))
-VSHI_DEFINE_TUNED_LOOP(lut_levels_tuned, LUT_UNROLL, const uint16_t *levels = s->lut_levels;, LUT_LEVELS_LEVEL,
-                       vshi_tuned_word_at)
+/* One voxel from the LUT: its RGBA8 word.  LUT entries are clamped to
+ * [-2^14, 2^14] (set_light), inside the tuned tail's range. */
+static VSH_ALWAYS_INLINE uint32_t lut_voxel(const vsh_q14 *lut, const uint32_t *materials, uint32_t mask, uint32_t w,
+                                            int two_sided)
+{
+    const uint32_t level = vshi_tuned_level((int32_t)VSH_LD(&lut[w & 0xFFFFu]), w, two_sided);
+    return vshi_tuned_word(level, w, materials, mask);
+}
+
+/* One voxel from the level table, which already holds the sided, rounded
+ * level as a byte offset in the material row: only the zero-gradient rule is
+ * left. */
+static VSH_ALWAYS_INLINE uint32_t lut_levels_voxel(const uint16_t *levels, const uint32_t *materials, uint32_t mask,
+                                                   uint32_t w)
+{
+    const uint32_t level_bytes = (uint32_t)VSH_LD(&levels[w & 0xFFFFu]) & vshi_gradient_mask(w);
+    return vshi_tuned_word_at(level_bytes, w, materials, mask);
+}
+
+/* Blocks of four voxels, their words loaded first, then one voxel at a time;
+ * each loop ends on a pointer compare. */
+static VSH_ALWAYS_INLINE void lut_tuned(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n, int two_sided)
+{
+    const uint32_t *materials = s->materials;
+    const uint32_t mask = s->material_mask;
+    const uint32_t *const end = in + n;
+    const uint32_t *const body_end = in + (n - n % LUT_STEP);
+    const vsh_q14 *lut = s->lut;
+    if (LUT_STEP == 4) {
+        for (; in != body_end; in += 4, out += 4) {
+            const uint32_t w0 = VSH_LD(&in[0]), w1 = VSH_LD(&in[1]);
+            const uint32_t w2 = VSH_LD(&in[2]), w3 = VSH_LD(&in[3]);
+            const uint32_t c0 = lut_voxel(lut, materials, mask, w0, two_sided);
+            const uint32_t c1 = lut_voxel(lut, materials, mask, w1, two_sided);
+            const uint32_t c2 = lut_voxel(lut, materials, mask, w2, two_sided);
+            const uint32_t c3 = lut_voxel(lut, materials, mask, w3, two_sided);
+            VSH_ST(&out[0], c0);
+            VSH_ST(&out[1], c1);
+            VSH_ST(&out[2], c2);
+            VSH_ST(&out[3], c3);
+        }
+    }
+    for (; in != end; ++in, ++out)
+        VSH_ST(out, lut_voxel(lut, materials, mask, VSH_LD(in), two_sided));
+}
+
+/* The same loop over the level table (sides already applied). */
+static VSH_ALWAYS_INLINE void lut_levels_tuned(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    const uint32_t *materials = s->materials;
+    const uint32_t mask = s->material_mask;
+    const uint32_t *const end = in + n;
+    const uint32_t *const body_end = in + (n - n % LUT_STEP);
+    const uint16_t *levels = s->lut_levels;
+    if (LUT_STEP == 4) {
+        for (; in != body_end; in += 4, out += 4) {
+            const uint32_t w0 = VSH_LD(&in[0]), w1 = VSH_LD(&in[1]);
+            const uint32_t w2 = VSH_LD(&in[2]), w3 = VSH_LD(&in[3]);
+            const uint32_t c0 = lut_levels_voxel(levels, materials, mask, w0);
+            const uint32_t c1 = lut_levels_voxel(levels, materials, mask, w1);
+            const uint32_t c2 = lut_levels_voxel(levels, materials, mask, w2);
+            const uint32_t c3 = lut_levels_voxel(levels, materials, mask, w3);
+            VSH_ST(&out[0], c0);
+            VSH_ST(&out[1], c1);
+            VSH_ST(&out[2], c2);
+            VSH_ST(&out[3], c3);
+        }
+    }
+    for (; in != end; ++in, ++out)
+        VSH_ST(out, lut_levels_voxel(levels, materials, mask, VSH_LD(in)));
+}
 
 void VSH_VARIANT(vsh_kernel_lut)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
 {
     if (s->lut_levels != NULL)
-        lut_levels_tuned(s, in, out, n, 0);
+        lut_levels_tuned(s, in, out, n);
     else if (s->sides == VSH_TWO_SIDED)
         lut_tuned(s, in, out, n, 1);
     else
         lut_tuned(s, in, out, n, 0);
 }
 #else
-VSHI_DEFINE_KERNEL(vsh_kernel_lut, LUT_REF_SETUP, LUT_REF_NL)
+/* VSH_OPT_TUNED = 0: the public kernel is the reference loop. */
+void VSH_VARIANT(vsh_kernel_lut)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    VSH_VARIANT(vsh_kernel_lut_ref)(s, in, out, n);
+}
 #endif

@@ -16,21 +16,80 @@
 #include "tuned_index.h"
 #include "tuned_kernel.h"
 
-#define PAPER128_REF_SETUP                    \
-    const vsh_q14 *tables = s->tables;        \
-    const uint32_t pl = s->light.phi;         \
+/* The reference loop: one voxel at a time, table_index.h's F + G and shade_word.h's tail. */
+static VSH_ALWAYS_INLINE void paper128_ref(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n, int two_sided)
+{
+    const uint32_t *materials = s->materials;
+    const uint32_t mask = s->material_mask;
+    const vsh_q14 *tables = s->tables;
+    const uint32_t pl = s->light.phi;
     const uint32_t tl = s->light.theta;
-#define PAPER128_REF_NL vshi_nl_paper128(tables, pl, tl, vsh_voxel_phi(w), vsh_voxel_theta(w))
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const uint32_t w = VSH_LD(&in[i]);
+        const int32_t raw = vshi_nl_paper128(tables, pl, tl, vsh_voxel_phi(w), vsh_voxel_theta(w));
+        VSH_ST(&out[i], vshi_shade_word(vshi_voxel_nl(raw, w, two_sided), w, materials, mask));
+    }
+}
 
-VSHI_DEFINE_KERNEL(vsh_kernel_paper128_ref, PAPER128_REF_SETUP, PAPER128_REF_NL)
+void VSH_VARIANT(vsh_kernel_paper128_ref)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    if (s->sides == VSH_TWO_SIDED)
+        paper128_ref(s, in, out, n, 1);
+    else
+        paper128_ref(s, in, out, n, 0);
+}
 
 #if VSH_OPT_TUNED
-#define PAPER128_LEVEL(w) vshi_tuned_level(vshi_tuned_nl_paper128(&bases, (w)), (w), two_sided)
 #ifndef PAPER128_UNROLL
-#define PAPER128_UNROLL 2 /* voxels per iteration of the tuned loop */
+#define PAPER128_UNROLL 2 /* voxels per block of the tuned loop: 2, or 1 for no block */
 #endif
-VSHI_DEFINE_TUNED_LOOP(paper128_tuned, PAPER128_UNROLL, const vshi_tuned_bases bases = vshi_tuned_bases_of(s);, PAPER128_LEVEL, vshi_tuned_word)
-VSHI_DEFINE_TUNED_KERNEL(vsh_kernel_paper128, paper128_tuned)
+#if PAPER128_UNROLL != 1 && PAPER128_UNROLL != 2
+#error "PAPER128_UNROLL must be 2 (the default) or 1"
+#endif
+#define PAPER128_STEP VSHI_TUNED_UNROLL(PAPER128_UNROLL) /* 1 in the traced build */
+
+/* One voxel of the tuned loop: its RGBA8 word. */
+static VSH_ALWAYS_INLINE uint32_t paper128_voxel(const vshi_tuned_bases *b, const uint32_t *materials, uint32_t mask,
+                                                 uint32_t w, int two_sided)
+{
+    return vshi_tuned_word(vshi_tuned_level(vshi_tuned_nl_paper128(b, w), w, two_sided), w, materials, mask);
+}
+
+/* Blocks of two voxels, both words loaded first, then one voxel at a time;
+ * each loop ends on a pointer compare. */
+static VSH_ALWAYS_INLINE void paper128_tuned(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n,
+                                             int two_sided)
+{
+    const uint32_t *materials = s->materials;
+    const uint32_t mask = s->material_mask;
+    const uint32_t *const end = in + n;
+    const uint32_t *const body_end = in + (n - n % PAPER128_STEP);
+    const vshi_tuned_bases bases = vshi_tuned_bases_of(s);
+    if (PAPER128_STEP == 2) {
+        for (; in != body_end; in += 2, out += 2) {
+            const uint32_t w0 = VSH_LD(&in[0]), w1 = VSH_LD(&in[1]);
+            const uint32_t c0 = paper128_voxel(&bases, materials, mask, w0, two_sided);
+            const uint32_t c1 = paper128_voxel(&bases, materials, mask, w1, two_sided);
+            VSH_ST(&out[0], c0);
+            VSH_ST(&out[1], c1);
+        }
+    }
+    for (; in != end; ++in, ++out)
+        VSH_ST(out, paper128_voxel(&bases, materials, mask, VSH_LD(in), two_sided));
+}
+
+void VSH_VARIANT(vsh_kernel_paper128)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    if (s->sides == VSH_TWO_SIDED)
+        paper128_tuned(s, in, out, n, 1);
+    else
+        paper128_tuned(s, in, out, n, 0);
+}
 #else
-VSHI_DEFINE_KERNEL(vsh_kernel_paper128, PAPER128_REF_SETUP, PAPER128_REF_NL)
+/* VSH_OPT_TUNED = 0: the public kernel is the reference loop. */
+void VSH_VARIANT(vsh_kernel_paper128)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    VSH_VARIANT(vsh_kernel_paper128_ref)(s, in, out, n);
+}
 #endif

@@ -15,21 +15,80 @@
 #include "tuned_index.h"
 #include "tuned_kernel.h"
 
-#define PAPER768_REF_SETUP                    \
-    const vsh_q14 *tables = s->tables;        \
-    const uint32_t pl = s->light.phi;         \
+/* The reference loop: one voxel at a time, table_index.h's F + G and shade_word.h's tail. */
+static VSH_ALWAYS_INLINE void paper768_ref(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n, int two_sided)
+{
+    const uint32_t *materials = s->materials;
+    const uint32_t mask = s->material_mask;
+    const vsh_q14 *tables = s->tables;
+    const uint32_t pl = s->light.phi;
     const uint32_t tl = s->light.theta;
-#define PAPER768_REF_NL vshi_nl_paper768(tables, pl, tl, vsh_voxel_phi(w), vsh_voxel_theta(w))
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const uint32_t w = VSH_LD(&in[i]);
+        const int32_t raw = vshi_nl_paper768(tables, pl, tl, vsh_voxel_phi(w), vsh_voxel_theta(w));
+        VSH_ST(&out[i], vshi_shade_word(vshi_voxel_nl(raw, w, two_sided), w, materials, mask));
+    }
+}
 
-VSHI_DEFINE_KERNEL(vsh_kernel_paper768_ref, PAPER768_REF_SETUP, PAPER768_REF_NL)
+void VSH_VARIANT(vsh_kernel_paper768_ref)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    if (s->sides == VSH_TWO_SIDED)
+        paper768_ref(s, in, out, n, 1);
+    else
+        paper768_ref(s, in, out, n, 0);
+}
 
 #if VSH_OPT_TUNED
-#define PAPER768_LEVEL(w) vshi_tuned_level(vshi_tuned_nl_paper768(&bases, (w)), (w), two_sided)
 #ifndef PAPER768_UNROLL
-#define PAPER768_UNROLL 2 /* voxels per iteration of the tuned loop */
+#define PAPER768_UNROLL 2 /* voxels per block of the tuned loop: 2, or 1 for no block */
 #endif
-VSHI_DEFINE_TUNED_LOOP(paper768_tuned, PAPER768_UNROLL, const vshi_tuned_bases bases = vshi_tuned_bases_of(s);, PAPER768_LEVEL, vshi_tuned_word)
-VSHI_DEFINE_TUNED_KERNEL(vsh_kernel_paper768, paper768_tuned)
+#if PAPER768_UNROLL != 1 && PAPER768_UNROLL != 2
+#error "PAPER768_UNROLL must be 2 (the default) or 1"
+#endif
+#define PAPER768_STEP VSHI_TUNED_UNROLL(PAPER768_UNROLL) /* 1 in the traced build */
+
+/* One voxel of the tuned loop: its RGBA8 word. */
+static VSH_ALWAYS_INLINE uint32_t paper768_voxel(const vshi_tuned_bases *b, const uint32_t *materials, uint32_t mask,
+                                                 uint32_t w, int two_sided)
+{
+    return vshi_tuned_word(vshi_tuned_level(vshi_tuned_nl_paper768(b, w), w, two_sided), w, materials, mask);
+}
+
+/* Blocks of two voxels, both words loaded first, then one voxel at a time;
+ * each loop ends on a pointer compare. */
+static VSH_ALWAYS_INLINE void paper768_tuned(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n,
+                                             int two_sided)
+{
+    const uint32_t *materials = s->materials;
+    const uint32_t mask = s->material_mask;
+    const uint32_t *const end = in + n;
+    const uint32_t *const body_end = in + (n - n % PAPER768_STEP);
+    const vshi_tuned_bases bases = vshi_tuned_bases_of(s);
+    if (PAPER768_STEP == 2) {
+        for (; in != body_end; in += 2, out += 2) {
+            const uint32_t w0 = VSH_LD(&in[0]), w1 = VSH_LD(&in[1]);
+            const uint32_t c0 = paper768_voxel(&bases, materials, mask, w0, two_sided);
+            const uint32_t c1 = paper768_voxel(&bases, materials, mask, w1, two_sided);
+            VSH_ST(&out[0], c0);
+            VSH_ST(&out[1], c1);
+        }
+    }
+    for (; in != end; ++in, ++out)
+        VSH_ST(out, paper768_voxel(&bases, materials, mask, VSH_LD(in), two_sided));
+}
+
+void VSH_VARIANT(vsh_kernel_paper768)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    if (s->sides == VSH_TWO_SIDED)
+        paper768_tuned(s, in, out, n, 1);
+    else
+        paper768_tuned(s, in, out, n, 0);
+}
 #else
-VSHI_DEFINE_KERNEL(vsh_kernel_paper768, PAPER768_REF_SETUP, PAPER768_REF_NL)
+/* VSH_OPT_TUNED = 0: the public kernel is the reference loop. */
+void VSH_VARIANT(vsh_kernel_paper768)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
+{
+    VSH_VARIANT(vsh_kernel_paper768_ref)(s, in, out, n);
+}
 #endif

@@ -6,8 +6,9 @@
  *   round to the nearest material level, (nl + 2^(13-B)) >> (14-B),
  *   read materials[(material & mask) * (2^B + 1) + level] - the row offset
  *   is (row << B) + row: no multiplication.
- * `two_sided` is a compile-time constant at every call, so each kernel is
- * specialised and carries no branch on the sides.
+ * `two_sided` is a compile-time constant at every call (each kernel_*.c's
+ * reference loop is inlined once per sidedness), so each instance carries no
+ * branch on the sides.
  */
 #ifndef VSH_SHADE_WORD_H
 #define VSH_SHADE_WORD_H
@@ -42,29 +43,5 @@ static inline uint32_t vshi_shade_word(uint32_t nl, uint32_t voxel, const uint32
     uint32_t row = (voxel >> VSH_VOXEL_MATERIAL_SHIFT) & mask;
     return VSH_LD(&materials[(row << VSH_OPT_NL_BITS) + row + level]);
 }
-
-/* Defines the kernel NAME whose N.L comes from NL(voxel word): the loop is
- * the same for every table kernel, instantiated once for each sidedness. */
-#define VSHI_DEFINE_KERNEL(NAME, SETUP, NL)                                                    \
-    static VSH_ALWAYS_INLINE void NAME##_run(const vsh_shader *s, const uint32_t *in, uint32_t *out,       \
-                                  size_t n, int two_sided)                                      \
-    {                                                                                           \
-        const uint32_t *materials = s->materials;                                               \
-        const uint32_t mask = s->material_mask;                                                 \
-        size_t i;                                                                               \
-        SETUP                                                                                   \
-        for (i = 0; i < n; ++i) {                                                               \
-            uint32_t w = VSH_LD(&in[i]);                                                        \
-            int32_t raw = NL;                                                                   \
-            VSH_ST(&out[i], vshi_shade_word(vshi_voxel_nl(raw, w, two_sided), w, materials, mask)); \
-        }                                                                                       \
-    }                                                                                           \
-    void VSH_VARIANT(NAME)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)    \
-    {                                                                                           \
-        if (s->sides == VSH_TWO_SIDED)                                                          \
-            NAME##_run(s, in, out, n, 1);                                                       \
-        else                                                                                    \
-            NAME##_run(s, in, out, n, 0);                                                       \
-    }
 
 #endif /* VSH_SHADE_WORD_H */

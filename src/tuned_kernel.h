@@ -1,4 +1,4 @@
-/* tuned_kernel.h - the tuned table-kernel loop (VSH_OPT_TUNED) and its branch-free tail, inline.
+/* tuned_kernel.h - the tuned table kernels' branch-free per-voxel tail (VSH_OPT_TUNED), inline.
  *
  * Same bits as shade_word.h's reference tail, fewer instructions:
  *   - the clamp at 2^14 applied after the rounding half is added, once for
@@ -7,9 +7,11 @@
  *   - sides, the zero-gradient rule and max(0, .) folded into one mask:
  *     one-sided, x = raw + 2^(13-B), level = (x & ~(sign(x) | zero)) >> (14-B);
  *     two-sided, x = |raw| + 2^(13-B), level = (x & ~zero) >> (14-B);
- *   - the loop unrolled (by 4, 2 or 1, per kernel: whatever needs no register
- *     spill on MIPS I), the voxel words loaded first so the scheduler can fill
- *     each load-delay slot with another voxel's work.
+ *   - each kernel's loop (kernel_*.c, one plain function per kernel) written
+ *     out as a block of UNROLL voxels, their words loaded first so the
+ *     scheduler can fill each load-delay slot with another voxel's work,
+ *     then a tail loop of one voxel at a time; UNROLL is 4 (lut) or 2 (the
+ *     others), whatever needs no register spill on MIPS I, or 1.
  * Input raw: int32 Q1.14 F + G, |raw| <= 2^15 (|E| <= 2^14); output: the
  * material level 0 .. 2^B and the RGBA8 word; no value can overflow
  * (|x| <= 2^15 + 2^(13-B)).  Every access goes through
@@ -75,58 +77,5 @@ static inline uint32_t vshi_tuned_word_at(uint32_t level_bytes, uint32_t w, cons
 #else
 #define VSHI_TUNED_UNROLL(u) (u)
 #endif
-
-/* Defines the static always-inline loop NAME(shader, in, out, n, two_sided):
- * SETUP declares what LEVEL(w) needs (from `s` and `two_sided`), LEVEL(w) is
- * the voxel's material level and WORD(level, w, materials, mask) its RGBA8
- * word.  UNROLL (1, 2 or 4, a constant) voxels per iteration, their words
- * loaded first, then the rest one by one; the loop ends on a pointer compare. */
-#define VSHI_DEFINE_TUNED_LOOP(NAME, UNROLL, SETUP, LEVEL, WORD)                                      \
-    static VSH_ALWAYS_INLINE void NAME(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n, \
-                                       int two_sided)                                                 \
-    {                                                                                                 \
-        const uint32_t *materials = s->materials;                                                     \
-        const uint32_t mask = s->material_mask;                                                       \
-        const uint32_t *const end = in + n;                                                           \
-        const uint32_t *const body_end = in + (n - n % VSHI_TUNED_UNROLL(UNROLL));                    \
-        SETUP                                                                                         \
-        (void)two_sided;                                                                              \
-        if (VSHI_TUNED_UNROLL(UNROLL) == 4) {                                                         \
-            for (; in != body_end; in += 4, out += 4) {                                               \
-                const uint32_t w0 = VSH_LD(&in[0]), w1 = VSH_LD(&in[1]);                               \
-                const uint32_t w2 = VSH_LD(&in[2]), w3 = VSH_LD(&in[3]);                               \
-                const uint32_t c0 = WORD(LEVEL(w0), w0, materials, mask);                             \
-                const uint32_t c1 = WORD(LEVEL(w1), w1, materials, mask);                             \
-                const uint32_t c2 = WORD(LEVEL(w2), w2, materials, mask);                             \
-                const uint32_t c3 = WORD(LEVEL(w3), w3, materials, mask);                             \
-                VSH_ST(&out[0], c0);                                                                  \
-                VSH_ST(&out[1], c1);                                                                  \
-                VSH_ST(&out[2], c2);                                                                  \
-                VSH_ST(&out[3], c3);                                                                  \
-            }                                                                                         \
-        } else if (VSHI_TUNED_UNROLL(UNROLL) == 2) {                                                  \
-            for (; in != body_end; in += 2, out += 2) {                                               \
-                const uint32_t w0 = VSH_LD(&in[0]), w1 = VSH_LD(&in[1]);                               \
-                const uint32_t c0 = WORD(LEVEL(w0), w0, materials, mask);                             \
-                const uint32_t c1 = WORD(LEVEL(w1), w1, materials, mask);                             \
-                VSH_ST(&out[0], c0);                                                                  \
-                VSH_ST(&out[1], c1);                                                                  \
-            }                                                                                         \
-        }                                                                                             \
-        for (; in != end; ++in, ++out) {                                                              \
-            const uint32_t w = VSH_LD(in);                                                            \
-            VSH_ST(out, WORD(LEVEL(w), w, materials, mask));                                          \
-        }                                                                                             \
-    }
-
-/* Defines the public kernel NAME over the loop LOOP, one instance per sidedness. */
-#define VSHI_DEFINE_TUNED_KERNEL(NAME, LOOP)                                                   \
-    void VSH_VARIANT(NAME)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)  \
-    {                                                                                         \
-        if (s->sides == VSH_TWO_SIDED)                                                        \
-            LOOP(s, in, out, n, 1);                                                           \
-        else                                                                                  \
-            LOOP(s, in, out, n, 0);                                                           \
-    }
 
 #endif /* VSH_TUNED_KERNEL_H */
