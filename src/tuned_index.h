@@ -79,11 +79,11 @@ static inline int32_t vshi_tuned_nl_paper128(const vshi_tuned_bases *b, uint32_t
 }
 
 /* quarter: kf = |pl - p|, kg = 256 - |255 - pl - p| (unfolded rows), folded about row 128 with the
- * sign applied, and df = 128 - |128 - d|, dg = |d - 128|.  The row folds come from two constant
- * tables of 511 words (kernel_quarter.c, 4,088 bytes): entry i of folds_f is the fold of row
- * distance a = 128 - |i - 255|, entry i of folds_g that of a = |255 - i| - 128, each the byte
- * offset of row 128 - |a| of Q (row stride 129 entries) in bits 0..15 and bit 31 set when a < 0
- * (the term is negated).  f = folds_f + pl + 255 and g = folds_g + pl are per-call pointers, so
+ * sign applied, and df = 128 - |128 - d|, dg = |d - 128|.  The row folds come from one constant
+ * table of 767 words (kernel_quarter.c, 3,068 bytes) read as two of 511: entry i of folds_f is the
+ * fold of row distance a = 128 - |i - 255|, entry i of folds_g = folds_f + 256 that of
+ * a = |255 - i| - 128, each the byte offset of row 128 - |a| of Q (row stride 129 entries) in
+ * bits 0..15 and bit 31 set when a < 0 (the term is negated).  f = folds_f + pl + 255 and g = folds_g + pl are per-call pointers, so
  * F's fold is f[-p] and G's is g[p] (4p bytes away, 4p taken from the voxel word with one shift and
  * one mask): two loads replace the folding arithmetic.  Same entries,
  * same signs, same sum as table_index.h's vshi_nl_quarter, bit for bit, for any table. */
@@ -112,7 +112,7 @@ static inline int32_t vshi_tuned_nl_quarter(const vshi_quarter_folds *b, uint32_
     const uint32_t dg2 = vshi_abs_diff(d2, 256u);                     /* 2 |d - 128|; F's column is 128 - that */
     /* Not through VSH_LD: the traced build reports the reference stream (voxel word, two table
      * entries, material word, store), which the trace replay and the cache profiler check;
-     * these 4 KB of constant folds are left out of it. */
+     * these 3 KB of constant folds are left out of it. */
     const uint32_t ff = *(const uint32_t *)(const void *)(b->f - p4);
     const uint32_t fg = *(const uint32_t *)(const void *)(b->g + p4);
     const int32_t vf = vshi_q14_at(b->q256 + (ff & VSHI_QUARTER_FOLD_OFFSET_MASK) - dg2);
