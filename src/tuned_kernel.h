@@ -11,7 +11,8 @@
  *     out as a block of UNROLL voxels, their words loaded first so the
  *     scheduler can fill each load-delay slot with another voxel's work,
  *     then a tail loop of one voxel at a time; UNROLL is 4 (lut) or 2 (the
- *     others), whatever needs no register spill on MIPS I, or 1.
+ *     others: the fewest MIPS I instructions one-sided, docs/tuned-kernels.md),
+ *     or 1.
  * Input raw: int32 Q1.14 F + G, |raw| <= 2^15 (|E| <= 2^14); output: the
  * material level 0 .. 2^B and the RGBA8 word; no value can overflow
  * (|x| <= 2^15 + 2^(13-B)).  Every access goes through
