@@ -11,8 +11,7 @@
  *     out as a block of UNROLL voxels, their words loaded first so the
  *     scheduler can fill each load-delay slot with another voxel's work,
  *     then a tail loop of one voxel at a time; UNROLL is 4 (lut) or 2 (the
- *     others: the fewest MIPS I instructions one-sided, docs/tuned-kernels.md),
- *     or 1.
+ *     others), or 1; docs/tuned-kernels.md counts the other choices.
  * Input raw: int32 Q1.14 F + G, |raw| <= 2^15 (|E| <= 2^14); output: the
  * material level 0 .. 2^B and the RGBA8 word; no value can overflow
  * (|x| <= 2^15 + 2^(13-B)).  Every access goes through
