@@ -346,7 +346,7 @@ cacheprof: deps
 # ---- further check steps, one fragment each: a fragment defines its targets
 # and appends them to CHECK_STEPS, which `make check` runs last, in order.
 CHECK_STEPS :=
--include tests/variant/variant.mk
+-include tools/variant/variant.mk
 -include tools/tradeoff/tradeoff.mk
 -include tests/badinput/badinput.mk
 -include tests/fuzz/fuzz.mk

@@ -7,7 +7,7 @@
 #   make tradeoff-check  the quick run (`vsh tradeoff --quick`, small volumes, no MIPS), part of make check
 #
 # The runner is built by a recursive `make TARGET=r3000-be tradeoff-runner` with the firmware's
-# flags, linking every variant configuration (tests/variant/variant.mk), the firmware library
+# flags, linking every variant configuration (tools/variant/variant.mk), the firmware library
 # and the cross-check's runner objects (tools/crosscheck/crosscheck.mk).
 
 TRADEOFF_DIR := $(BUILD)/tradeoff
@@ -19,7 +19,7 @@ TRADEOFF_RUNNER_OBJ := $(TRADEOFF_DIR)/$(TARGET)/variant_runner.o $(XC_FW)/runne
 
 $(TRADEOFF_DIR)/$(TARGET)/variant_runner.o: tools/tradeoff/variant_runner.c $(XC_HDRS) $(VARIANT_HDRS)
 	@mkdir -p $(@D)
-	$(FW_CC) $(XC_CFLAGS) -Isrc/variant -c $< -o $@
+	$(FW_CC) $(XC_CFLAGS) -Itools/variant -c $< -o $@
 
 # The link map gives the host each kernel object's .text range (qemu -dfilter).
 $(TRADEOFF_RUNNER): $(TRADEOFF_RUNNER_OBJ) $(VARIANT_FW_LIB) $(FW_LIB)

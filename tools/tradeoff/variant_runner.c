@@ -1,7 +1,7 @@
 /* variant_runner.c - the freestanding MIPS I program `vsh tradeoff` traces under qemu: one variant kernel (or the octahedral LUT) per run.
  *
  *   variant_runner kernel CONFIG LAYOUT SAMPLE.vshn JOB PHI THETA
- *       CONFIG a6e8 .. a10e16 (src/variant/), LAYOUT paper768 paper128 quarter lut;
+ *       CONFIG a6e8 .. a10e16 (tools/variant/), LAYOUT paper768 paper128 quarter lut;
  *       the sample holds that configuration's voxel words, PHI THETA its light codes
  *   variant_runner octa SAMPLE.vshn JOB
  *       vsh_kernel_lut over octahedral codes (volshade/octa.h), light from the job

@@ -7,13 +7,13 @@
 #include <vector>
 
 extern "C" {
-#include "../../../src/variant/variant.h" // the variants' common interface (not an installed header)
+#include "../../variant/variant.h" // the variants' common interface (not an installed header)
 }
 
 namespace vsh {
 
 // One way of shading: an A-bit spherical code with E-bit entries in one layout (the variant
-// module, src/variant/), the octahedral 16-bit code with the LUT, or a traditional baseline.
+// module, tools/variant/), the octahedral 16-bit code with the LUT, or a traditional baseline.
 struct TradeoffConfig {
     std::string name;     // "a8e16_paper768", "octa16_lut", "trad_float", "trad_fixed"
     std::string family;   // "spherical", "octahedral", "trad_float", "trad_fixed"

@@ -10,7 +10,7 @@
  * normalize.h), rounded, clamped to 1 .. 2^M - 1.
  */
 #include "variant_config.h"
-#include "../cordic.h"
+#include "../../src/cordic.h"
 
 #define GRAD_LIMIT (1L << 25)
 #define LIGHT_LIMIT (1L << 24)

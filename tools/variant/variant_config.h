@@ -6,7 +6,7 @@
 #include "volshade/options.h"
 
 #if !defined(VSHV_ANGLE_BITS) || !defined(VSHV_ENTRY_BITS)
-#error "build the variant with -DVSHV_ANGLE_BITS=6..10 -DVSHV_ENTRY_BITS=8|16 (tests/variant/variant.mk)"
+#error "build the variant with -DVSHV_ANGLE_BITS=6..10 -DVSHV_ENTRY_BITS=8|16 (tools/variant/variant.mk)"
 #endif
 #if VSHV_ANGLE_BITS < 6 || VSHV_ANGLE_BITS > 10
 #error "VSHV_ANGLE_BITS must be 6..10: the voxel word holds 2A angle bits and 24 - 2A >= 4 magnitude bits"

@@ -1,6 +1,13 @@
 /* variant.h - the accuracy variants' common interface: one table of entry points per (angle bits, entry bits).
  *
- * The variant module (src/variant/) is compiled once per configuration with
+ * Study code, not part of the library: the accuracy study of `vsh tradeoff`
+ * (docs/accuracy.md) needs the library's method at other angle and entry
+ * sizes than the one it ships (8 + 8 bits, Q1.14).  The shipped library keeps
+ * one format, tuned; this module (tools/variant/) re-derives the method at
+ * any size, checked against the library where the sizes coincide
+ * (tests/variant/test_variant.c at A = 8, E = 16).
+ *
+ * It is compiled once per configuration with
  * -DVSHV_ANGLE_BITS=A (6..10) and -DVSHV_ENTRY_BITS=E (8 or 16); every symbol
  * of one build carries the prefix vshv_a<A>e<E>_ (variant_config.h), so all
  * configurations link into one program.  This header does not depend on A or

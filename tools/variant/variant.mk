@@ -1,18 +1,18 @@
-# variant.mk - the accuracy variants (src/variant/): one build per (angle bits, entry bits), their archive for vsh, and the build matrix in make check.
+# tools/variant/variant.mk - the accuracy variants (study code, tools/variant/): one build per (angle bits, entry bits), their archive for vsh, and the build matrix in make check.
 #
 #   make variant-matrix   every configuration: host build + tests/variant/test_variant.c,
 #                         and the r3000-be build with the integer-only check (part of make check)
 #   make variant-lib      the host archive of every configuration ($(HOST)/libvshvariant.a)
 #
-# Each configuration compiles src/variant/*.c with -DVSHV_ANGLE_BITS=A -DVSHV_ENTRY_BITS=E;
+# Each configuration compiles tools/variant/*.c with -DVSHV_ANGLE_BITS=A -DVSHV_ENTRY_BITS=E;
 # its symbols carry the prefix vshv_a<A>e<E>_, so all of them link into one program.  The host
 # archive also holds the address-traced kernels (VSHV_TRACE_MEM) for the cache simulator.
 
 VARIANT_ANGLES  := 6 7 8 9 10
 VARIANT_ENTRIES := 8 16
 VARIANT_CONFIGS := $(foreach a,$(VARIANT_ANGLES),$(foreach e,$(VARIANT_ENTRIES),a$(a)e$(e)))
-VARIANT_SRC     := $(wildcard src/variant/*.c)
-VARIANT_HDRS    := $(wildcard src/variant/*.h include/volshade/*.h src/cordic.h port/*.h)
+VARIANT_SRC     := $(wildcard tools/variant/*.c)
+VARIANT_HDRS    := $(wildcard tools/variant/*.h include/volshade/*.h src/cordic.h port/*.h)
 variant_a = $(patsubst a%,%,$(firstword $(subst e, ,$(1))))
 variant_e = $(lastword $(subst e, ,$(1)))
 
@@ -23,20 +23,20 @@ VARIANT_HOST_OBJ :=
 VARIANT_TESTS    :=
 
 define VARIANT_HOST_RULES
-VARIANT_HOST_OBJ += $(patsubst src/variant/%.c,$(VARIANT_HOST)/$(1)/$(1)_%.o,$(VARIANT_SRC)) $(VARIANT_HOST)/$(1)/$(1)_variant_kernels_traced.o
+VARIANT_HOST_OBJ += $(patsubst tools/variant/%.c,$(VARIANT_HOST)/$(1)/$(1)_%.o,$(VARIANT_SRC)) $(VARIANT_HOST)/$(1)/$(1)_variant_kernels_traced.o
 VARIANT_TESTS += $(VARIANT_HOST)/$(1)/test_variant
 
-$(VARIANT_HOST)/$(1)/$(1)_%.o: src/variant/%.c $(VARIANT_HDRS)
+$(VARIANT_HOST)/$(1)/$(1)_%.o: tools/variant/%.c $(VARIANT_HDRS)
 	@mkdir -p $$(@D)
 	$$(CC) $$(CORE_CFLAGS) -DVSHV_ANGLE_BITS=$(call variant_a,$(1)) -DVSHV_ENTRY_BITS=$(call variant_e,$(1)) -c $$< -o $$@
 
-$(VARIANT_HOST)/$(1)/$(1)_variant_kernels_traced.o: src/variant/variant_kernels.c $(VARIANT_HDRS)
+$(VARIANT_HOST)/$(1)/$(1)_variant_kernels_traced.o: tools/variant/variant_kernels.c $(VARIANT_HDRS)
 	@mkdir -p $$(@D)
 	$$(CC) $$(CORE_CFLAGS) -DVSHV_TRACE_MEM -DVSHV_ANGLE_BITS=$(call variant_a,$(1)) -DVSHV_ENTRY_BITS=$(call variant_e,$(1)) -c $$< -o $$@
 
-$(VARIANT_HOST)/$(1)/test_variant: tests/variant/test_variant.c $(patsubst src/variant/%.c,$(VARIANT_HOST)/$(1)/$(1)_%.o,$(VARIANT_SRC)) $(HOST_LIB) $(VARIANT_HDRS)
-	$$(CC) $$(TEST_CFLAGS) -Isrc/variant -DVSHV_ANGLE_BITS=$(call variant_a,$(1)) -DVSHV_ENTRY_BITS=$(call variant_e,$(1)) \
-	    $$< $(patsubst src/variant/%.c,$(VARIANT_HOST)/$(1)/$(1)_%.o,$(VARIANT_SRC)) $$(HOST_LIB) -lcmocka -lm -o $$@
+$(VARIANT_HOST)/$(1)/test_variant: tests/variant/test_variant.c $(patsubst tools/variant/%.c,$(VARIANT_HOST)/$(1)/$(1)_%.o,$(VARIANT_SRC)) $(HOST_LIB) $(VARIANT_HDRS)
+	$$(CC) $$(TEST_CFLAGS) -Itools/variant -DVSHV_ANGLE_BITS=$(call variant_a,$(1)) -DVSHV_ENTRY_BITS=$(call variant_e,$(1)) \
+	    $$< $(patsubst tools/variant/%.c,$(VARIANT_HOST)/$(1)/$(1)_%.o,$(VARIANT_SRC)) $$(HOST_LIB) -lcmocka -lm -o $$@
 endef
 $(foreach c,$(VARIANT_CONFIGS),$(eval $(call VARIANT_HOST_RULES,$(c))))
 
@@ -70,9 +70,9 @@ VARIANT_FW     := $(FW)/variant
 VARIANT_FW_OBJ :=
 
 define VARIANT_FW_RULES
-VARIANT_FW_OBJ += $(patsubst src/variant/%.c,$(VARIANT_FW)/$(1)/$(1)_%.o,$(VARIANT_SRC))
+VARIANT_FW_OBJ += $(patsubst tools/variant/%.c,$(VARIANT_FW)/$(1)/$(1)_%.o,$(VARIANT_SRC))
 
-$(VARIANT_FW)/$(1)/$(1)_%.o: src/variant/%.c $(VARIANT_HDRS) $(wildcard port/$(FW_PORT)/*.h)
+$(VARIANT_FW)/$(1)/$(1)_%.o: tools/variant/%.c $(VARIANT_HDRS) $(wildcard port/$(FW_PORT)/*.h)
 	@mkdir -p $$(@D)
 	$$(FW_CC) $$(FW_CFLAGS) -DVSHV_ANGLE_BITS=$(call variant_a,$(1)) -DVSHV_ENTRY_BITS=$(call variant_e,$(1)) -c $$< -o $$@
 endef
