@@ -39,13 +39,11 @@ void VSH_VARIANT(vsh_kernel_lut_ref)(const vsh_shader *s, const uint32_t *in, ui
 }
 
 #if VSH_OPT_TUNED
-#ifndef LUT_UNROLL
-#define LUT_UNROLL 4 /* voxels per block of the tuned loops: 4, or 1 for no block */
+/* VSH_OPT_LUT_UNROLL: the block size, set in options.h (default) or with -D */
+#if VSH_OPT_LUT_UNROLL != 1 && VSH_OPT_LUT_UNROLL != 4
+#error "VSH_OPT_LUT_UNROLL must be 4 (the default) or 1"
 #endif
-#if LUT_UNROLL != 1 && LUT_UNROLL != 4
-#error "LUT_UNROLL must be 4 (the default) or 1"
-#endif
-#define LUT_STEP VSHI_TUNED_UNROLL(LUT_UNROLL) /* 1 in the traced build */
+#define LUT_STEP VSHI_TUNED_UNROLL(VSH_OPT_LUT_UNROLL) /* 1 in the traced build */
 
 /* One voxel from the LUT: its RGBA8 word.  LUT entries are clamped to
  * [-2^14, 2^14] (set_light), inside the tuned tail's range. */

@@ -158,13 +158,11 @@ static const uint32_t quarter_fold_table[2u * VSHI_QUARTER_FOLD_ENTRIES - 255u] 
  * of 52.5 a voxel), the two-sided 109 instead of 106, the one-voxel tail 56 instead of 54. */
 static const uint32_t *const volatile quarter_folds_f = quarter_fold_table;
 
-#ifndef QUARTER_UNROLL
-#define QUARTER_UNROLL 2 /* voxels per block of the tuned loop: 2, or 1 for no block */
+/* VSH_OPT_QUARTER_UNROLL: the block size, set in options.h (default) or with -D */
+#if VSH_OPT_QUARTER_UNROLL != 1 && VSH_OPT_QUARTER_UNROLL != 2
+#error "VSH_OPT_QUARTER_UNROLL must be 2 (the default) or 1"
 #endif
-#if QUARTER_UNROLL != 1 && QUARTER_UNROLL != 2
-#error "QUARTER_UNROLL must be 2 (the default) or 1"
-#endif
-#define QUARTER_STEP VSHI_TUNED_UNROLL(QUARTER_UNROLL) /* 1 in the traced build */
+#define QUARTER_STEP VSHI_TUNED_UNROLL(VSH_OPT_QUARTER_UNROLL) /* 1 in the traced build */
 
 /* One voxel of the tuned loop: its RGBA8 word. */
 static VSH_ALWAYS_INLINE uint32_t quarter_voxel(const vshi_quarter_folds *folds, const uint32_t *materials, uint32_t mask,

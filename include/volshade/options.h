@@ -93,6 +93,24 @@
 #error "VSH_OPT_TUNED must be 0 or 1: set it in your VSH_CONFIG_FILE or with -D"
 #endif
 
+/* The tuned loops' block sizes (VSH_OPT_TUNED = 1): voxels per written-out
+ * block, then a one-voxel tail.  Each takes its default or 1 (no block); the
+ * kernel file stops other values with an #error.  The defaults are the ones
+ * that need no register spill on MIPS I (docs/tuned-kernels.md counts the
+ * other choices).  Same bits at any value.  ABI: no. */
+#ifndef VSH_OPT_PAPER768_UNROLL
+#define VSH_OPT_PAPER768_UNROLL 2
+#endif
+#ifndef VSH_OPT_PAPER128_UNROLL
+#define VSH_OPT_PAPER128_UNROLL 2
+#endif
+#ifndef VSH_OPT_QUARTER_UNROLL
+#define VSH_OPT_QUARTER_UNROLL 2
+#endif
+#ifndef VSH_OPT_LUT_UNROLL
+#define VSH_OPT_LUT_UNROLL 4
+#endif
+
 /* VSH_OPT_BUDGET_MATERIALS: how many materials' tables the compile-time cache
  * budget (budget.h) keeps room for beside the N.L tables: the budget is the
  * port's data-cache bytes less this many VSH_NL_LEVELS-word material rows,

@@ -57,7 +57,7 @@ Cycles
   (lut_levels: lut with its level table attached).  The reference loops (VSH_OPT_TUNED=0), by
   the first method: paper768 41.4, paper128 46.1, quarter 62.6, lut 29.4; they also load the
   phi byte of the voxel word (lbu) beside the word itself, a load that always hits.  The tuned
-  quarter loop reads two words of constant row folds per voxel (4,088 bytes, kernel_quarter.c)
+  quarter loop reads two words of constant row folds per voxel (3,068 bytes, kernel_quarter.c)
   that the traced stream leaves out.
 
 Placement
