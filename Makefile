@@ -1,7 +1,8 @@
 # Makefile - volshade: the firmware library, its host tools and every test.
 #
 #   make            host library and tools into build/host/
-#   make check      every test (installs missing Debian packages first)
+#   make check      every kind of test, once (installs missing Debian packages first)
+#   make check-full make check, then every target, option set and variant
 #   make demo       the main job: normalize, shade with every kernel, compare,
 #                   and the cross-check harness's table
 #   make crosscheck every kernel: mults counted/static/dynamic, error vs float,
@@ -99,7 +100,7 @@ TEST_SUPPORT_SRC := $(wildcard tests/support/*.c)
 # The test oracles, compiled once and linked into every C test.
 TEST_SUPPORT := $(patsubst tests/support/%.c,$(HOST)/obj/support/%.o,$(TEST_SUPPORT_SRC))
 
-.PHONY: all lib tools deps check test c-test demo install clean firmware cross intcheck target-test size layer-check
+.PHONY: all lib tools deps check check-full test c-test demo install clean firmware cross intcheck target-test size layer-check
 ifeq ($(TARGET),host)
 .DEFAULT_GOAL := all
 else
@@ -215,27 +216,59 @@ test: $(TEST_BIN) $(TEST_CXX_BIN) $(EXAMPLE)
 	done; \
 	if [ $$failed -ne 0 ]; then echo "make check: FAILED"; exit 1; fi
 
-# make check builds in parallel (JOBS, default: every CPU; CHECK_J= for a
-# serial run) and runs its steps in order, then prints its wall time.
+# make check: every kind of test that proves correctness, once, in one configuration (the
+# MIPS self-test, integer-only proof and boot on CHECK_FW_TARGET alone).  make check-full:
+# make check (not run again when it passed on this very tree: CHECK_STAMP), then the rest of
+# the matrix: the other MIPS targets and boards, and CHECK_FULL_STEPS.  Both build in
+# parallel (JOBS, default: every CPU; CHECK_J= for a serial run), run their steps in order,
+# name a failing step and print their wall time.  docs/testing.md: which step is where, and why.
 JOBS    ?= $(shell nproc 2>/dev/null || echo 2)
 CHECK_J ?= -j$(JOBS)
+CHECK_FW_TARGET := r3000-be
+CHECK_FULL_FW_TARGETS = $(filter-out $(CHECK_FW_TARGET),$(FW_TARGETS))
+CHECK_FULL_BOOT_TARGETS = $(filter-out $(CHECK_FW_TARGET),$(FWD_TARGETS))
 CHECK_MAKE = $(MAKE) --no-print-directory $(CHECK_J)
+CHECK_ONE  = $(CHECK_MAKE) FW_TARGETS=$(CHECK_FW_TARGET) FWD_TARGETS=$(CHECK_FW_TARGET)
+CHECK_STAMP  := $(BUILD)/check-passed
+CHECK_CONFIG  = $(CC) | $(CXX) | $(OPT) | $(VSH_DEFS)
+# The shell functions of both recipes ($(1): the target's name): step runs one command,
+# prints its time, and on failure names it and the time so far.
+define CHECK_SHELL
+start=$$(date +%s); \
+elapsed() { echo "$$(( $$(date +%s) - start )) s"; }; \
+step() { echo "== make $(1): $$*"; t0=$$(date +%s); \
+    "$$@" || { echo "make $(1): FAILED at '$$*' after $$(elapsed)"; exit 1; }; \
+    echo "== make $(1): $$* passed in $$(( $$(date +%s) - t0 )) s"; }
+endef
+
 check: deps
-	@start=$$(date +%s); \
-	elapsed() { echo "$$(( $$(date +%s) - start )) s"; }; \
-	step() { "$$@" || { echo "make check: FAILED at '$$*' after $$(elapsed)"; exit 1; }; }; \
+	@$(call CHECK_SHELL,check); \
+	id="$$(sh tools/check-tree-id.sh) | $(CHECK_CONFIG)"; rm -f $(CHECK_STAMP); \
 	step sh tests/layers/test_check_layers.sh; \
-	step $(CHECK_MAKE) all; \
-	step $(CHECK_MAKE) test; \
+	step $(CHECK_ONE) all; \
+	step $(CHECK_ONE) test; \
 	echo "== the same tests under AddressSanitizer + UndefinedBehaviorSanitizer (build/host-san)"; \
-	step $(CHECK_MAKE) SAN=1 test; \
-	step $(CHECK_MAKE) intcheck; \
+	step $(CHECK_ONE) SAN=1 test; \
+	step $(CHECK_ONE) intcheck; \
 	step sh tools/check-budget.sh; \
-	step $(CHECK_MAKE) target-test; \
-	step $(CHECK_MAKE) crosscheck-selftest; \
-	step $(CHECK_MAKE) plan-proof; \
-	for s in $(CHECK_STEPS); do step $(CHECK_MAKE) $$s; done; \
+	step $(CHECK_ONE) target-test; \
+	step $(CHECK_ONE) crosscheck-selftest; \
+	step $(CHECK_ONE) plan-proof; \
+	for s in $(CHECK_STEPS); do step $(CHECK_ONE) $$s; done; \
+	mkdir -p $(BUILD); echo "$$id" > $(CHECK_STAMP); \
 	echo "make check: every step passed in $$(elapsed) (JOBS=$(JOBS))"
+
+check-full: deps
+	@$(call CHECK_SHELL,check-full); \
+	id="$$(sh tools/check-tree-id.sh) | $(CHECK_CONFIG)"; \
+	if [ -n "$${id%% *}" ] && [ -f $(CHECK_STAMP) ] && [ "$$(cat $(CHECK_STAMP))" = "$$id" ]; then \
+	    echo "== make check-full: make check passed on this tree ($(CHECK_STAMP)), its steps are not run again"; \
+	else step $(MAKE) --no-print-directory check; fi; \
+	step $(CHECK_MAKE) FW_TARGETS="$(CHECK_FULL_FW_TARGETS)" intcheck; \
+	step $(CHECK_MAKE) FW_TARGETS="$(CHECK_FULL_FW_TARGETS)" target-test; \
+	step $(CHECK_MAKE) FWD_TARGETS="$(CHECK_FULL_BOOT_TARGETS)" baremetal-check; \
+	for s in $(CHECK_FULL_STEPS); do step $(CHECK_MAKE) $$s; done; \
+	echo "make check-full: every step passed in $$(elapsed) (JOBS=$(JOBS))"
 
 # The host tool's includes point only down its layers (tools/vsh/LAYERS), and the checker works.
 layer-check:
@@ -342,9 +375,11 @@ cacheprof: deps
 # ---- the benchmark (tools/bench/bench.mk): make bench ----------------------
 -include tools/bench/bench.mk
 
-# ---- further check steps, one fragment each: a fragment defines its targets
-# and appends them to CHECK_STEPS, which `make check` runs last, in order.
+# ---- further check steps, one fragment each: a fragment defines its targets and appends
+# them to CHECK_STEPS, which `make check` runs last, in order, or to CHECK_FULL_STEPS, which
+# only `make check-full` runs.
 CHECK_STEPS :=
+CHECK_FULL_STEPS :=
 -include tests/variant/variant.mk
 -include tools/tradeoff/tradeoff.mk
 -include tests/badinput/badinput.mk

@@ -28,4 +28,4 @@ fault-check:
 	@$(MAKE) --no-print-directory SAN= $(FAULT_VSH)
 	@sh tests/fault/sweep.sh $(FAULT_VSH) $(BUILD)/fault
 
-CHECK_STEPS += fault-check
+CHECK_FULL_STEPS += fault-check

@@ -1,6 +1,6 @@
 # options.mk - every shipped compile-time option at a non-default value, and the installed config.h.
 #
-#   make option-matrix   (a make check step) the library and its C tests built and run under each
+#   make option-matrix   (a make check-full step) the library and its C tests built and run under each
 #                        set of OPTION_SETS, each in its own build folder $(BUILD)/opt-<set>;
 #                        VSH_OPT_ASSERT=1 cross-compiled for r3000-be too; then install-check
 #   make install-check   installs the opt-nl6 build (VSH_OPT_NL_BITS=6) into $(BUILD)/install-check,
@@ -43,4 +43,4 @@ install-check:
 	    || { cat $(INSTALL_CHECK)/mismatch.log; echo "install-check: FAILED: no config.h #error"; exit 1; }
 	@echo "install-check: the installed config.h records VSH_OPT_NL_BITS=6 and stops a build asking for 8"
 
-CHECK_STEPS += option-matrix
+CHECK_FULL_STEPS += option-matrix

@@ -1,7 +1,7 @@
-# variant.mk - the accuracy variants (src/variant/): one build per (angle bits, entry bits), their archive for vsh, and the build matrix in make check.
+# variant.mk - the accuracy variants (src/variant/): one build per (angle bits, entry bits), their archive for vsh, and the build matrix in make check-full.
 #
 #   make variant-matrix   every configuration: host build + tests/variant/test_variant.c,
-#                         and the r3000-be build with the integer-only check (part of make check)
+#                         and the r3000-be build with the integer-only check (part of make check-full)
 #   make variant-lib      the host archive of every configuration ($(HOST)/libvshvariant.a)
 #
 # Each configuration compiles src/variant/*.c with -DVSHV_ANGLE_BITS=A -DVSHV_ENTRY_BITS=E;
@@ -62,7 +62,7 @@ variant-matrix:
 	@$(MAKE) --no-print-directory TARGET=r3000-be variant-firmware variant-intcheck
 	@echo "variant-matrix: ok"
 
-CHECK_STEPS += variant-matrix
+CHECK_FULL_STEPS += variant-matrix
 endif
 
 ifeq ($(TARGET),r3000-be)

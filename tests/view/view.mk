@@ -1,7 +1,7 @@
 # tests/view/view.mk - `vsh view` in a real window under Xvfb: scripted input, screenshots byte-identical to vsh render.
 #
 #   make view-check   tests/view/run.sh with $(BUILD)/host/vsh (plain), then with the ASan +
-#                     UBSan build $(BUILD)/host-san/vsh; a make check step, each run bounded
+#                     UBSan build $(BUILD)/host-san/vsh; a make check-full step, each run bounded
 #                     by timeout.  The screenshots are kept in $(BUILD)/view/.
 
 VIEW_PANEL_CHECK := $(BUILD)/host/tests/view_panel_check
@@ -19,4 +19,4 @@ view-check: $(VIEW_PANEL_CHECK)
 	@echo "== vsh view under Xvfb: $(BUILD)/host-san/vsh (AddressSanitizer + UndefinedBehaviorSanitizer)"
 	@sh tests/view/run.sh $(BUILD)/host-san/vsh $(VIEW_PANEL_CHECK) $(BUILD)/view-san
 
-CHECK_STEPS += view-check
+CHECK_FULL_STEPS += view-check

@@ -7,7 +7,7 @@
 #   make TARGET=<t> firmware-stack        the static stack bound of every public entry point and of the demo
 #   make TARGET=<t> firmware-map          the ROM/RAM map of both demo images, section by section
 #   make TARGET=r3000-be firmware-count   instructions per frame of the R3000 build at 128^3 (Malta, -icount)
-#   make baremetal-check                  firmware-boot for every board target (part of make check)
+#   make baremetal-check                  firmware-boot for every board target (make check: r3000-be; check-full: the others)
 #
 # Three images per target, in $(BUILD)/<target>/firmware/: demo-rom.elf (the ROM tables of
 # volshade/rom.h), demo-ram.elf (tables built into RAM at run time), demo-fault.elf (a bad
