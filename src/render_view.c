@@ -176,7 +176,7 @@ static uint32_t inter_extent(uint32_t n, int32_t shear, uint32_t nk)
     return n + 1u + (uint32_t)(((maxoff + 128) >> 8) >> 8);
 }
 
-vsh_status vsh_render_view_init(const vsh_render_params *p, vsh_render_view *view)
+vsh_status vsh_render_view_init(vsh_render_view *view, const vsh_render_params *p)
 {
     int32_t d[3], upv[3], sp[3], nn[3], right[3], f[3], r[3], u[3], delta;
     int64_t xmax = 0, xmin = 0, ymax = 0, ymin = 0, dx, dy, lambda, x0, y0;

@@ -817,7 +817,7 @@ static vsh_render_params render_params(void)
 static void bad_view(vsh_status expected, const vsh_render_params *p)
 {
     vsh_render_view v;
-    BAD(expected, &v, sizeof v, vsh_render_view_init(p, &v));
+    BAD(expected, &v, sizeof v, vsh_render_view_init(&v, p));
 }
 
 static vsh_status opaque_slice(void *ctx, vsh_axis axis, uint32_t k, uint32_t *rgba)
@@ -847,8 +847,8 @@ static void test_render(void **state)
     vsh_render_stats stats;
     (void)state;
 
-    assert_int_equal(vsh_render_view_init(NULL, &view), VSH_ERR_NULL);
-    assert_int_equal(vsh_render_view_init(&p, NULL), VSH_ERR_NULL);
+    assert_int_equal(vsh_render_view_init(&view, NULL), VSH_ERR_NULL);
+    assert_int_equal(vsh_render_view_init(NULL, &p), VSH_ERR_NULL);
     b = p; b.dir[0] = b.dir[1] = b.dir[2] = 0; bad_view(VSH_ERR_ZERO, &b);
     b = p; b.dir[1] = VSH_RENDER_VEC_MAX + 1; bad_view(VSH_ERR_RANGE, &b);
     b = p; b.up[2] = -VSH_RENDER_VEC_MAX - 1; bad_view(VSH_ERR_RANGE, &b);
@@ -861,7 +861,7 @@ static void test_render(void **state)
     b = p; b.spacing[1] = 0; bad_view(VSH_ERR_RANGE, &b);
     b = p; b.ert_threshold = 0; bad_view(VSH_ERR_RANGE, &b);
     b = p; b.ert_threshold = VSH_RENDER_ERT_MAX + 1u; bad_view(VSH_ERR_RANGE, &b);
-    assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
+    assert_int_equal(vsh_render_view_init(&view, &p), VSH_OK);
     broken = view;
     /* Views vsh_render_view_init would never make (issue 21): every field the renderer
        indexes or adds with is checked, so none reaches render_warp.c's int64 sums. */
@@ -1026,7 +1026,7 @@ static void test_rle(void **state)
     p.up[1] = 1;
     p.width = p.height = 8;
     p.ert_threshold = VSH_RENDER_ERT_DEFAULT;
-    assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
+    assert_int_equal(vsh_render_view_init(&view, &p), VSH_OK);
     assert_int_equal(vsh_render_rle_workspace_size(&view, &ws), VSH_OK);
     assert_int_equal(vsh_render_image_size(&view, &ib), VSH_OK);
     assert_true(ws <= sizeof work && ib == sizeof image);

@@ -145,7 +145,7 @@ static void shoot_fn(shot *s, const unsigned n[3], const unsigned sp[3], const i
 {
     vsh_render_params p = make_params(n, sp, dir, up, w, h, thr);
     size_t ws_bytes, img_bytes;
-    assert_int_equal(vsh_render_view_init(&p, &s->view), VSH_OK);
+    assert_int_equal(vsh_render_view_init(&s->view, &p), VSH_OK);
     ro_view_init(&s->ro, n, sp, dir, up, w, h);
     assert_int_equal(vsh_render_workspace_size(&s->view, &ws_bytes), VSH_OK);
     assert_int_equal(vsh_render_image_size(&s->view, &img_bytes), VSH_OK);
@@ -460,7 +460,7 @@ static void test_view_setup(void **state)
     for (unsigned c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         vsh_render_params p = make_params(cases[c].n, cases[c].sp, cases[c].dir, cases[c].up, 64, 48, 62259);
         vsh_render_view v;
-        assert_int_equal(vsh_render_view_init(&p, &v), VSH_OK);
+        assert_int_equal(vsh_render_view_init(&v, &p), VSH_OK);
         TU_CHECK(&t, v.axis == cases[c].axis, "case %u: axis %d", c, (int)v.axis);
         TU_CHECK(&t, v.k_first == cases[c].k_first && v.k_step == cases[c].step, "case %u: k %u step %d", c,
                  v.k_first, v.k_step);
@@ -499,7 +499,7 @@ static void test_view_setup(void **state)
         }
         vsh_render_params p = make_params(n, sp, dir, up, w, h, 1u + tu_below(&r, 65535));
         shot s;
-        vsh_status st = vsh_render_view_init(&p, &s.view);
+        vsh_status st = vsh_render_view_init(&s.view, &p);
         long long cr[3] = {(long long)dir[1] * up[2] - (long long)dir[2] * up[1],
                            (long long)dir[2] * up[0] - (long long)dir[0] * up[2],
                            (long long)dir[0] * up[1] - (long long)dir[1] * up[0]};
@@ -1041,18 +1041,18 @@ static void test_errors(void **state)
     vsh_render_params p = make_params(n, sp, dir, up, 32, 24, 62259), q;
     vsh_render_view v, bad;
     size_t ws_bytes, img_bytes, bytes;
-    assert_int_equal(vsh_render_view_init(NULL, &v), VSH_ERR_NULL);
-    assert_int_equal(vsh_render_view_init(&p, NULL), VSH_ERR_NULL);
+    assert_int_equal(vsh_render_view_init(&v, NULL), VSH_ERR_NULL);
+    assert_int_equal(vsh_render_view_init(NULL, &p), VSH_ERR_NULL);
 #define BAD(field, value, status)                                    \
     do {                                                             \
         q = p;                                                       \
         q.field = value;                                             \
-        assert_int_equal(vsh_render_view_init(&q, &v), status);      \
+        assert_int_equal(vsh_render_view_init(&v, &q), status);      \
     } while (0)
     BAD(dir[0], 0, VSH_OK);
     q.dir[1] = 0;
     q.dir[2] = 0;
-    assert_int_equal(vsh_render_view_init(&q, &v), VSH_ERR_ZERO);
+    assert_int_equal(vsh_render_view_init(&v, &q), VSH_ERR_ZERO);
     BAD(dir[0], VSH_RENDER_VEC_MAX + 1, VSH_ERR_RANGE);
     BAD(dir[2], -VSH_RENDER_VEC_MAX - 1, VSH_ERR_RANGE);
     BAD(up[1], VSH_RENDER_VEC_MAX + 1, VSH_ERR_RANGE);
@@ -1061,9 +1061,9 @@ static void test_errors(void **state)
     q.up[0] = -2;
     q.up[1] = -4;
     q.up[2] = -6;
-    assert_int_equal(vsh_render_view_init(&q, &v), VSH_ERR_RANGE);
+    assert_int_equal(vsh_render_view_init(&v, &q), VSH_ERR_RANGE);
     q.up[0] = q.up[1] = q.up[2] = 0;
-    assert_int_equal(vsh_render_view_init(&q, &v), VSH_ERR_RANGE);
+    assert_int_equal(vsh_render_view_init(&v, &q), VSH_ERR_RANGE);
     BAD(nx, 0, VSH_ERR_RANGE);
     BAD(ny, VSH_RENDER_DIM_MAX + 1, VSH_ERR_RANGE);
     BAD(nz, VSH_RENDER_DIM_MAX, VSH_OK);
@@ -1076,7 +1076,7 @@ static void test_errors(void **state)
     BAD(ert_threshold, 1, VSH_OK);
 #undef BAD
 
-    assert_int_equal(vsh_render_view_init(&p, &v), VSH_OK);
+    assert_int_equal(vsh_render_view_init(&v, &p), VSH_OK);
     assert_int_equal(vsh_render_workspace_size(NULL, &ws_bytes), VSH_ERR_NULL);
     assert_int_equal(vsh_render_workspace_size(&v, NULL), VSH_ERR_NULL);
     assert_int_equal(vsh_render_workspace_size(&v, &ws_bytes), VSH_OK);

@@ -178,7 +178,7 @@ static void test_same_bits_shaders(void **state)
                     vsh_render_params p;
                     vsh_render_view view;
                     params_of(&p, n, dirs[d], ups[d], thr[q], spacing[d & 1]);
-                    assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
+                    assert_int_equal(vsh_render_view_init(&view, &p), VSH_OK);
                     vsh_render_source src = {v.words, n[0], n[1], n[2], &sh.sh[s], NULL, NULL};
                     char what[96];
                     snprintf(what, sizeof what, "kind %d %s dir %d thr %u", kind, fx_shader_names[s], d, thr[q]);
@@ -253,7 +253,7 @@ static void test_same_bits_plan(void **state)
         vsh_render_view view;
         const unsigned sp[3] = {1, 1, 1};
         params_of(&p, n, dirs[d], ups[d], VSH_RENDER_ERT_DEFAULT, sp);
-        assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
+        assert_int_equal(vsh_render_view_init(&view, &p), VSH_OK);
         vsh_scene sc;
         memset(&sc, 0, sizeof sc);
         sc.layout = plan_layout;
@@ -319,7 +319,7 @@ static void test_wrong_classification_differs(void **state)
     vsh_render_view view;
     const unsigned sp[3] = {1, 1, 1};
     params_of(&p, n, dirs[4], ups[4], VSH_RENDER_ERT_DEFAULT, sp);
-    assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
+    assert_int_equal(vsh_render_view_init(&view, &p), VSH_OK);
     size_t wf = 0, wr = 0, ib = 0;
     assert_int_equal(vsh_render_workspace_size(&view, &wf), VSH_OK);
     assert_int_equal(vsh_render_rle_workspace_size(&view, &wr), VSH_OK);
@@ -396,7 +396,7 @@ static void test_nothing_visible(void **state)
     const uint32_t n[3] = {3, 3, 3};
     const unsigned sp[3] = {1, 1, 1};
     params_of(&p, n, dirs[7], ups[7], VSH_RENDER_ERT_DEFAULT, sp);
-    assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
+    assert_int_equal(vsh_render_view_init(&view, &p), VSH_OK);
     size_t wr = 0, ib = 0;
     assert_int_equal(vsh_render_rle_workspace_size(&view, &wr), VSH_OK);
     assert_int_equal(vsh_render_image_size(&view, &ib), VSH_OK);
@@ -464,9 +464,9 @@ static void test_errors(void **state)
     const uint32_t n[3] = {4, 4, 4};
     const unsigned sp[3] = {1, 1, 1};
     params_of(&p, n, dirs[0], ups[0], VSH_RENDER_ERT_DEFAULT, sp);
-    assert_int_equal(vsh_render_view_init(&p, &vx), VSH_OK);
+    assert_int_equal(vsh_render_view_init(&vx, &p), VSH_OK);
     params_of(&p, n, dirs[4], ups[4], VSH_RENDER_ERT_DEFAULT, sp);
-    assert_int_equal(vsh_render_view_init(&p, &vz), VSH_OK);
+    assert_int_equal(vsh_render_view_init(&vz, &p), VSH_OK);
     size_t wr = 0, ib = 0;
     assert_int_equal(vsh_render_rle_workspace_size(&vz, &wr), VSH_OK);
     assert_int_equal(vsh_render_image_size(&vz, &ib), VSH_OK);

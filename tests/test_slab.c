@@ -305,7 +305,7 @@ static void test_render_slabs(void **state)
         p.up[0] = 0; p.up[1] = 1; p.up[2] = 1;
         p.width = 48; p.height = 40;
         p.ert_threshold = VSH_RENDER_ERT_DEFAULT;
-        assert_int_equal(vsh_render_view_init(&p, &view), VSH_OK);
+        assert_int_equal(vsh_render_view_init(&view, &p), VSH_OK);
         assert_int_equal(vsh_render_image_size(&view, &image_bytes), VSH_OK);
         ref = tu_alloc(image_bytes);
         img = tu_alloc(image_bytes);

@@ -162,7 +162,7 @@ static void test_views_from_init(void **state)
         p.width = log_uniform(&run.r, 8.0);
         p.height = log_uniform(&run.r, 8.0);
         p.ert_threshold = VSH_RENDER_ERT_DEFAULT;
-        if (vsh_render_view_init(&p, &v) != VSH_OK)
+        if (vsh_render_view_init(&v, &p) != VSH_OK)
             continue; /* a zero dir or up parallel to it */
         compare_view(&run, &v, "init", c);
     }
@@ -202,7 +202,7 @@ static vsh_render_view hand_view(const uint32_t n[3], const int32_t dir[3], uint
     p.width = w;
     p.height = h;
     p.ert_threshold = VSH_RENDER_ERT_DEFAULT;
-    assert_int_equal(vsh_render_view_init(&p, &v), VSH_OK);
+    assert_int_equal(vsh_render_view_init(&v, &p), VSH_OK);
     return v;
 }
 

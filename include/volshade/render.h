@@ -180,7 +180,7 @@ typedef struct vsh_render_view {
  * VSH_RENDER_DIM_MAX, a spacing 0, a dir or up component beyond
  * VSH_RENDER_VEC_MAX, up parallel to dir - the zero up included -, a
  * threshold 0 or above 65535). */
-vsh_status vsh_render_view_init(const vsh_render_params *params, vsh_render_view *view);
+vsh_status vsh_render_view_init(vsh_render_view *view, const vsh_render_params *params);
 
 /* Workspace bytes for this view.  Errors: NULL, OVERFLOW (does not fit size_t). */
 vsh_status vsh_render_workspace_size(const vsh_render_view *view, size_t *bytes);

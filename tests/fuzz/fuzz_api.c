@@ -242,7 +242,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             rp.width = take(&in, 1) % 80u;
             rp.height = take(&in, 1) % 80u;
             rp.ert_threshold = take(&in, 2);
-            if (vsh_render_view_init(&rp, &view) != VSH_OK)
+            if (vsh_render_view_init(&view, &rp) != VSH_OK)
                 goto done;
             if (vsh_render_workspace_size(&view, &ws) != VSH_OK || vsh_render_image_size(&view, &img) != VSH_OK)
                 violated("a view from vsh_render_view_init has no workspace or image size");

@@ -754,7 +754,7 @@ static void render_cases(void)
         rp.width = g->width;
         rp.height = g->height;
         rp.ert_threshold = g->ert_threshold;
-        if ((st = vsh_render_view_init(&rp, &view)) != VSH_OK || (st = vsh_render_workspace_size(&view, &wsb)) != VSH_OK
+        if ((st = vsh_render_view_init(&view, &rp)) != VSH_OK || (st = vsh_render_workspace_size(&view, &wsb)) != VSH_OK
             || (st = vsh_render_image_size(&view, &ib)) != VSH_OK)
             die("render: view", st);
         if (wsb > sizeof ws || ib > GOLDEN_RENDER_IMAGE_BYTES)

@@ -552,7 +552,7 @@ static void check_renders(void)
         rp.width = g->width;
         rp.height = g->height;
         rp.ert_threshold = g->ert_threshold;
-        ok = vsh_render_view_init(&rp, &view) == VSH_OK && vsh_render_workspace_size(&view, &wsb) == VSH_OK
+        ok = vsh_render_view_init(&view, &rp) == VSH_OK && vsh_render_workspace_size(&view, &wsb) == VSH_OK
           && vsh_render_image_size(&view, &ib) == VSH_OK && wsb <= sizeof render_ws && ib <= sizeof render_img;
         check(ok, "render view set-up", (uint32_t)k, (uint32_t)wsb, (uint32_t)ib);
         if (!ok)

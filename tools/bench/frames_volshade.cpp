@@ -185,7 +185,7 @@ void VolshadeFrames::set_camera(const FrameCamera &c)
     p.width = v_.width;
     p.height = v_.height;
     p.ert_threshold = VSH_RENDER_ERT_DEFAULT;
-    check(vsh_render_view_init(&p, &view_), "vsh_render_view_init", v_.label);
+    check(vsh_render_view_init(&view_, &p), "vsh_render_view_init", v_.label);
     size_t bytes = 0, full = 0;
     check(vsh_render_rle_workspace_size(&view_, &bytes), "vsh_render_rle_workspace_size", v_.label);
     check(vsh_render_workspace_size(&view_, &full), "vsh_render_workspace_size", v_.label);

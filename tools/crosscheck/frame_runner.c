@@ -153,7 +153,7 @@ int vsh_selftest_main(long *sp)
     build_volume(&rle);
     build_shader(&shader);
     xc_frame_view_params(&rp);
-    require(vsh_render_view_init(&rp, &view), "vsh_render_view_init");
+    require(vsh_render_view_init(&view, &rp), "vsh_render_view_init");
     require(vsh_render_rle_workspace_size(&view, &workspace_bytes), "vsh_render_rle_workspace_size");
     if (workspace_bytes > sizeof workspace)
         xc_fail("render workspace larger than the runner's buffer", "WORKSPACE_CAP");

@@ -133,7 +133,7 @@ static inline vsh_status fw_demo_view(vsh_render_view *view)
     vsh_render_params p;
     xc_frame_view_params(&p);
     p.nx = p.ny = p.nz = FW_DEMO_N;
-    return vsh_render_view_init(&p, view);
+    return vsh_render_view_init(view, &p);
 }
 
 /* Frame f: its light move, then the run-length render into image. */

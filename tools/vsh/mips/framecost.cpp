@@ -222,7 +222,7 @@ FrameReference render_frame_reference()
     vsh_render_params rp{};
     xc_frame_view_params(&rp);
     vsh_render_view view;
-    check(vsh_render_view_init(&rp, &view), "vsh_render_view_init");
+    check(vsh_render_view_init(&view, &rp), "vsh_render_view_init");
     r.inter_w = view.inter_w;
     r.inter_h = view.inter_h;
     size_t ws_bytes = 0;

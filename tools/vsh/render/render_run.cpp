@@ -677,7 +677,7 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
                                           + " voxels long, over the renderer's limit of "
                                           + std::to_string(VSH_RENDER_DIM_MAX) + " per axis");
     RenderResult result;
-    check(vsh_render_view_init(&params, &result.view), "vsh_render_view_init", label);
+    check(vsh_render_view_init(&result.view, &params), "vsh_render_view_init", label);
     size_t ws_bytes = 0, image_bytes = 0;
     check(vsh_render_workspace_size(&result.view, &ws_bytes), "vsh_render_workspace_size", label);
     check(vsh_render_image_size(&result.view, &image_bytes), "vsh_render_image_size", label);

@@ -52,7 +52,7 @@ int principal_axis(const std::array<double, 3> &dir, const std::array<double, 3>
     params.width = params.height = 16;
     params.ert_threshold = VSH_RENDER_ERT_DEFAULT;
     vsh_render_view view;
-    check(vsh_render_view_init(&params, &view), "vsh_render_view_init", "the supersampling axis");
+    check(vsh_render_view_init(&view, &params), "vsh_render_view_init", "the supersampling axis");
     return static_cast<int>(view.axis);
 }
 

@@ -34,7 +34,7 @@ std::vector<uint8_t> render_shaded(const Volume &volume, const std::vector<uint3
     p.width = p.height = size;
     p.ert_threshold = VSH_RENDER_ERT_DEFAULT;
     vsh_render_view view{};
-    check(vsh_render_view_init(&p, &view), "vsh_render_view_init", volume.name);
+    check(vsh_render_view_init(&view, &p), "vsh_render_view_init", volume.name);
     size_t ws = 0, ib = 0;
     check(vsh_render_workspace_size(&view, &ws), "vsh_render_workspace_size", volume.name);
     check(vsh_render_image_size(&view, &ib), "vsh_render_image_size", volume.name);
