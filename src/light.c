@@ -39,12 +39,12 @@ vsh_status vsh_light_from_vector(int32_t x, int32_t y, int32_t z, vsh_light *lig
 }
 
 /* Q30 -> Q14, rounded half up. */
-static int16_t q30_to_q14(int32_t v)
+static vsh_q14 q30_to_q14(int32_t v)
 {
-    return (int16_t)((v + (1 << 15)) >> 16);
+    return (vsh_q14)((v + (1 << 15)) >> 16);
 }
 
-vsh_status vsh_light_vector_q14(const vsh_light *light, int16_t v[3])
+vsh_status vsh_light_vector_q14(const vsh_light *light, vsh_q14 v[3])
 {
     int32_t phi2, theta4, sin_phi, cos_phi, sin_theta, cos_theta;
     if (light == NULL || v == NULL)

@@ -271,7 +271,7 @@ static void build_opacity(const vsh_scene *s, const needs *n, uint8_t *o)
 }
 
 /* The codes of a direction, and its Q1.14 unit vector (the grid direction). */
-static vsh_status snap(const int32_t v[3], vsh_light *codes, int16_t q[3])
+static vsh_status snap(const int32_t v[3], vsh_light *codes, vsh_q14 q[3])
 {
     vsh_status st = vsh_light_from_vector(v[0], v[1], v[2], codes);
     if (st != VSH_OK)
@@ -289,7 +289,7 @@ typedef struct light_codes {
 static vsh_status set_lights(const vsh_scene *s, const needs *n, light_codes *out)
 {
     uint32_t l;
-    int16_t vq[3] = { 0, 0, 0 };
+    vsh_q14 vq[3] = { 0, 0, 0 };
     vsh_light codes;
     vsh_status st;
     if (n->effects & VSH_EFFECT_SPECULAR) {
@@ -301,7 +301,7 @@ static vsh_status set_lights(const vsh_scene *s, const needs *n, light_codes *ou
             return st;
     }
     for (l = 0; l < n->lights; ++l) {
-        int16_t lq[3];
+        vsh_q14 lq[3];
         if ((st = snap(s->lights[n->light_index[l]].dir, &codes, lq)) != VSH_OK)
             return st;
         out->phi[l] = codes.phi;

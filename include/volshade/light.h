@@ -32,7 +32,7 @@ vsh_status vsh_light_from_vector(int32_t x, int32_t y, int32_t z, vsh_light *lig
 
 /* The light's unit direction in Q1.14 (rounded), integer-only - what the
  * traditional fixed-point kernel dots with.  Errors: NULL. */
-vsh_status vsh_light_vector_q14(const vsh_light *light, int16_t v[3]);
+vsh_status vsh_light_vector_q14(const vsh_light *light, vsh_q14 v[3]);
 
 #ifdef __cplusplus
 }

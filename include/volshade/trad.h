@@ -48,7 +48,7 @@ vsh_status vsh_trad_materials_build(const vsh_material *materials, uint32_t n_ma
                                     vsh_trad_material *out, size_t bytes);
 
 typedef struct vsh_trad_shader {
-    int16_t l[3];  /* light, Q1.14 */
+    vsh_q14 l[3];  /* light, Q1.14 */
     vsh_sides sides;
     const vsh_trad_material *materials;
     uint32_t material_mask;
