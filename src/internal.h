@@ -92,4 +92,14 @@ static inline int vshi_bytes_overlap(const void *a, size_t a_bytes, const void *
 vsh_status vshi_check_materials(const vsh_material *materials, uint32_t n_materials, const void *out,
                                 uint32_t *rows);
 
+/* The size query of a per-material table of row_bytes a row (rows as in
+ * material.h): NULL, RANGE (n 0 or above 256); *bytes written on success. */
+vsh_status vshi_rows_size(uint32_t n_materials, size_t row_bytes, size_t *bytes);
+
+/* Bytes of a material table of `rows` rows (rows already checked). */
+static inline size_t vshi_material_table_bytes(uint32_t rows)
+{
+    return (size_t)rows * VSH_NL_LEVELS * sizeof(uint32_t);
+}
+
 #endif /* VSH_INTERNAL_H */

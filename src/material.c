@@ -23,9 +23,20 @@ uint32_t vsh_material_table_rows(uint32_t n_materials)
     return rows;
 }
 
-size_t vsh_material_table_size(uint32_t n_materials)
+vsh_status vshi_rows_size(uint32_t n_materials, size_t row_bytes, size_t *bytes)
 {
-    return (size_t)vsh_material_table_rows(n_materials) * VSH_NL_LEVELS * sizeof(uint32_t);
+    uint32_t rows = vsh_material_table_rows(n_materials);
+    if (bytes == NULL)
+        return VSH_ERR_NULL;
+    if (rows == 0u)
+        return VSH_ERR_RANGE;
+    *bytes = (size_t)rows * row_bytes;
+    return VSH_OK;
+}
+
+vsh_status vsh_material_table_size(uint32_t n_materials, size_t *bytes)
+{
+    return vshi_rows_size(n_materials, vshi_material_table_bytes(1u), bytes);
 }
 
 static uint32_t channel(uint32_t intensity, uint32_t colour)
@@ -69,7 +80,7 @@ vsh_status vsh_material_table_build(const vsh_material *materials, uint32_t n_ma
     vsh_status st = vshi_check_materials(materials, n_materials, table, &rows);
     if (st != VSH_OK)
         return st;
-    if (bytes < vsh_material_table_size(n_materials))
+    if (bytes < vshi_material_table_bytes(rows))
         return VSH_ERR_SIZE;
     if (!VSH_IS_ALIGNED(table, 4))
         return VSH_ERR_ALIGN;

@@ -15,12 +15,15 @@ static uint32_t type_bits(vsh_scalar type)
     return 0;
 }
 
-size_t vsh_classify_map_length(vsh_scalar type, uint32_t classify_shift)
+vsh_status vsh_classify_map_length(vsh_scalar type, uint32_t classify_shift, size_t *length)
 {
     uint32_t bits = type_bits(type);
+    if (length == NULL)
+        return VSH_ERR_NULL;
     if (bits == 0u || classify_shift > bits)
-        return 0;
-    return (size_t)1 << (bits - classify_shift);
+        return VSH_ERR_RANGE;
+    *length = (size_t)1 << (bits - classify_shift);
+    return VSH_OK;
 }
 
 vsh_status vsh_volume_voxels(const vsh_volume *volume, size_t *count)
@@ -189,7 +192,7 @@ static vsh_status check_params(const vsh_volume *volume, const vsh_normalize_par
     st = vsh_volume_voxels(volume, count);
     if (st != VSH_OK)
         return st;
-    if (vsh_classify_map_length(volume->type, params->classify_shift) == 0u || !weights_ok(params->weight_q8)
+    if (type_bits(volume->type) < params->classify_shift || !weights_ok(params->weight_q8)
         || params->mag_shift > VSH_MAG_SHIFT_MAX)
         return VSH_ERR_RANGE;
     if (!data_aligned(volume))

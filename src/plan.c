@@ -38,11 +38,12 @@ static int vector_zero(const int32_t v[3]) { return v[0] == 0 && v[1] == 0 && v[
 static vsh_status analyse(const vsh_scene *s, needs *n)
 {
     uint32_t i, any_kd = 0, any_ks = 0, any_ramp = 0;
+    size_t table_need;
     if (s == NULL || s->tables == NULL || s->materials == NULL || (s->n_lights > 0u && s->lights == NULL))
         return VSH_ERR_NULL;
-    if (vsh_tables_size(s->layout) == 0u)
+    if (vsh_tables_size(s->layout, &table_need) != VSH_OK)
         return VSH_ERR_LAYOUT;
-    if (s->table_bytes < vsh_tables_size(s->layout))
+    if (s->table_bytes < table_need)
         return VSH_ERR_SIZE;
     if (!VSH_IS_ALIGNED(s->tables, 2))
         return VSH_ERR_ALIGN;
@@ -111,13 +112,17 @@ static size_t plan_parts(const needs *n, parts *p)
     return (p->rgba + p->ambient_rgba + p->ambient_lanes + p->diffuse + p->specular + p->opacity_words) * 4u;
 }
 
-size_t vsh_plan_workspace_size(const vsh_scene *scene)
+vsh_status vsh_plan_workspace_size(const vsh_scene *scene, size_t *bytes)
 {
     needs n;
     parts p;
-    if (analyse(scene, &n) != VSH_OK)
-        return 0;
-    return plan_parts(&n, &p);
+    vsh_status st;
+    if (bytes == NULL)
+        return VSH_ERR_NULL;
+    if ((st = analyse(scene, &n)) != VSH_OK)
+        return st;
+    *bytes = plan_parts(&n, &p);
+    return VSH_OK;
 }
 
 /* round(a * b / 2^15), a, b UQ1.15 */

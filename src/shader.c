@@ -29,12 +29,11 @@ vsh_status vsh_shader_init(vsh_shader *shader, const vsh_shader_config *c)
     rows = vsh_material_table_rows(c->n_materials);
     if (rows == 0u)
         return VSH_ERR_RANGE;
-    table_need = vsh_tables_size(c->layout);
-    if (table_need == 0u)
+    if (vsh_tables_size(c->layout, &table_need) != VSH_OK)
         return VSH_ERR_LAYOUT;
     if (c->kernel != VSH_KERNEL_LUT && kernel_layout(c->kernel) != c->layout)
         return VSH_ERR_LAYOUT;
-    if (c->table_bytes < table_need || c->material_bytes < vsh_material_table_size(c->n_materials))
+    if (c->table_bytes < table_need || c->material_bytes < vshi_material_table_bytes(rows))
         return VSH_ERR_SIZE;
     if (!VSH_IS_ALIGNED(c->tables, 2) || !VSH_IS_ALIGNED(c->materials, 4))
         return VSH_ERR_ALIGN;
@@ -144,9 +143,10 @@ vsh_q14 vsh_shader_code_nl(const vsh_shader *shader, uint32_t normal_code)
  * cannot be known here (shade.h says not to change it). */
 static int shader_fields_ok(const vsh_shader *s)
 {
+    size_t table_bytes;
     if (s->kernel < VSH_KERNEL_PAPER768 || s->kernel > VSH_KERNEL_LUT)
         return 0;
-    if (vsh_tables_size(s->layout) == 0u
+    if (vsh_tables_size(s->layout, &table_bytes) != VSH_OK
         || (s->kernel != VSH_KERNEL_LUT && kernel_layout(s->kernel) != s->layout))
         return 0;
     if (s->kernel == VSH_KERNEL_LUT && s->lut == NULL)

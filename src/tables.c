@@ -15,7 +15,8 @@ vsh_q14 vsh_table_entry(int32_t k, int32_t d)
     return (vsh_q14)(-((-prod + ((int64_t)1 << 45)) >> 46));
 }
 
-size_t vsh_tables_size(vsh_layout layout)
+/* 0 for an unknown layout */
+static size_t layout_bytes(vsh_layout layout)
 {
     switch (layout) {
     case VSH_LAYOUT_PAPER768: return VSH_PAPER768_BYTES;
@@ -23,6 +24,17 @@ size_t vsh_tables_size(vsh_layout layout)
     case VSH_LAYOUT_QUARTER: return VSH_QUARTER_BYTES;
     }
     return 0;
+}
+
+vsh_status vsh_tables_size(vsh_layout layout, size_t *bytes)
+{
+    size_t n = layout_bytes(layout);
+    if (bytes == NULL)
+        return VSH_ERR_NULL;
+    if (n == 0u)
+        return VSH_ERR_LAYOUT;
+    *bytes = n;
+    return VSH_OK;
 }
 
 const char *vsh_layout_name(vsh_layout layout)
@@ -45,7 +57,7 @@ static void fill_rows(vsh_q14 *out, int32_t k_first, uint32_t rows, uint32_t col
 
 vsh_status vsh_tables_build(vsh_layout layout, vsh_q14 *buf, size_t bytes)
 {
-    size_t need = vsh_tables_size(layout);
+    size_t need = layout_bytes(layout);
     if (buf == NULL)
         return VSH_ERR_NULL;
     if (need == 0)

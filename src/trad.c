@@ -2,9 +2,9 @@
 #include "volshade/trad.h"
 #include "internal.h"
 
-size_t vsh_trad_materials_size(uint32_t n_materials)
+vsh_status vsh_trad_materials_size(uint32_t n_materials, size_t *bytes)
 {
-    return (size_t)vsh_material_table_rows(n_materials) * sizeof(vsh_trad_material);
+    return vshi_rows_size(n_materials, sizeof(vsh_trad_material), bytes);
 }
 
 vsh_status vsh_trad_materials_build(const vsh_material *materials, uint32_t n_materials,
@@ -14,7 +14,7 @@ vsh_status vsh_trad_materials_build(const vsh_material *materials, uint32_t n_ma
     vsh_status st = vshi_check_materials(materials, n_materials, out, &rows);
     if (st != VSH_OK)
         return st;
-    if (bytes < vsh_trad_materials_size(n_materials))
+    if (bytes < (size_t)rows * sizeof(vsh_trad_material))
         return VSH_ERR_SIZE;
     if (!VSH_IS_ALIGNED(out, 4))
         return VSH_ERR_ALIGN;
@@ -47,7 +47,7 @@ vsh_status vsh_trad_shader_init(vsh_trad_shader *shader, const vsh_light *light,
         return VSH_ERR_NULL;
     if (rows == 0u || (sides != VSH_ONE_SIDED && sides != VSH_TWO_SIDED))
         return VSH_ERR_RANGE;
-    if (bytes < vsh_trad_materials_size(n_materials))
+    if (bytes < (size_t)rows * sizeof(vsh_trad_material))
         return VSH_ERR_SIZE;
     if (!VSH_IS_ALIGNED(materials, 4))
         return VSH_ERR_ALIGN;

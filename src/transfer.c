@@ -179,8 +179,7 @@ vsh_status vsh_tf_classify(const vsh_tf_point *opacity, uint32_t n_opacity, cons
         return st;
     if (n_materials < 2u || n_materials > VSH_MAX_MATERIALS)
         return VSH_ERR_RANGE;
-    need = vsh_classify_map_length(type, classify_shift);
-    if (need == 0u)
+    if (vsh_classify_map_length(type, classify_shift, &need) != VSH_OK)
         return VSH_ERR_RANGE;
     if (map_length < need)
         return VSH_ERR_SIZE;
@@ -225,9 +224,9 @@ vsh_status vsh_tf_classify(const vsh_tf_point *opacity, uint32_t n_opacity, cons
     return VSH_OK;
 }
 
-size_t vsh_tf_opacity_table_size(uint32_t n_materials)
+vsh_status vsh_tf_opacity_table_size(uint32_t n_materials, size_t *bytes)
 {
-    return (size_t)vsh_material_table_rows(n_materials) * 256u;
+    return vshi_rows_size(n_materials, 256u, bytes);
 }
 
 vsh_status vsh_tf_opacity_table(const uint8_t *alpha, uint32_t n_materials, const vsh_tf_point *gradient,
@@ -242,7 +241,7 @@ vsh_status vsh_tf_opacity_table(const uint8_t *alpha, uint32_t n_materials, cons
     rows = vsh_material_table_rows(n_materials);
     if (rows == 0u)
         return VSH_ERR_RANGE;
-    if (bytes < vsh_tf_opacity_table_size(n_materials))
+    if (bytes < (size_t)rows * 256u)
         return VSH_ERR_SIZE;
     for (g = 0; g < 256u; ++g) {
         const uint32_t factor = n_gradient > 0u ? ramp_at(gradient, n_gradient, (int32_t)g) : VSH_UQ15_ONE;

@@ -94,12 +94,15 @@ static vsh_normalize_params good_params(void)
 static void test_status_and_tables(void **state)
 {
     vsh_q14 *buf = tu_alloc(VSH_QUARTER_BYTES + 8u);
+    size_t n;
     (void)state;
     assert_string_equal(vsh_status_name(VSH_ERR_ZERO), "VSH_ERR_ZERO");
     assert_string_equal(vsh_status_name((vsh_status)-42), "VSH_ERR_UNKNOWN");
-    assert_int_equal(vsh_tables_size((vsh_layout)0), 0);
-    assert_int_equal(vsh_tables_size((vsh_layout)4), 0);
-    assert_int_equal(vsh_tables_size(VSH_LAYOUT_QUARTER), VSH_QUARTER_BYTES);
+    BAD(VSH_ERR_NULL, &n, sizeof n, vsh_tables_size(VSH_LAYOUT_QUARTER, NULL));
+    BAD(VSH_ERR_LAYOUT, &n, sizeof n, vsh_tables_size((vsh_layout)0, &n));
+    BAD(VSH_ERR_LAYOUT, &n, sizeof n, vsh_tables_size((vsh_layout)4, &n));
+    assert_int_equal(vsh_tables_size(VSH_LAYOUT_QUARTER, &n), VSH_OK);
+    assert_int_equal(n, VSH_QUARTER_BYTES);
     assert_null(vsh_layout_name((vsh_layout)0));
     assert_string_equal(vsh_layout_name(VSH_LAYOUT_PAPER128), "paper128");
     BAD(VSH_ERR_NULL, buf, VSH_QUARTER_BYTES, vsh_tables_build(VSH_LAYOUT_QUARTER, NULL, VSH_QUARTER_BYTES));
@@ -118,8 +121,8 @@ static void test_status_and_tables(void **state)
     assert_int_equal(vsh_cos_q30(256), 0);
     assert_null(vsh_rom_tables((vsh_layout)0));
     assert_null(vsh_rom_tables((vsh_layout)99));
-    assert_true(vsh_tables_size(vsh_budget_layout()) > 0u);
-    assert_true(vsh_budget_bytes() >= vsh_tables_size(vsh_budget_layout()));
+    assert_int_equal(vsh_tables_size(vsh_budget_layout(), &n), VSH_OK);
+    assert_true(vsh_budget_bytes() >= n);
     free(buf);
 }
 
@@ -149,14 +152,16 @@ static void test_light(void **state)
 static void test_materials(void **state)
 {
     vsh_material m[2] = {{3277, 29491, 240, 230, 210, 255}, {0, 32768, 1, 2, 3, 4}};
-    const size_t sz = vsh_material_table_size(2);
+    const size_t sz = fx_material_table_size(2);
     uint32_t *t = tu_alloc(sz + 8u);
+    size_t n;
     (void)state;
+    BAD(VSH_ERR_NULL, &n, sizeof n, vsh_material_table_size(2, NULL));
     assert_int_equal(vsh_material_table_rows(0), 0);
     assert_int_equal(vsh_material_table_rows(257), 0);
     assert_int_equal(vsh_material_table_rows(3), 4);
-    assert_int_equal(vsh_material_table_size(0), 0);
-    assert_int_equal(vsh_material_table_size(UINT32_MAX), 0);
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_material_table_size(0, &n));
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_material_table_size(UINT32_MAX, &n));
     BAD(VSH_ERR_NULL, t, sz, vsh_material_table_build(NULL, 2, t, sz));
     assert_int_equal(vsh_material_table_build(m, 2, NULL, sz), VSH_ERR_NULL);
     BAD(VSH_ERR_RANGE, t, sz, vsh_material_table_build(m, 0, t, sz));
@@ -180,7 +185,8 @@ static void test_materials(void **state)
 static void test_trad(void **state)
 {
     const vsh_material m[1] = {{3277, 29491, 240, 230, 210, 255}};
-    const size_t sz = vsh_trad_materials_size(1);
+    const size_t sz = fx_trad_materials_size(1);
+    size_t n;
     vsh_trad_material *tm = tu_alloc(sz + 8u);
     vsh_trad_shader sh;
     vsh_light l = fx_light(64, 0);
@@ -189,8 +195,9 @@ static void test_trad(void **state)
     vsh_q14 nl[5];
     (void)state;
     memset(vox, 0, sizeof vox);
-    assert_int_equal(vsh_trad_materials_size(0), 0);
-    assert_int_equal(vsh_trad_materials_size(300), 0);
+    BAD(VSH_ERR_NULL, &n, sizeof n, vsh_trad_materials_size(1, NULL));
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_trad_materials_size(0, &n));
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_trad_materials_size(300, &n));
     BAD(VSH_ERR_NULL, tm, sz, vsh_trad_materials_build(NULL, 1, tm, sz));
     assert_int_equal(vsh_trad_materials_build(m, 1, NULL, sz), VSH_ERR_NULL);
     BAD(VSH_ERR_RANGE, tm, sz, vsh_trad_materials_build(m, 0, tm, sz));
@@ -241,10 +248,13 @@ static void test_normalize(void **state)
     size_t count;
     (void)state;
 
-    assert_int_equal(vsh_classify_map_length((vsh_scalar)0, 0), 0);
-    assert_int_equal(vsh_classify_map_length(VSH_SCALAR_U8, 9), 0);
-    assert_int_equal(vsh_classify_map_length(VSH_SCALAR_S16, 16), 1);
-    assert_int_equal(vsh_classify_map_length(VSH_SCALAR_U16, 8), 256);
+    BAD(VSH_ERR_NULL, &count, sizeof count, vsh_classify_map_length(VSH_SCALAR_U8, 0, NULL));
+    BAD(VSH_ERR_RANGE, &count, sizeof count, vsh_classify_map_length((vsh_scalar)0, 0, &count));
+    BAD(VSH_ERR_RANGE, &count, sizeof count, vsh_classify_map_length(VSH_SCALAR_U8, 9, &count));
+    assert_int_equal(vsh_classify_map_length(VSH_SCALAR_S16, 16, &count), VSH_OK);
+    assert_int_equal(count, 1);
+    assert_int_equal(vsh_classify_map_length(VSH_SCALAR_U16, 8, &count), VSH_OK);
+    assert_int_equal(count, 256);
 
     assert_int_equal(vsh_volume_voxels(NULL, &count), VSH_ERR_NULL);
     assert_int_equal(vsh_volume_voxels(&v, NULL), VSH_ERR_NULL);
@@ -415,7 +425,8 @@ static void test_normalize(void **state)
 static void test_trad_float(void **state)
 {
     const vsh_material m[1] = {{3277, 29491, 240, 230, 210, 255}};
-    const size_t sz = vsh_trad_float_materials_size(1);
+    const size_t sz = fx_trad_float_materials_size(1);
+    size_t n;
     vsh_trad_float_material *tm = tu_alloc(sz);
     vsh_trad_float_shader sh;
     vsh_light l = fx_light(64, 0);
@@ -424,7 +435,8 @@ static void test_trad_float(void **state)
     float nl[4];
     (void)state;
     memset(vox, 0, sizeof vox);
-    assert_int_equal(vsh_trad_float_materials_size(0), 0);
+    BAD(VSH_ERR_NULL, &n, sizeof n, vsh_trad_float_materials_size(1, NULL));
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_trad_float_materials_size(0, &n));
     BAD(VSH_ERR_NULL, tm, sz, vsh_trad_float_materials_build(NULL, 1, tm, sz));
     assert_int_equal(vsh_trad_float_materials_build(m, 1, NULL, sz), VSH_ERR_NULL);
     BAD(VSH_ERR_RANGE, tm, sz, vsh_trad_float_materials_build(m, 0, tm, sz));
@@ -690,9 +702,10 @@ static void plan_setup(plan_fixture *f)
 static void bad_scene(vsh_status expected, const vsh_scene *s, void *ws, size_t bytes)
 {
     vsh_plan plan;
+    size_t need;
+    BAD(expected, &need, sizeof need, vsh_plan_workspace_size(s, &need));
     fill(&plan, sizeof plan);
     fill(ws, bytes);
-    assert_int_equal(vsh_plan_workspace_size(s), 0);
     assert_int_equal(vsh_plan_build(&plan, s, ws, bytes), expected);
     assert_true(intact(&plan, sizeof plan));
     assert_true(intact(ws, bytes));
@@ -710,12 +723,12 @@ static void test_plan(void **state)
     uint32_t vox[4] = {0x00010203u, 0x01ff4080u, 0, 0x01200304u}, rgba[4];
     (void)state;
     plan_setup(&f);
-    need = vsh_plan_workspace_size(&f.scene);
+    BAD(VSH_ERR_NULL, &need, sizeof need, vsh_plan_workspace_size(&f.scene, NULL));
+    assert_int_equal(vsh_plan_workspace_size(&f.scene, &need), VSH_OK);
     assert_true(need > 0u);
     bytes = need + 64u;
     ws = tu_alloc(bytes);
 
-    assert_int_equal(vsh_plan_workspace_size(NULL), 0);
     bad_scene(VSH_ERR_NULL, NULL, ws, bytes);
     s = f.scene; s.tables = NULL; bad_scene(VSH_ERR_NULL, &s, ws, bytes);
     s = f.scene; s.materials = NULL; bad_scene(VSH_ERR_NULL, &s, ws, bytes);
@@ -780,7 +793,7 @@ static void test_plan(void **state)
         assert_int_equal(vsh_plan_set_opacity(&plan, op, need_op - 1u), VSH_ERR_SIZE);
         assert_memory_equal(&before, &plan, sizeof plan);
         s2.effects = VSH_EFFECTS_ALL & ~VSH_EFFECT_OPACITY;
-        b2 = vsh_plan_workspace_size(&s2);
+        b2 = fx_plan_workspace_size(&s2);
         ws2 = tu_alloc(b2 ? b2 : 4u);
         assert_int_equal(vsh_plan_build(&flat, &s2, ws2, b2), VSH_OK);
         assert_int_equal(vsh_plan_set_opacity(&flat, op, sizeof op), VSH_ERR_RANGE);
@@ -1086,6 +1099,7 @@ static void test_transfer(void **state)
     static vsh_tf_class mats[256];
     vsh_uq15 level;
     uint8_t rgb[3];
+    size_t n;
     (void)state;
     BAD(VSH_ERR_NULL, &level, sizeof level, vsh_tf_eval(NULL, 2, 0, &level));
     assert_int_equal(vsh_tf_eval(ramp, 2, 0, NULL), VSH_ERR_NULL);
@@ -1112,8 +1126,10 @@ static void test_transfer(void **state)
     assert_int_equal(mats[map[255]].a, 255);
     assert_int_equal(mats[map[0]].a, 0);
 
-    assert_int_equal(vsh_tf_opacity_table_size(3), 4u * 256u);
-    assert_int_equal(vsh_tf_opacity_table_size(0), 0);
+    BAD(VSH_ERR_NULL, &n, sizeof n, vsh_tf_opacity_table_size(3, NULL));
+    BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_tf_opacity_table_size(0, &n));
+    assert_int_equal(vsh_tf_opacity_table_size(3, &n), VSH_OK);
+    assert_int_equal(n, 4u * 256u);
     BAD(VSH_ERR_NULL, table, sizeof table, vsh_tf_opacity_table(NULL, 3, NULL, 0, table, sizeof table));
     BAD(VSH_ERR_NULL, table, sizeof table, vsh_tf_opacity_table(alpha, 3, NULL, 2, table, sizeof table));
     BAD(VSH_ERR_RANGE, table, sizeof table, vsh_tf_opacity_table(alpha, 257, NULL, 0, table, sizeof table));

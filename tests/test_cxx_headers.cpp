@@ -29,8 +29,11 @@ void test_calls_link_and_answer(void **)
 {
     assert_string_equal(vsh_status_name(VSH_OK), "VSH_OK");
     assert_string_equal(vsh_layout_name(VSH_LAYOUT_QUARTER), "quarter");
-    assert_int_equal(vsh_tables_size(VSH_LAYOUT_QUARTER), VSH_QUARTER_ENTRIES * sizeof(vsh_q14));
-    assert_int_equal(vsh_material_table_size(1), vsh_material_table_rows(1) * VSH_NL_LEVELS * sizeof(uint32_t));
+    size_t size = 0;
+    assert_int_equal(vsh_tables_size(VSH_LAYOUT_QUARTER, &size), VSH_OK);
+    assert_int_equal(size, VSH_QUARTER_ENTRIES * sizeof(vsh_q14));
+    assert_int_equal(vsh_material_table_size(1, &size), VSH_OK);
+    assert_int_equal(size, vsh_material_table_rows(1) * VSH_NL_LEVELS * sizeof(uint32_t));
     vsh_light light;
     assert_int_equal(vsh_light_from_vector(0, 0, 1, &light), VSH_OK);
     assert_int_equal(vsh_light_from_vector(0, 0, 0, &light), VSH_ERR_ZERO);
@@ -38,7 +41,7 @@ void test_calls_link_and_answer(void **)
     assert_int_equal(vsh_rle_bound(8, 8, 8, VSH_RLE_BOTH, &bytes), VSH_OK);
     assert_true(bytes > 0);
     assert_true(vsh_budget_bytes() > 0);
-    assert_int_equal(vsh_trad_float_materials_size(0), 0);
+    assert_int_equal(vsh_trad_float_materials_size(0, &size), VSH_ERR_RANGE);
 }
 
 } // namespace

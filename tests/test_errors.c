@@ -46,7 +46,7 @@ static void test_tables_and_light_errors(void **state)
     assert_int_equal(vsh_tables_build((vsh_layout)9, buf, VSH_PAPER768_BYTES), VSH_ERR_LAYOUT);
     assert_int_equal(vsh_tables_build(VSH_LAYOUT_QUARTER, buf, VSH_QUARTER_BYTES - 1u), VSH_ERR_SIZE);
     assert_int_equal(vsh_tables_build(VSH_LAYOUT_QUARTER, (vsh_q14 *)tu_offset(buf, 1), VSH_QUARTER_BYTES), VSH_ERR_ALIGN);
-    assert_int_equal(vsh_tables_size((vsh_layout)9), 0);
+    FX_SIZE_FAILS(VSH_ERR_LAYOUT, vsh_tables_size, (vsh_layout)9);
     assert_null(vsh_layout_name((vsh_layout)9));
     assert_null(vsh_rom_tables((vsh_layout)9));
     free(buf);
@@ -66,7 +66,7 @@ static void test_material_errors(void **state)
 {
     (void)state;
     vsh_material m[2] = {{1, 2, 3, 4, 5, 6}, {7, 8, 9, 10, 11, 12}};
-    size_t sz = vsh_material_table_size(2);
+    size_t sz = fx_material_table_size(2);
     uint32_t *t = tu_alloc(sz + 8u);
     assert_int_equal(vsh_material_table_build(NULL, 2, t, sz), VSH_ERR_NULL);
     assert_int_equal(vsh_material_table_build(m, 2, NULL, sz), VSH_ERR_NULL);
@@ -78,7 +78,7 @@ static void test_material_errors(void **state)
     assert_int_equal(vsh_material_table_build(m, 2, t, sz - 1u), VSH_ERR_SIZE);
     assert_int_equal(vsh_material_table_build(m, 2, (uint32_t *)tu_offset(t, 2), sz + 4u), VSH_ERR_ALIGN);
     assert_int_equal(vsh_material_table_rows(0), 0);
-    assert_int_equal(vsh_material_table_size(300), 0);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_material_table_size, 300);
     free(t);
 }
 
@@ -94,9 +94,9 @@ static void test_normalize_errors(void **state)
     int32_t g[3] = {1, 2, 3};
     uint32_t a, b, d;
     uint16_t w[3] = {256, 256, 256};
-    assert_int_equal(vsh_classify_map_length(VSH_SCALAR_U16, 8), 256);
-    assert_int_equal(vsh_classify_map_length(VSH_SCALAR_U16, 17), 0);
-    assert_int_equal(vsh_classify_map_length((vsh_scalar)7, 0), 0);
+    assert_int_equal(fx_classify_map_length(VSH_SCALAR_U16, 8), 256);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_classify_map_length, VSH_SCALAR_U16, 17);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_classify_map_length, (vsh_scalar)7, 0);
     /* vsh_volume_voxels */
     assert_int_equal(vsh_volume_voxels(NULL, &c), VSH_ERR_NULL);
     assert_int_equal(vsh_volume_voxels(&v, NULL), VSH_ERR_NULL);
@@ -184,7 +184,7 @@ static void config(vsh_shader_config *c, vsh_kernel k, vsh_layout l, const vsh_q
     c->kernel = k;
     c->layout = l;
     c->tables = t;
-    c->table_bytes = vsh_tables_size(l);
+    c->table_bytes = fx_tables_size(l);
     c->lut = lut;
     c->lut_bytes = lut ? VSH_LUT_BYTES : 0;
     c->materials = mt;
@@ -325,9 +325,9 @@ static void test_trad_errors(void **state)
     vsh_material m[3] = {{1, 2, 3, 4, 5, 6}, {7, 8, 9, 10, 11, 12}, {0, 32768, 255, 255, 255, 255}};
     vsh_light l = fx_light(40, 50);
     /* fixed */
-    assert_int_equal(vsh_trad_materials_size(0), 0);
-    assert_int_equal(vsh_trad_materials_size(257), 0);
-    size_t tb = vsh_trad_materials_size(3);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_trad_materials_size, 0);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_trad_materials_size, 257);
+    size_t tb = fx_trad_materials_size(3);
     assert_true(tb >= 4u * sizeof(vsh_trad_material));
     vsh_trad_material *tm = tu_alloc(tb + 8u);
     assert_true(vsh_trad_materials_build(NULL, 3, tm, tb) < 0);
@@ -362,7 +362,7 @@ static void test_trad_errors(void **state)
     assert_true(vsh_shade_trad_fixed_counted(&ts, tv, NULL, 2) < 0);
     assert_int_equal(vsh_shade_trad_fixed(&ts, tv, out, 2), VSH_OK);
     /* float */
-    size_t fb = vsh_trad_float_materials_size(3);
+    size_t fb = fx_trad_float_materials_size(3);
     assert_true(fb >= 4u * sizeof(vsh_trad_float_material));
     vsh_trad_float_material *fm = tu_alloc(fb + 8u);
     assert_true(vsh_trad_float_materials_build(NULL, 3, fm, fb) < 0);

@@ -169,7 +169,7 @@ static void hard_zero_gradient_is_ambient_only_on_every_kernel(void **state)
     uint32_t *mt = fx_material_table(fx_hard_materials, FX_NHM, &mb);
     uint32_t amb[FX_NHM];
     for (unsigned m = 0; m < FX_NHM; m++) amb[m] = fx_material_word(&fx_hard_materials[m], 0);
-    size_t tb = vsh_trad_materials_size(FX_NHM), fb = vsh_trad_float_materials_size(FX_NHM);
+    size_t tb = fx_trad_materials_size(FX_NHM), fb = fx_trad_float_materials_size(FX_NHM);
     vsh_trad_material *tm = tu_alloc(tb);
     vsh_trad_float_material *fm = tu_alloc(fb);
     assert_int_equal(vsh_trad_materials_build(fx_hard_materials, FX_NHM, tm, tb), VSH_OK);
@@ -256,7 +256,7 @@ static void hard_zero_gradient_float_path_raises_no_invalid_and_gives_no_nan(voi
     TU_CHECK(&t, fetestexcept(FE_INVALID) != 0 && isnan(nan_probe), "the FE_INVALID probe is not live");
     feclearexcept(FE_ALL_EXCEPT);
 
-    size_t fb = vsh_trad_float_materials_size(FX_NHM);
+    size_t fb = fx_trad_float_materials_size(FX_NHM);
     vsh_trad_float_material *fm = tu_alloc(fb);
     assert_int_equal(vsh_trad_float_materials_build(fx_hard_materials, FX_NHM, fm, fb), VSH_OK);
     vsh_light lights[64];

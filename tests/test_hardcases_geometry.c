@@ -163,7 +163,7 @@ static void hard_poles_nl_is_independent_of_theta_within_derived_bound(void **st
         }
 
     /* trad kernels, true pole normal: bit for bit independent of theta_L */
-    size_t tb = vsh_trad_materials_size(1), fb = vsh_trad_float_materials_size(1);
+    size_t tb = fx_trad_materials_size(1), fb = fx_trad_float_materials_size(1);
     vsh_trad_material *tm = tu_alloc(tb);
     vsh_trad_float_material *fm = tu_alloc(fb);
     assert_int_equal(vsh_trad_materials_build(&fx_hard_materials[7], 1, tm, tb), VSH_OK);
@@ -656,7 +656,7 @@ static void hard_grazing_light_back_faces_give_zero_one_sided_and_two_sided_is_s
             qv[c].material = qv[NV + c].material = fv[c].material = fv[NV + c].material = 0;
             qv[c].magnitude = qv[NV + c].magnitude = fv[c].magnitude = fv[NV + c].magnitude = 1;
         }
-    size_t tb = vsh_trad_materials_size(1), fb = vsh_trad_float_materials_size(1);
+    size_t tb = fx_trad_materials_size(1), fb = fx_trad_float_materials_size(1);
     vsh_trad_material *tm = tu_alloc(tb);
     vsh_trad_float_material *fm = tu_alloc(fb);
     assert_int_equal(vsh_trad_materials_build(&fx_hard_materials[7], 1, tm, tb), VSH_OK);

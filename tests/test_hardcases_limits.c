@@ -214,7 +214,7 @@ static void hard_material_above_one_clamps_and_colour_255_with_ka_plus_kd_one_st
              "white, Ka + Kd = 1 at N.L 1 is not 255");
 
     /* trad_fixed / trad_float: the normal on the light */
-    size_t tb = vsh_trad_materials_size(FX_NHM), fb = vsh_trad_float_materials_size(FX_NHM);
+    size_t tb = fx_trad_materials_size(FX_NHM), fb = fx_trad_float_materials_size(FX_NHM);
     vsh_trad_material *tm = tu_alloc(tb);
     vsh_trad_float_material *fm = tu_alloc(fb);
     assert_int_equal(vsh_trad_materials_build(fx_hard_materials, FX_NHM, tm, tb), VSH_OK);
@@ -468,7 +468,7 @@ static void hard_extreme_materials_shade_exactly_on_every_kernel(void **state)
         qv[c].material = fv[c].material = (uint8_t)((c ^ (c >> 8)) & 7u);
         qv[c].magnitude = fv[c].magnitude = zero ? 0 : 77;
     }
-    size_t tb = vsh_trad_materials_size(FX_NHM), fb = vsh_trad_float_materials_size(FX_NHM);
+    size_t tb = fx_trad_materials_size(FX_NHM), fb = fx_trad_float_materials_size(FX_NHM);
     vsh_trad_material *tm = tu_alloc(tb);
     vsh_trad_float_material *fm = tu_alloc(fb);
     assert_int_equal(vsh_trad_materials_build(fx_hard_materials, FX_NHM, tm, tb), VSH_OK);

@@ -279,7 +279,7 @@ static void test_trad_fixed(void **state)
         tv[i].material = (uint8_t)(i % 8u); /* 5, 6, 7: padding rows */
         tv[i].magnitude = (uint8_t)(i & 0xFFu);
     }
-    size_t tb = vsh_trad_materials_size(NM);
+    size_t tb = fx_trad_materials_size(NM);
     assert_true(tb >= 8u * sizeof(vsh_trad_material));
     vsh_trad_material *tm = tu_alloc(tb);
     assert_int_equal(vsh_trad_materials_build(mats, NM, tm, tb), VSH_OK);
@@ -380,7 +380,7 @@ static void test_trad_float(void **state)
         fv[i].material = (uint8_t)(i % 8u);
         fv[i].magnitude = (uint8_t)(i & 0xFFu);
     }
-    size_t fb = vsh_trad_float_materials_size(NM);
+    size_t fb = fx_trad_float_materials_size(NM);
     assert_true(fb >= 8u * sizeof(vsh_trad_float_material));
     vsh_trad_float_material *fm = tu_alloc(fb);
     assert_int_equal(vsh_trad_float_materials_build(mats, NM, fm, fb), VSH_OK);

@@ -1,4 +1,5 @@
 /* test_material.c - materials and the material table (paper eq. 3) against exact double arithmetic. */
+#include "support/fixture.h"
 #include "support/testutil.h"
 
 #include <stdio.h>
@@ -87,8 +88,8 @@ static void test_table_rows_and_padding(void **state)
     assert_int_equal(vsh_material_table_rows(0), 0);
     assert_int_equal(vsh_material_table_rows(257), 0);
     assert_int_equal(vsh_material_table_rows(100000), 0);
-    assert_int_equal(vsh_material_table_size(0), 0);
-    assert_int_equal(vsh_material_table_size(257), 0);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_material_table_size, 0);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_material_table_size, 257);
     tu_rng r;
     tu_seed(&r, 0x726F7773u);
     static vsh_material mats[256];
@@ -101,7 +102,7 @@ static void test_table_rows_and_padding(void **state)
     for (uint32_t n = 1; n <= 256u; n++) {
         uint32_t rows = vsh_material_table_rows(n);
         TU_CHECK(&t, rows == next_pow2(n), "rows(%u) = %u", n, rows);
-        size_t sz = vsh_material_table_size(n);
+        size_t sz = fx_material_table_size(n);
         TU_CHECK(&t, sz == (size_t)next_pow2(n) * VSH_NL_LEVELS * 4u, "size(%u) = %zu", n, sz);
         if (n > 12 && n % 17 != 0 && n != 128 && n != 129 && n != 255 && n != 256) continue;
         size_t words = sz / 4u;
@@ -125,7 +126,7 @@ static void test_table_errors(void **state)
 {
     (void)state;
     vsh_material m[3] = {fixed_materials[0], fixed_materials[1], fixed_materials[2]};
-    size_t sz = vsh_material_table_size(3);
+    size_t sz = fx_material_table_size(3);
     uint32_t *tab = tu_alloc(sz + 16u);
     assert_int_equal(vsh_material_table_build(m, 3, tab, sz), VSH_OK);
     assert_int_equal(vsh_material_table_build(NULL, 3, tab, sz), VSH_ERR_NULL);

@@ -1,4 +1,5 @@
 /* test_normalize.c - preprocessing: gradient, encoders (integer vs float vs double), sphere normals, classification, sizes. */
+#include "support/fixture.h"
 #include "support/testutil.h"
 
 #include <math.h>
@@ -307,7 +308,7 @@ static void *random_volume(tu_rng *r, vsh_scalar type, uint32_t nx, uint32_t ny,
 
 static uint8_t *make_classify(vsh_scalar type, uint32_t shift, size_t *len)
 {
-    size_t n = vsh_classify_map_length(type, shift);
+    size_t n = fx_classify_map_length(type, shift);
     assert_true(n > 0);
     uint8_t *m = tu_alloc(n);
     for (size_t i = 0; i < n; i++) m[i] = (uint8_t)((i * 167u + 13u) ^ (i >> 8));
@@ -638,8 +639,9 @@ static void test_classify_indexing(void **state)
     for (unsigned ti = 0; ti < 4; ti++) {
         vsh_scalar type = all_types[ti];
         unsigned bits = type_bits(type);
-        TU_CHECK(&t, vsh_classify_map_length(type, bits + 1u) == 0, "length for shift > bits");
-        TU_CHECK(&t, vsh_classify_map_length(type, bits) == 1, "length for shift = bits");
+        size_t len = 0;
+        TU_CHECK(&t, vsh_classify_map_length(type, bits + 1u, &len) == VSH_ERR_RANGE, "length for shift > bits");
+        TU_CHECK(&t, vsh_classify_map_length(type, bits, &len) == VSH_OK && len == 1, "length for shift = bits");
         uint32_t nvals = 1u << bits;
         uint32_t nx = nvals < 4096u ? nvals : 4096u;
         for (uint32_t sh = 0; sh <= bits; sh++) {
@@ -670,8 +672,9 @@ static void test_classify_indexing(void **state)
             free(map);
         }
     }
-    TU_CHECK(&t, vsh_classify_map_length((vsh_scalar)0, 0) == 0, "unknown type");
-    TU_CHECK(&t, vsh_classify_map_length((vsh_scalar)5, 0) == 0, "unknown type");
+    size_t len = 0;
+    TU_CHECK(&t, vsh_classify_map_length((vsh_scalar)0, 0, &len) == VSH_ERR_RANGE, "unknown type");
+    TU_CHECK(&t, vsh_classify_map_length((vsh_scalar)5, 0, &len) == VSH_ERR_RANGE, "unknown type");
     tu_tally_done(&t);
 }
 

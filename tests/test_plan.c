@@ -100,7 +100,7 @@ static vsh_layout some_plan_layout(void)
 
 static void *build(vsh_plan *plan, const vsh_scene *s)
 {
-    size_t bytes = vsh_plan_workspace_size(s);
+    size_t bytes = fx_plan_workspace_size(s);
     void *ws = tu_alloc(bytes ? bytes : 4);
     assert_true(bytes > 0);
     assert_int_equal(vsh_plan_build(plan, s, ws, bytes), VSH_OK);
@@ -338,7 +338,7 @@ static void test_opacity_table_replaced(void **state)
     const vsh_tf_point ramp[4] = {{10, 0}, {40, 32768}, {90, 32768}, {200, 8192}};
     const uint8_t alpha[2] = {200, 255};
     static uint8_t table[256 * 256];
-    const size_t bytes = vsh_tf_opacity_table_size(2);
+    const size_t bytes = fx_tf_opacity_table_size(2);
     vsh_plan plan, flat;
     void *ws = build(&plan, &s), *ws2;
     tu_tally t;
@@ -437,7 +437,7 @@ static void test_plan_errors(void **state)
     assert_int_equal(vsh_plan_build(&plan, &s, NULL, 0), VSH_ERR_NULL);
     assert_int_equal(vsh_plan_build(&plan, &s, ws, sizeof ws), VSH_ERR_SIZE);
     s.n_lights = VSH_PLAN_MAX_LIGHTS + 1;
-    assert_int_equal(vsh_plan_workspace_size(&s), 0);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_plan_workspace_size, &s);
     s.n_lights = 1;
     s.materials = &bad;
     s.n_materials = 1;
@@ -453,7 +453,7 @@ static void test_plan_errors(void **state)
         vsh_scene_light two[2] = {light_at(2, 3, 9, ONE, ONE, ONE, ONE), light_at(-5, 1, 2, ONE, 20000, 10000, 20000)};
         for (layout = VSH_LAYOUT_FIRST; layout <= VSH_LAYOUT_LAST; ++layout) {
             vsh_scene t2 = scene_for((vsh_layout)layout, two, 2, four, 4, VSH_ONE_SIDED);
-            size_t bytes = vsh_plan_workspace_size(&t2);
+            size_t bytes = fx_plan_workspace_size(&t2);
             void *w2 = tu_alloc(bytes ? bytes : 4);
             vsh_status st = vsh_plan_build(&plan, &t2, w2, bytes);
             if (plan_layout_built(layout)) {

@@ -28,6 +28,7 @@
  *    full when g <= 0 - the analytic edge of the cell box is g = 1/2, so the
  *    edge is blurred over one voxel, half on each side.
  */
+#include "support/fixture.h"
 #include "support/testutil.h"
 
 #include <math.h>
@@ -922,7 +923,7 @@ static void test_shade_voxels_callback(void **state)
         mats[m].b = (uint8_t)tu_below(&r, 256);
         mats[m].a = (uint8_t)(m == 0 ? 0 : m < 4 ? 255 : tu_below(&r, 90));
     }
-    size_t tb = vsh_tables_size(VSH_LAYOUT_QUARTER), mb = vsh_material_table_size(NM);
+    size_t tb = fx_tables_size(VSH_LAYOUT_QUARTER), mb = fx_material_table_size(NM);
     vsh_q14 *tables = tu_alloc(tb);
     uint32_t *mt = tu_alloc(mb);
     assert_int_equal(vsh_tables_build(VSH_LAYOUT_QUARTER, tables, tb), VSH_OK);

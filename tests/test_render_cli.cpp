@@ -193,7 +193,9 @@ void test_ct_ramp_trad_against_plan(void **)
     sc.ambient = VSH_UQ15_ONE;
     sc.effects = VSH_EFFECT_DIFFUSE | VSH_EFFECT_OPACITY;
     sc.depth_front = sc.depth_back = VSH_UQ15_ONE;
-    std::vector<uint32_t> ws(vsh_plan_workspace_size(&sc) / 4 + 1);
+    size_t ws_bytes = 0;
+    assert_int_equal(vsh_plan_workspace_size(&sc, &ws_bytes), VSH_OK);
+    std::vector<uint32_t> ws(ws_bytes / 4 + 1);
     vsh_plan plan;
     assert_int_equal(vsh_plan_build(&plan, &sc, ws.data(), ws.size() * 4), VSH_OK);
     assert_non_null(plan.opacity);

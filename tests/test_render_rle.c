@@ -269,7 +269,7 @@ static void test_same_bits_plan(void **state)
         sc.sides = VSH_ONE_SIDED;
         sc.effects = VSH_EFFECTS_ALL;
         sc.depth_front = sc.depth_back = VSH_UQ15_ONE;
-        size_t pw = vsh_plan_workspace_size(&sc);
+        size_t pw = fx_plan_workspace_size(&sc);
         assert_true(pw > 0);
         uint32_t *ws = tu_alloc(pw);
         vsh_plan plan;

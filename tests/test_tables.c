@@ -102,12 +102,12 @@ static void test_sizes_and_names(void **state)
     assert_int_equal(VSH_PAPER768_BYTES, 786432u);
     assert_int_equal(VSH_PAPER128_BYTES, 131584u);
     assert_int_equal(VSH_QUARTER_BYTES, 33282u);
-    assert_int_equal(vsh_tables_size(VSH_LAYOUT_PAPER768), 786432u);
-    assert_int_equal(vsh_tables_size(VSH_LAYOUT_PAPER128), 131584u);
-    assert_int_equal(vsh_tables_size(VSH_LAYOUT_QUARTER), 33282u);
-    assert_int_equal(vsh_tables_size((vsh_layout)0), 0);
-    assert_int_equal(vsh_tables_size((vsh_layout)4), 0);
-    assert_int_equal(vsh_tables_size((vsh_layout)-1), 0);
+    assert_int_equal(fx_tables_size(VSH_LAYOUT_PAPER768), 786432u);
+    assert_int_equal(fx_tables_size(VSH_LAYOUT_PAPER128), 131584u);
+    assert_int_equal(fx_tables_size(VSH_LAYOUT_QUARTER), 33282u);
+    FX_SIZE_FAILS(VSH_ERR_LAYOUT, vsh_tables_size, (vsh_layout)0);
+    FX_SIZE_FAILS(VSH_ERR_LAYOUT, vsh_tables_size, (vsh_layout)4);
+    FX_SIZE_FAILS(VSH_ERR_LAYOUT, vsh_tables_size, (vsh_layout)-1);
     assert_string_equal(vsh_layout_name(VSH_LAYOUT_PAPER768), "paper768");
     assert_string_equal(vsh_layout_name(VSH_LAYOUT_PAPER128), "paper128");
     assert_string_equal(vsh_layout_name(VSH_LAYOUT_QUARTER), "quarter");
@@ -122,7 +122,7 @@ static void test_build_errors(void **state)
     vsh_q14 *buf = tu_alloc(big);
     for (unsigned i = 0; i < 3; i++) {
         vsh_layout l = layouts[i];
-        size_t n = vsh_tables_size(l);
+        size_t n = fx_tables_size(l);
         assert_int_equal(vsh_tables_build(l, NULL, n), VSH_ERR_NULL);
         assert_int_equal(vsh_tables_build(l, buf, n - 1u), VSH_ERR_SIZE);
         assert_int_equal(vsh_tables_build(l, buf, n - 2u), VSH_ERR_SIZE);
@@ -141,7 +141,7 @@ static void test_build_guard(void **state)
 {
     (void)state;
     for (unsigned i = 0; i < 3; i++) {
-        size_t n = vsh_tables_size(layouts[i]);
+        size_t n = fx_tables_size(layouts[i]);
         unsigned char *raw = tu_alloc(n + 64u);
         memset(raw, 0xA5, n + 64u);
         assert_int_equal(vsh_tables_build(layouts[i], (vsh_q14 *)(void *)raw, n), VSH_OK);

@@ -125,7 +125,7 @@ static void test_traced_lut(void **s) { (void)s; replay_table_kernel(VSH_KERNEL_
 static void test_traced_trad_fixed(void **state)
 {
     size_t i, at = 0;
-    const size_t bytes = vsh_trad_materials_size(3);
+    const size_t bytes = fx_trad_materials_size(3);
     vsh_trad_material *tm = tu_alloc(bytes);
     vsh_trad_voxel *in = tu_alloc(NVOX * sizeof *in);
     uint32_t *plain = tu_alloc(NVOX * 4), *out = tu_alloc(NVOX * 4);

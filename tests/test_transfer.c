@@ -1,4 +1,5 @@
 /* test_transfer.c - transfer.h's ramps, classification and opacity table against a double-precision reference. */
+#include "support/fixture.h"
 #include "support/testutil.h"
 
 #include <math.h>
@@ -182,7 +183,7 @@ static void test_colour_eval(void **state)
 static double check_classify(const vsh_tf_point *op, uint32_t n_op, const vsh_tf_colour_point *col, uint32_t n_col,
                              vsh_scalar type, uint32_t shift, uint32_t n_materials)
 {
-    const size_t len = vsh_classify_map_length(type, shift);
+    const size_t len = fx_classify_map_length(type, shift);
     uint8_t *map = malloc(len);
     vsh_tf_class mats[256];
     const int32_t tmin = type == VSH_SCALAR_S8 ? -128 : type == VSH_SCALAR_S16 ? -32768 : 0;
@@ -329,13 +330,13 @@ static void test_opacity_table(void **state)
     const vsh_tf_point grad[] = {{4, 0}, {40, 32768}};
     const vsh_tf_point bump[] = {{0, 0}, {10, 32768}, {10, 16384}, {255, 8192}};
     const uint8_t alpha[5] = {0, 1, 100, 254, 255};
-    const size_t sz = vsh_tf_opacity_table_size(5);
+    const size_t sz = fx_tf_opacity_table_size(5);
     uint8_t table[8 * 256];
     uint32_t m, g, pass;
     (void)state;
     assert_int_equal(sz, 8u * 256u);
-    assert_int_equal(vsh_tf_opacity_table_size(0), 0);
-    assert_int_equal(vsh_tf_opacity_table_size(257), 0);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_tf_opacity_table_size, 0);
+    FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_tf_opacity_table_size, 257);
     for (pass = 0; pass < 3; ++pass) {
         const vsh_tf_point *ramp = pass == 0 ? NULL : pass == 1 ? grad : bump;
         const uint32_t n = pass == 0 ? 0u : pass == 1 ? 2u : 4u;

@@ -188,7 +188,9 @@ void test_gradient_piecewise(void **)
     // 16-bit, mag_shift 4: magnitudes 160, 640, 1600, 3200 are codes 10, 40, 100, 200
     RenderScene s = make_render_scene(VSH_SCALAR_S16, {1, 1, 1}, "ct-hu", "t");
     apply_transfer(s, VSH_SCALAR_S16, spec_of("", "", "", "160:0,640:1,1600:1,3200:0.25"));
-    assert_int_equal(s.gradient_table.size(), vsh_tf_opacity_table_size(uint32_t(s.materials.size())));
+    size_t table_bytes = 0;
+    assert_int_equal(vsh_tf_opacity_table_size(uint32_t(s.materials.size()), &table_bytes), VSH_OK);
+    assert_int_equal(s.gradient_table.size(), table_bytes);
     assert_true(s.has_ramp());
     for (size_t m = 0; m < s.materials.size(); ++m) {
         assert_int_equal(s.materials[m].mag_lo, 0);

@@ -1,4 +1,5 @@
 /* test_tuned.c - the tuned table kernels (VSH_OPT_TUNED) bit for bit against the reference loops vsh_kernel_*_ref. */
+#include "support/fixture.h"
 #include "support/testutil.h"
 
 #include <stdio.h>
@@ -50,12 +51,12 @@ static int setup(void **state)
     uint32_t i;
     (void)state;
     for (l = VSH_LAYOUT_PAPER768; l <= VSH_LAYOUT_QUARTER; l = (vsh_layout)(l + 1)) {
-        size_t bytes = vsh_tables_size(l);
+        size_t bytes = fx_tables_size(l);
         g.tables[l] = tu_alloc(bytes);
         if (vsh_tables_build(l, g.tables[l], bytes) != VSH_OK)
             return -1;
     }
-    g.material_bytes = vsh_material_table_size(NM);
+    g.material_bytes = fx_material_table_size(NM);
     g.materials = tu_alloc(g.material_bytes);
     if (vsh_material_table_build(mats, NM, g.materials, g.material_bytes) != VSH_OK)
         return -1;
@@ -79,7 +80,7 @@ static void make_shader(vsh_shader *sh, int k, vsh_sides sides, uint32_t phi, ui
     c.kernel = k >= K_LUT ? VSH_KERNEL_LUT : (vsh_kernel)(k + 1);
     c.layout = layout_of[k];
     c.tables = g.tables[c.layout];
-    c.table_bytes = vsh_tables_size(c.layout);
+    c.table_bytes = fx_tables_size(c.layout);
     c.lut = g.lut;
     c.lut_bytes = VSH_LUT_BYTES;
     c.materials = g.materials;
@@ -163,7 +164,7 @@ static void test_saturating_tables(void **state)
     (void)state;
     memcpy(real, g.tables, sizeof real);
     for (l = VSH_LAYOUT_PAPER768; l <= VSH_LAYOUT_QUARTER; l = (vsh_layout)(l + 1)) {
-        size_t i, n = vsh_tables_size(l) / 2u;
+        size_t i, n = fx_tables_size(l) / 2u;
         g.tables[l] = tu_alloc(n * 2u);
         for (i = 0; i < n; ++i) {
             seed = seed * 1664525u + 1013904223u;

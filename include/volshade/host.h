@@ -54,9 +54,9 @@ typedef struct vsh_trad_float_shader {
     uint32_t material_mask;
 } vsh_trad_float_shader;
 
-/* Size: 0 for n 0 or above 256.  Build: NULL, RANGE (n, Ka, Kd), SIZE.
+/* Size: NULL, RANGE (n 0 or above 256).  Build: NULL, RANGE (n, Ka, Kd), SIZE.
  * Shader: NULL, RANGE (n, sides), SIZE.  Shading: NULL. */
-size_t vsh_trad_float_materials_size(uint32_t n_materials);
+vsh_status vsh_trad_float_materials_size(uint32_t n_materials, size_t *bytes);
 vsh_status vsh_trad_float_materials_build(const vsh_material *materials, uint32_t n_materials,
                                           vsh_trad_float_material *out, size_t bytes);
 /* The light is the exact direction of its codes (double trig, rounded to float). */

@@ -39,8 +39,9 @@ typedef struct vsh_material {
  * n is 0 or above 256. */
 uint32_t vsh_material_table_rows(uint32_t n_materials);
 
-/* Bytes of the material table for n materials (4-byte aligned buffer). */
-size_t vsh_material_table_size(uint32_t n_materials);
+/* Bytes of the material table for n materials (4-byte aligned buffer).
+ * Errors: NULL, RANGE (n is 0 or above 256). */
+vsh_status vsh_material_table_size(uint32_t n_materials, size_t *bytes);
 
 /* Fills the table.  Errors: NULL (materials, table), RANGE (n is 0 or > 256,
  * a Ka or Kd above 1), SIZE (bytes below vsh_material_table_size), ALIGN

@@ -77,9 +77,9 @@ typedef enum vsh_gradient_filter {
 #define VSH_WEIGHT_MAX 4096u  /* 16.0 */
 #define VSH_MAG_SHIFT_MAX 24u
 
-/* Entries the classification map needs; 0 for an unknown type or a shift
- * larger than the type's bits. */
-size_t vsh_classify_map_length(vsh_scalar type, uint32_t classify_shift);
+/* Entries (= bytes) the classification map needs.  Errors: NULL, RANGE (an
+ * unknown type or a shift larger than the type's bits). */
+vsh_status vsh_classify_map_length(vsh_scalar type, uint32_t classify_shift, size_t *length);
 
 /* nx * ny * nz, checked: Errors: NULL, RANGE (a zero dimension, unknown type),
  * OVERFLOW (the voxel count, or its byte count as uint32 words, does not fit

@@ -124,9 +124,9 @@ struct vsh_plan {
     uint32_t depth_front, depth_back;              /* UQ1.15, for the renderer */
 };
 
-/* Workspace bytes the plan needs for this scene (4-byte aligned); 0 when the
- * scene is invalid. */
-size_t vsh_plan_workspace_size(const vsh_scene *scene);
+/* Workspace bytes the plan needs for this scene (4-byte aligned).  Errors:
+ * NULL (bytes), and those vsh_plan_build gives for the scene itself. */
+vsh_status vsh_plan_workspace_size(const vsh_scene *scene, size_t *bytes);
 
 /* Builds the plan (all multiplications happen here, none per voxel).
  * Errors: NULL (plan, scene, workspace, tables, materials, lights when

@@ -60,8 +60,9 @@ typedef enum vsh_layout {
 #define VSH_PAPER128_BYTES (VSH_PAPER128_ENTRIES * 2u) /* 131,584 */
 #define VSH_QUARTER_BYTES (VSH_QUARTER_ENTRIES * 2u)   /*  33,282 */
 
-/* Bytes of a layout's tables; 0 for an unknown layout. */
-size_t vsh_tables_size(vsh_layout layout);
+/* Bytes of a layout's tables (the VSH_*_BYTES above).  Errors: NULL, LAYOUT
+ * (an unknown layout). */
+vsh_status vsh_tables_size(vsh_layout layout, size_t *bytes);
 
 /* "paper768", "paper128", "quarter"; NULL for an unknown layout. */
 const char *vsh_layout_name(vsh_layout layout);

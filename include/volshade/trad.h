@@ -40,8 +40,8 @@ typedef struct vsh_trad_material {
 } vsh_trad_material;
 
 /* Bytes for the precomputed materials (rows as in material.h: a power of two,
- * unused rows transparent black). */
-size_t vsh_trad_materials_size(uint32_t n_materials);
+ * unused rows transparent black).  Errors: NULL, RANGE (n is 0 or > 256). */
+vsh_status vsh_trad_materials_size(uint32_t n_materials, size_t *bytes);
 /* Errors: NULL, RANGE (n is 0 or > 256, a Ka or Kd above 1), SIZE, ALIGN
  * (out not 4-byte aligned).  Nothing is written on an error. */
 vsh_status vsh_trad_materials_build(const vsh_material *materials, uint32_t n_materials,

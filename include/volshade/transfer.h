@@ -93,9 +93,9 @@ vsh_status vsh_tf_classify(const vsh_tf_point *opacity, uint32_t n_opacity, cons
                            uint32_t n_colour, vsh_scalar type, uint32_t classify_shift, uint8_t *map,
                            size_t map_length, vsh_tf_class *materials, uint32_t n_materials);
 
-/* Bytes of the opacity table for n materials: rows * 256; 0 when n is 0 or
- * above 256. */
-size_t vsh_tf_opacity_table_size(uint32_t n_materials);
+/* Bytes of the opacity table for n materials: rows * 256.  Errors: NULL,
+ * RANGE (n is 0 or above 256). */
+vsh_status vsh_tf_opacity_table_size(uint32_t n_materials, size_t *bytes);
 
 /* Fills the opacity table from the materials' 8-bit alphas and a gradient
  * ramp over magnitude codes (NULL with n_gradient 0: factor 1.0).  Errors:

@@ -6,9 +6,9 @@
 
 #define PI 3.14159265358979323846
 
-size_t vsh_trad_float_materials_size(uint32_t n_materials)
+vsh_status vsh_trad_float_materials_size(uint32_t n_materials, size_t *bytes)
 {
-    return (size_t)vsh_material_table_rows(n_materials) * sizeof(vsh_trad_float_material);
+    return vshi_rows_size(n_materials, sizeof(vsh_trad_float_material), bytes);
 }
 
 vsh_status vsh_trad_float_materials_build(const vsh_material *materials, uint32_t n_materials,
@@ -18,7 +18,7 @@ vsh_status vsh_trad_float_materials_build(const vsh_material *materials, uint32_
     vsh_status st = vshi_check_materials(materials, n_materials, out, &rows);
     if (st != VSH_OK)
         return st;
-    if (bytes < vsh_trad_float_materials_size(n_materials))
+    if (bytes < (size_t)rows * sizeof(vsh_trad_float_material))
         return VSH_ERR_SIZE;
     for (m = 0; m < rows; ++m) {
         vsh_trad_float_material *t = &out[m];
@@ -50,7 +50,7 @@ vsh_status vsh_trad_float_shader_init(vsh_trad_float_shader *shader, const vsh_l
         return VSH_ERR_NULL;
     if (rows == 0u || (sides != VSH_ONE_SIDED && sides != VSH_TWO_SIDED))
         return VSH_ERR_RANGE;
-    if (bytes < vsh_trad_float_materials_size(n_materials))
+    if (bytes < (size_t)rows * sizeof(vsh_trad_float_material))
         return VSH_ERR_SIZE;
     phi = (light->phi + 0.5) * PI / 256.0;
     theta = light->theta * 2.0 * PI / 256.0;

@@ -53,7 +53,9 @@ static vsh_q14 *tables_of(vsh_layout layout)
     if (layout < VSH_LAYOUT_FIRST || layout > VSH_LAYOUT_LAST)
         return NULL;
     if (!built[layout]) {
-        const size_t bytes = vsh_tables_size(layout);
+        size_t bytes = 0;
+        if (vsh_tables_size(layout, &bytes) != VSH_OK)
+            violated("vsh_tables_size refused a known layout");
         built[layout] = malloc(bytes);
         if (!built[layout] || vsh_tables_build(layout, built[layout], bytes) != VSH_OK)
             violated("vsh_tables_build refused a layout's own size");
@@ -68,7 +70,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     input in = { data, size };
     vsh_volume vol;
     vsh_normalize_params np;
-    size_t voxels = 0, map_len, i;
+    size_t voxels = 0, map_len, i, mtable_bytes = 0, need = 0;
     uint8_t *map = NULL, *samples = NULL;
     uint32_t *words = NULL, *rgba = NULL, *mtable = NULL;
     const uint32_t flags = take(&in, 1);
@@ -117,7 +119,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         samples[i] = (uint8_t)take(&in, 1);
     vol.data = samples;
 
-    map_len = vsh_classify_map_length(vol.type, np.classify_shift);
+    map_len = 0; /* stays 0 when the query refuses the type or shift */
+    (void)vsh_classify_map_length(vol.type, np.classify_shift, &map_len);
     const uint32_t n_materials = 1u + take(&in, 1);
     if (map_len > 0) {
         map = malloc(map_len);
@@ -155,7 +158,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         vsh_material mats[256];
         uint32_t m;
         int in_range = 1;
-        const size_t tbytes = vsh_material_table_size(n_materials);
+        size_t tbytes = 0;
         for (m = 0; m < n_materials; ++m) {
             mats[m].ka = (vsh_uq15)take(&in, 2);
             mats[m].kd = (vsh_uq15)take(&in, 2);
@@ -169,6 +172,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             mats[m].b = (uint8_t)take(&in, 1);
             mats[m].a = (uint8_t)take(&in, 1);
         }
+        if (vsh_material_table_size(n_materials, &tbytes) != VSH_OK)
+            violated("vsh_material_table_size refused 1 .. 256 materials");
+        mtable_bytes = tbytes;
         mtable = malloc(tbytes + 4u);
         mtable[tbytes / 4u] = GUARD;
         st = vsh_material_table_build(mats, n_materials, mtable, tbytes);
@@ -191,18 +197,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         cfg.kernel = (vsh_kernel)(take(&in, 1) % 6u);
         cfg.layout = (vsh_layout)(take(&in, 1) % 5u);
         cfg.tables = tables_of(cfg.layout);
-        cfg.table_bytes = cfg.tables ? vsh_tables_size(cfg.layout) : 0;
+        if (cfg.tables != NULL && vsh_tables_size(cfg.layout, &cfg.table_bytes) != VSH_OK)
+            violated("vsh_tables_size refused a layout vsh_tables_build took");
         if (flags & 8u)
             cfg.table_bytes -= take(&in, 1) % 3u; /* maybe too small */
         cfg.lut = lut;
         cfg.lut_bytes = sizeof lut;
         cfg.materials = mtable;
-        cfg.material_bytes = vsh_material_table_size(n_materials);
+        cfg.material_bytes = mtable_bytes;
         cfg.n_materials = n_materials;
         cfg.sides = (vsh_sides)(take(&in, 1) % 3u);
         if (vsh_shader_init(&shader, &cfg) != VSH_OK)
             goto done;
-        if (cfg.sides > VSH_TWO_SIDED || cfg.table_bytes < vsh_tables_size(cfg.layout))
+        if (cfg.sides > VSH_TWO_SIDED || vsh_tables_size(cfg.layout, &need) != VSH_OK || cfg.table_bytes < need)
             violated("vsh_shader_init accepted bad sides or short tables");
         st = vsh_light_from_vector(lx >> (take(&in, 1) % 32u), ly >> (take(&in, 1) % 32u), lz >> (take(&in, 1) % 32u), &light);
         if (st != VSH_OK)

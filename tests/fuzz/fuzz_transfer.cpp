@@ -29,7 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         vsh::apply_transfer(s, type, spec);
         if (s.materials.empty() || s.materials.size() > 256)
             fuzz::violated("apply_transfer left a material count out of 1 .. 256");
-        if (s.classify.size() != vsh_classify_map_length(type, s.classify_shift))
+        size_t map_length = 0;
+        if (vsh_classify_map_length(type, s.classify_shift, &map_length) != VSH_OK || s.classify.size() != map_length)
             fuzz::violated("apply_transfer left a classification map of the wrong length");
         for (uint8_t m : s.classify)
             if (m >= s.materials.size())

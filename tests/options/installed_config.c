@@ -9,11 +9,12 @@
 int main(void)
 {
     const vsh_material m = {VSH_UQ15_ONE / 4u, VSH_UQ15_ONE - VSH_UQ15_ONE / 4u, 255, 255, 255, 255};
-    const size_t library_bytes = vsh_material_table_size(1);
+    size_t library_bytes = 0;
     const size_t header_bytes = (size_t)vsh_material_table_rows(1) * VSH_NL_LEVELS * sizeof(uint32_t);
     /* The last level is full intensity: white; one level below is not. */
     const uint32_t top = vsh_material_shade_level(&m, VSH_NL_LEVELS - 1u);
     const uint32_t below = vsh_material_shade_level(&m, VSH_NL_LEVELS - 2u);
+    (void)vsh_material_table_size(1, &library_bytes); /* an error leaves 0, which fails below */
     printf("installed volshade: VSH_OPT_NL_BITS %d, VSH_NL_LEVELS %u; material table %zu B by the library, %zu B by "
            "the headers\n", VSH_OPT_NL_BITS, (unsigned)VSH_NL_LEVELS, library_bytes, header_bytes);
     if (VSH_NL_LEVELS != WANT_LEVELS || library_bytes != header_bytes || vsh_rgba_r(top) != 255 ||

@@ -7,9 +7,31 @@
 #include "support/oracle.h"
 #include "support/testutil.h"
 
+/* The byte count (or length) a size query wrote; asserts the query succeeded. */
+#define FX_SIZE(call)                                                                                             \
+    do {                                                                                                      \
+        size_t fx_bytes_ = 0;                                                                                 \
+        assert_int_equal(call, VSH_OK);                                                                       \
+        return fx_bytes_;                                                                                     \
+    } while (0)
+
+size_t fx_tables_size(vsh_layout layout) { FX_SIZE(vsh_tables_size(layout, &fx_bytes_)); }
+size_t fx_material_table_size(uint32_t n_materials) { FX_SIZE(vsh_material_table_size(n_materials, &fx_bytes_)); }
+size_t fx_trad_materials_size(uint32_t n_materials) { FX_SIZE(vsh_trad_materials_size(n_materials, &fx_bytes_)); }
+size_t fx_trad_float_materials_size(uint32_t n_materials)
+{
+    FX_SIZE(vsh_trad_float_materials_size(n_materials, &fx_bytes_));
+}
+size_t fx_tf_opacity_table_size(uint32_t n_materials) { FX_SIZE(vsh_tf_opacity_table_size(n_materials, &fx_bytes_)); }
+size_t fx_plan_workspace_size(const vsh_scene *scene) { FX_SIZE(vsh_plan_workspace_size(scene, &fx_bytes_)); }
+size_t fx_classify_map_length(vsh_scalar type, uint32_t classify_shift)
+{
+    FX_SIZE(vsh_classify_map_length(type, classify_shift, &fx_bytes_));
+}
+
 vsh_q14 *fx_tables(vsh_layout layout, size_t *bytes)
 {
-    size_t n = vsh_tables_size(layout);
+    size_t n = fx_tables_size(layout);
     assert_true(n > 0);
     vsh_q14 *t = tu_alloc(n);
     assert_int_equal(vsh_tables_build(layout, t, n), VSH_OK);
@@ -19,7 +41,7 @@ vsh_q14 *fx_tables(vsh_layout layout, size_t *bytes)
 
 uint32_t *fx_material_table(const vsh_material *materials, uint32_t n, size_t *bytes)
 {
-    size_t sz = vsh_material_table_size(n);
+    size_t sz = fx_material_table_size(n);
     assert_true(sz > 0);
     uint32_t *t = tu_alloc(sz);
     assert_int_equal(vsh_material_table_build(materials, n, t, sz), VSH_OK);
@@ -149,7 +171,7 @@ void fx_shaders_init(fx_shaders *s, vsh_q14 *const tables[3], const uint32_t *ma
             s->tab[i] = fx_tables(fx_layouts[i], &s->tbytes[i]);
         } else {
             s->tab[i] = tables[i];
-            s->tbytes[i] = vsh_tables_size(fx_layouts[i]);
+            s->tbytes[i] = fx_tables_size(fx_layouts[i]);
         }
         s->lut[i] = tu_alloc(VSH_LUT_BYTES);
     }
@@ -179,7 +201,7 @@ int32_t fx_sign_entry(int32_t k)
 
 vsh_q14 *fx_sign_tables(vsh_layout layout, size_t *bytes)
 {
-    size_t n = vsh_tables_size(layout);
+    size_t n = fx_tables_size(layout);
     assert_true(n > 0);
     vsh_q14 *t = tu_alloc(n);
     size_t i = 0;
@@ -260,7 +282,7 @@ void *fx_volume(vsh_scalar type, uint32_t nx, uint32_t ny, uint32_t nz, const in
 
 uint8_t *fx_classify_map(vsh_scalar type, uint32_t shift, size_t *len)
 {
-    size_t n = vsh_classify_map_length(type, shift);
+    size_t n = fx_classify_map_length(type, shift);
     assert_true(n > 0);
     uint8_t *m = tu_alloc(n);
     for (size_t i = 0; i < n; i++) m[i] = (uint8_t)((i * 151u + 7u) ^ (i >> 8));

@@ -3,6 +3,27 @@
 #define FIXTURE_H
 
 #include "volshade.h"
+#include "volshade/host.h"
+#include "volshade/plan.h"
+#include "volshade/transfer.h"
+
+/* The answers of the size queries for valid arguments (each asserts VSH_OK);
+ * their errors are tested by calling them directly. */
+size_t fx_tables_size(vsh_layout layout);
+size_t fx_material_table_size(uint32_t n_materials);
+size_t fx_trad_materials_size(uint32_t n_materials);
+size_t fx_trad_float_materials_size(uint32_t n_materials);
+size_t fx_tf_opacity_table_size(uint32_t n_materials);
+size_t fx_plan_workspace_size(const vsh_scene *scene);
+size_t fx_classify_map_length(vsh_scalar type, uint32_t classify_shift);
+
+/* Asserts that query(args..., &bytes) fails with `expected` and leaves bytes alone. */
+#define FX_SIZE_FAILS(expected, query, ...)                                                                       \
+    do {                                                                                                      \
+        size_t fx_canary_ = 0xA5A5u;                                                                          \
+        assert_int_equal(query(__VA_ARGS__, &fx_canary_), (expected));                                        \
+        assert_int_equal(fx_canary_, 0xA5A5u);                                                                \
+    } while (0)
 
 /* Built tables of a layout in a fresh buffer (asserts success). */
 vsh_q14 *fx_tables(vsh_layout layout, size_t *bytes);

@@ -65,7 +65,9 @@ static void make_tables(void)
     int l;
     vsh_status st;
     for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l) {
-        size_t bytes = vsh_tables_size((vsh_layout)l);
+        size_t bytes = 0;
+        if ((st = vsh_tables_size((vsh_layout)l, &bytes)) != VSH_OK)
+            die("vsh_tables_size", st);
         tables[l] = malloc(bytes);
         if (tables[l] == NULL)
             die("malloc", VSH_ERR_NULL);
@@ -116,7 +118,8 @@ static void shade_table_cases(void)
             c.kernel = (vsh_kernel)(kern + 1);
             c.layout = kern < 3 ? (vsh_layout)(kern + 1) : VSH_LAYOUT_QUARTER;
             c.tables = tables[c.layout];
-            c.table_bytes = vsh_tables_size(c.layout);
+            if (vsh_tables_size(c.layout, &c.table_bytes) != VSH_OK)
+                die("vsh_tables_size", VSH_ERR_LAYOUT);
             c.lut = lut;
             c.lut_bytes = sizeof lut;
             c.materials = mtab;
@@ -335,7 +338,8 @@ static void hard_shader(vsh_shader *s, int k, vsh_q14 *const *tabs, vsh_sides si
     c.kernel = k < 3 ? (vsh_kernel)(k + 1) : VSH_KERNEL_LUT;
     c.layout = (vsh_layout)(k % 3 + 1);
     c.tables = tabs[c.layout];
-    c.table_bytes = vsh_tables_size(c.layout);
+    if (vsh_tables_size(c.layout, &c.table_bytes) != VSH_OK)
+        die("vsh_tables_size", VSH_ERR_LAYOUT);
     c.lut = lut;
     c.lut_bytes = sizeof lut;
     c.materials = hard_mtab;
@@ -354,7 +358,10 @@ static void hard_table_cases(void)
     int16_t nl[GOLDEN_HARD_VOXELS];
     int l, k, li, sides, i;
     for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l) {
-        sign[l] = malloc(vsh_tables_size((vsh_layout)l));
+        size_t bytes = 0;
+        if (vsh_tables_size((vsh_layout)l, &bytes) != VSH_OK)
+            die("vsh_tables_size", VSH_ERR_LAYOUT);
+        sign[l] = malloc(bytes);
         if (sign[l] == NULL)
             die("malloc", VSH_ERR_NULL);
         golden_sign_tables((vsh_layout)l, sign[l]);
@@ -726,7 +733,8 @@ static void render_cases(void)
     c.kernel = VSH_KERNEL_QUARTER;
     c.layout = VSH_LAYOUT_QUARTER;
     c.tables = tables[VSH_LAYOUT_QUARTER];
-    c.table_bytes = vsh_tables_size(VSH_LAYOUT_QUARTER);
+    if (vsh_tables_size(VSH_LAYOUT_QUARTER, &c.table_bytes) != VSH_OK)
+        die("vsh_tables_size", VSH_ERR_LAYOUT);
     c.materials = rtab;
     c.material_bytes = sizeof rtab;
     c.n_materials = GOLDEN_RENDER_MATERIALS;
@@ -780,7 +788,8 @@ static void render_cases(void)
             sl.intensity = VSH_UQ15_ONE;
             sc.layout = VSH_LAYOUT_QUARTER;
             sc.tables = tables[VSH_LAYOUT_QUARTER];
-            sc.table_bytes = vsh_tables_size(VSH_LAYOUT_QUARTER);
+            if (vsh_tables_size(VSH_LAYOUT_QUARTER, &sc.table_bytes) != VSH_OK)
+                die("vsh_tables_size", VSH_ERR_LAYOUT);
             sc.lights = &sl;
             sc.n_lights = 1;
             sc.materials = render_materials;
@@ -792,8 +801,9 @@ static void render_cases(void)
             sc.sides = VSH_ONE_SIDED;
             sc.effects = VSH_EFFECT_DIFFUSE | VSH_EFFECT_OPACITY;
             sc.depth_front = sc.depth_back = VSH_UQ15_ONE;
-            need = vsh_plan_workspace_size(&sc);
-            if (need == 0 || need > sizeof plan_ws)
+            if ((st = vsh_plan_workspace_size(&sc, &need)) != VSH_OK)
+                die("render: vsh_plan_workspace_size", st);
+            if (need > sizeof plan_ws)
                 die("render: plan workspace", VSH_ERR_SIZE);
             if ((st = vsh_plan_build(&plan, &sc, plan_ws, sizeof plan_ws)) != VSH_OK)
                 die("render: vsh_plan_build", st);

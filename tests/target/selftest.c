@@ -52,9 +52,10 @@ static void check_tables(void)
 {
     int l;
     for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l) {
-        size_t bytes = vsh_tables_size((vsh_layout)l);
+        size_t bytes = 0;
         const vsh_q14 *rom = vsh_rom_tables((vsh_layout)l);
         uint32_t h;
+        check(vsh_tables_size((vsh_layout)l, &bytes) == VSH_OK, "tables_size", (uint32_t)l, 0, 0);
         check(vsh_tables_build((vsh_layout)l, layout_tables(l), bytes) == VSH_OK, "tables_build", (uint32_t)l, 0, 0);
         h = golden_fnv_q14(layout_tables(l), bytes / 2);
         check(h == golden_table_fnv[l], "table checksum (run time)", (uint32_t)l, h, golden_table_fnv[l]);
@@ -78,7 +79,7 @@ static void check_table_kernels(void)
             c.kernel = (vsh_kernel)(kern + 1);
             c.layout = kern < 3 ? (vsh_layout)(kern + 1) : VSH_LAYOUT_QUARTER;
             c.tables = layout_tables(c.layout);
-            c.table_bytes = vsh_tables_size(c.layout);
+            check(vsh_tables_size(c.layout, &c.table_bytes) == VSH_OK, "tables_size", 0, 0, 0);
             c.lut = lut;
             c.lut_bytes = sizeof lut;
             c.materials = mtab;
@@ -196,7 +197,7 @@ static int hard_shader(vsh_shader *s, uint32_t k, int sat, vsh_sides sides)
     c.kernel = k < 3u ? (vsh_kernel)(k + 1u) : VSH_KERNEL_LUT;
     c.layout = (vsh_layout)(k % 3u + 1u);
     c.tables = sat ? sign_tables(c.layout) : layout_tables(c.layout);
-    c.table_bytes = vsh_tables_size(c.layout);
+    check(vsh_tables_size(c.layout, &c.table_bytes) == VSH_OK, "tables_size", 0, 0, 0);
     c.lut = lut;
     c.lut_bytes = sizeof lut;
     c.materials = hard_mtab;
@@ -541,7 +542,7 @@ static void check_renders(void)
         vsh_render_source src = { 0 };
         vsh_plan plan;
         uint32_t words[GOLDEN_VIEW_WORDS];
-        size_t wsb = 0, ib = 0, b;
+        size_t wsb = 0, ib = 0, b, plan_bytes = 0;
         int a, ok;
         rp.nx = rp.ny = rp.nz = GOLDEN_RENDER_N;
         for (a = 0; a < 3; ++a) {
@@ -585,7 +586,7 @@ static void check_renders(void)
             sc.sides = VSH_ONE_SIDED;
             sc.effects = VSH_EFFECT_DIFFUSE | VSH_EFFECT_OPACITY;
             sc.depth_front = sc.depth_back = VSH_UQ15_ONE;
-            ok = vsh_plan_workspace_size(&sc) <= sizeof render_plan_ws
+            ok = vsh_plan_workspace_size(&sc, &plan_bytes) == VSH_OK && plan_bytes <= sizeof render_plan_ws
               && vsh_plan_build(&plan, &sc, render_plan_ws, sizeof render_plan_ws) == VSH_OK;
             check(ok, "render plan", (uint32_t)k, 0, 0);
             if (!ok)

@@ -341,7 +341,8 @@ static void test_equals_main_library(void **state)
     static const vsh_layout main_layouts[3] = {VSH_LAYOUT_PAPER768, VSH_LAYOUT_PAPER128, VSH_LAYOUT_QUARTER};
     static const vsh_kernel main_kernels[3] = {VSH_KERNEL_PAPER768, VSH_KERNEL_PAPER128, VSH_KERNEL_QUARTER};
     for (int i = 0; i < 3; ++i) {
-        size_t bytes = vsh_tables_size(main_layouts[i]);
+        size_t bytes = 0;
+        assert_int_equal(vsh_tables_size(main_layouts[i], &bytes), VSH_OK);
         assert_int_equal(bytes, VSHV_NAME(table_bytes)(table_layouts[i]));
         vsh_q14 *m = malloc(bytes);
         assert_non_null(m);
@@ -383,7 +384,7 @@ static void test_equals_main_library(void **state)
                 c.kernel = i < 3 ? main_kernels[i] : VSH_KERNEL_LUT;
                 c.layout = i < 3 ? main_layouts[i] : VSH_LAYOUT_QUARTER;
                 c.tables = i < 3 ? tables[i] : tables[2];
-                c.table_bytes = vsh_tables_size(c.layout);
+                assert_int_equal(vsh_tables_size(c.layout, &c.table_bytes), VSH_OK);
                 c.lut = main_lut;
                 c.lut_bytes = VSH_LUT_BYTES;
                 c.materials = materials;

@@ -29,7 +29,7 @@ BenchVolume prepare(std::string label, std::string source, Volume volume, const 
     check(vsh_normalize(&view, &params, b.packed.data(), n), "vsh_normalize", b.label);
 
     const uint32_t nm = b.n_materials();
-    const size_t table_bytes = vsh_material_table_size(nm);
+    const size_t table_bytes = vsh::size_of(vsh_material_table_size, "vsh_material_table_size", nm);
     b.material_table.assign((table_bytes + 3) / 4, 0);
     check(vsh_material_table_build(b.scene.materials.data(), nm, b.material_table.data(), table_bytes),
           "vsh_material_table_build", b.label);

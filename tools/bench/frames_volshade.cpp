@@ -126,8 +126,8 @@ void VolshadeFrames::build_plan_scene()
     scene_.sides = VSH_ONE_SIDED;
     scene_.effects = VSH_EFFECT_DIFFUSE | VSH_EFFECT_OPACITY;
     scene_.depth_front = scene_.depth_back = VSH_UQ15_ONE;
-    const size_t bytes = vsh_plan_workspace_size(&scene_);
-    if (bytes == 0)
+    size_t bytes = 0;
+    if (vsh_plan_workspace_size(&scene_, &bytes) != VSH_OK)
         throw Error(v_.label, "vsh_plan_workspace_size refused the frame scene");
     plan_workspace_.assign((bytes + 3) / 4, 0);
     check(vsh_plan_build(&plan_, &scene_, plan_workspace_.data(), plan_workspace_.size() * 4), "vsh_plan_build",
@@ -153,7 +153,7 @@ void VolshadeFrames::build_table_shader(const LayoutTables &tables)
         m[i].b = frame_colour[2];
         m[i].a = uint8_t(i);
     }
-    const size_t bytes = vsh_material_table_size(256);
+    const size_t bytes = vsh::size_of(vsh_material_table_size, "vsh_material_table_size", 256);
     material_table_.assign((bytes + 3) / 4, 0);
     check(vsh_material_table_build(m.data(), 256, material_table_.data(), bytes), "vsh_material_table_build",
           v_.label);

@@ -53,7 +53,7 @@ public:
           v_(v)
     {
         const uint32_t nm = v.n_materials();
-        bytes_ = vsh_trad_float_materials_size(nm);
+        bytes_ = vsh::size_of(vsh_trad_float_materials_size, "vsh_trad_float_materials_size", nm);
         materials_.resize((bytes_ + sizeof(vsh_trad_float_material) - 1) / sizeof(vsh_trad_float_material));
         check(vsh_trad_float_materials_build(v.scene.materials.data(), nm, materials_.data(), bytes_),
               "vsh_trad_float_materials_build", v.label);
@@ -93,7 +93,7 @@ public:
           v_(v)
     {
         const uint32_t nm = v.n_materials();
-        bytes_ = vsh_trad_materials_size(nm);
+        bytes_ = vsh::size_of(vsh_trad_materials_size, "vsh_trad_materials_size", nm);
         materials_.resize((bytes_ + sizeof(vsh_trad_material) - 1) / sizeof(vsh_trad_material));
         check(vsh_trad_materials_build(v.scene.materials.data(), nm, materials_.data(), bytes_),
               "vsh_trad_materials_build", v.label);

@@ -95,7 +95,7 @@ static void build_shader(vsh_shader *shader)
     c.kernel = VSH_KERNEL_QUARTER;
     c.layout = VSH_LAYOUT_QUARTER;
     c.tables = vsh_rom_tables(VSH_LAYOUT_QUARTER);
-    c.table_bytes = vsh_tables_size(VSH_LAYOUT_QUARTER);
+    c.table_bytes = VSH_QUARTER_BYTES;
     c.materials = material_table;
     c.material_bytes = sizeof material_table;
     c.n_materials = XC_FRAME_MATERIALS;

@@ -130,7 +130,7 @@ static void init_table_shader(const xc_job *job, const char *name, vsh_kernel ke
     c.tables = vsh_rom_tables(layout);
     if (c.tables == NULL)
         xc_fail("the library was built without ROM tables", "(VSH_OPT_ROM_TABLES=1)");
-    c.table_bytes = vsh_tables_size(layout);
+    require(vsh_tables_size(layout, &c.table_bytes), "vsh_tables_size");
     c.lut = lut;
     c.lut_bytes = sizeof lut;
     c.materials = material_table;
@@ -231,18 +231,19 @@ static void run_materials(const char *name, const xc_job *job)
 {
     vsh_kernel kernel;
     vsh_layout layout;
+    size_t bytes = 0;
     if (xc_same(name, "trad_fixed")) {
         xc_mark_begin();
         build_trad_materials(job);
         xc_mark_end();
-        xc_report_hex("materials_fnv", xc_fnv_words(VSH_FNV_OFFSET, (const uint32_t *)trad_materials,
-                                                    vsh_trad_materials_size(job->n_materials) / 4u));
+        require(vsh_trad_materials_size(job->n_materials, &bytes), "vsh_trad_materials_size");
+        xc_report_hex("materials_fnv", xc_fnv_words(VSH_FNV_OFFSET, (const uint32_t *)trad_materials, bytes / 4u));
     } else if (table_kernel_named(name, &kernel, &layout)) {
         xc_mark_begin();
         build_materials(job);
         xc_mark_end();
-        xc_report_hex("materials_fnv", xc_fnv_words(VSH_FNV_OFFSET, material_table,
-                                                    vsh_material_table_size(job->n_materials) / 4u));
+        require(vsh_material_table_size(job->n_materials, &bytes), "vsh_material_table_size");
+        xc_report_hex("materials_fnv", xc_fnv_words(VSH_FNV_OFFSET, material_table, bytes / 4u));
     } else {
         xc_fail("unknown kernel:", name);
     }
@@ -251,9 +252,9 @@ static void run_materials(const char *name, const xc_job *job)
 static void run_tables(const char *name)
 {
     vsh_layout layout = layout_named(name);
-    size_t bytes = vsh_tables_size(layout);
+    size_t bytes = 0;
     vsh_status st;
-    if (bytes == 0u)
+    if (vsh_tables_size(layout, &bytes) != VSH_OK)
         xc_fail("unknown layout:", name);
     xc_mark_begin();
     st = vsh_tables_build(layout, ram_tables, sizeof ram_tables);
@@ -291,7 +292,7 @@ static uint32_t load_plan(const char *sample, const char *job_path, vsh_scene *s
     scene->tables = vsh_rom_tables(scene->layout);
     if (scene->tables == NULL)
         xc_fail("no ROM tables for the job's layout", "(VSH_OPT_ROM_TABLES=1, layout 1 .. 3)");
-    scene->table_bytes = vsh_tables_size(scene->layout);
+    require(vsh_tables_size(scene->layout, &scene->table_bytes), "vsh_tables_size");
     return voxels;
 }
 
@@ -302,8 +303,8 @@ static void run_plan(const char *sample, const char *job_path)
     vsh_plan plan;
     vsh_status st;
     const uint32_t n = load_plan(sample, job_path, &scene);
-    const size_t need = vsh_plan_workspace_size(&scene);
-    if (need == 0u)
+    size_t need = 0;
+    if (vsh_plan_workspace_size(&scene, &need) != VSH_OK)
         xc_fail("vsh_plan_workspace_size: the job's scene is invalid", job_path);
     if (need > sizeof plan_workspace)
         xc_fail("the plan needs more workspace than XC_PLAN_WORKSPACE_BYTES", job_path);

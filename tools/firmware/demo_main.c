@@ -96,7 +96,7 @@ static int check_faults(const vsh_render_view *view, const vsh_rle_volume *rle, 
     bad |= expect_status("workspace 4 bytes short", vsh_render_rle(view, rle, vsh_rle_span_shader, (void *)lit,
                                                                    workspace, need - 4u, image, sizeof image, NULL),
                          VSH_ERR_SIZE);
-    st = fw_demo_shader(m, tables, vsh_tables_size(VSH_LAYOUT_QUARTER), &unlit);
+    st = fw_demo_shader(m, tables, VSH_QUARTER_BYTES, &unlit);
     if (st != VSH_OK)
         return fail("vsh_shader_init", st);
     bad |= expect_status("light not set", vsh_render_rle(view, rle, vsh_rle_span_shader, &unlit, workspace, need,
@@ -199,7 +199,7 @@ int bm_main(void)
     tables = demo_tables(&st);
     if (st != VSH_OK)
         return fail("the tables", st);
-    st = fw_demo_shader(&m, tables, vsh_tables_size(VSH_LAYOUT_QUARTER), &shader);
+    st = fw_demo_shader(&m, tables, VSH_QUARTER_BYTES, &shader);
     if (st != VSH_OK)
         return fail("vsh_shader_init", st);
     st = fw_demo_view(&view);

@@ -15,9 +15,12 @@
 
 static int emit(FILE *f, const char *name, vsh_layout layout)
 {
-    size_t bytes = vsh_tables_size(layout);
-    size_t n = bytes / sizeof(vsh_q14), i;
-    vsh_q14 *t = malloc(bytes);
+    size_t bytes = 0, n, i;
+    vsh_q14 *t;
+    if (vsh_tables_size(layout, &bytes) != VSH_OK)
+        return -1;
+    n = bytes / sizeof(vsh_q14);
+    t = malloc(bytes);
     if (t == NULL || vsh_tables_build(layout, t, bytes) != VSH_OK) {
         free(t);
         return -1;
@@ -42,8 +45,10 @@ int main(int argc, char **argv)
     }
     if (argc == 2 && strcmp(argv[1], "--sizes") == 0) {
         int l;
+        size_t bytes = 0;
         for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l)
-            printf("%s %zu\n", vsh_layout_name((vsh_layout)l), vsh_tables_size((vsh_layout)l));
+            if (vsh_tables_size((vsh_layout)l, &bytes) == VSH_OK)
+                printf("%s %zu\n", vsh_layout_name((vsh_layout)l), bytes);
         printf("lut %u\nmaterial_row %zu\n", VSH_LUT_BYTES, (size_t)VSH_NL_LEVELS * sizeof(uint32_t));
         return 0;
     }

@@ -7,6 +7,7 @@ extern "C" {
 #include "volshade/mulcount.h"
 }
 
+#include <cstddef>
 #include <string>
 
 #include "base/error.hpp"
@@ -24,6 +25,15 @@ inline void check(vsh_status status, const std::string &call, const std::string 
     if (!context.empty())
         what += " for " + context;
     throw Error(call, what);
+}
+
+// The answer of a size query, query(inputs..., &bytes) (api.md, Conventions); throws as check does.
+template <typename Query, typename... Inputs>
+std::size_t size_of(Query query, const std::string &call, Inputs... inputs)
+{
+    std::size_t bytes = 0;
+    check(query(inputs..., &bytes), call);
+    return bytes;
 }
 
 } // namespace vsh

@@ -311,15 +311,15 @@ VolumeSample sample_volume(const Scene &scene, uint32_t slices)
     }
 
     s.n_materials = static_cast<uint32_t>(scene.materials.size());
-    const size_t mbytes = vsh_material_table_size(s.n_materials);
+    const size_t mbytes = vsh::size_of(vsh_material_table_size, "vsh_material_table_size", s.n_materials);
     s.material_table.assign(mbytes / sizeof(uint32_t), 0);
     check(vsh_material_table_build(scene.materials.data(), s.n_materials, s.material_table.data(), mbytes),
           "vsh_material_table_build", name);
-    const size_t tbytes = vsh_trad_materials_size(s.n_materials);
+    const size_t tbytes = vsh::size_of(vsh_trad_materials_size, "vsh_trad_materials_size", s.n_materials);
     s.trad_materials.resize(tbytes / sizeof(vsh_trad_material));
     check(vsh_trad_materials_build(scene.materials.data(), s.n_materials, s.trad_materials.data(), tbytes),
           "vsh_trad_materials_build", name);
-    const size_t fbytes = vsh_trad_float_materials_size(s.n_materials);
+    const size_t fbytes = vsh::size_of(vsh_trad_float_materials_size, "vsh_trad_float_materials_size", s.n_materials);
     s.float_materials.resize(fbytes / sizeof(vsh_trad_float_material));
     check(vsh_trad_float_materials_build(scene.materials.data(), s.n_materials, s.float_materials.data(), fbytes),
           "vsh_trad_float_materials_build", name);

@@ -250,11 +250,11 @@ void test_counted(Tests &t)
         const vsh_material mat = {3277, 29491, 240, 230, 210, 255};
         vsh_light light;
         check(vsh_light_from_codes(60, 40, &light), "vsh_light_from_codes");
-        std::vector<vsh_trad_material> tm(vsh_trad_materials_size(1) / sizeof(vsh_trad_material));
-        check(vsh_trad_materials_build(&mat, 1, tm.data(), vsh_trad_materials_size(1)), "vsh_trad_materials_build");
+        const size_t tm_bytes = vsh::size_of(vsh_trad_materials_size, "vsh_trad_materials_size", 1);
+        std::vector<vsh_trad_material> tm(tm_bytes / sizeof(vsh_trad_material));
+        check(vsh_trad_materials_build(&mat, 1, tm.data(), tm_bytes), "vsh_trad_materials_build");
         vsh_trad_shader ts{};
-        check(vsh_trad_shader_init(&ts, &light, VSH_ONE_SIDED, tm.data(), vsh_trad_materials_size(1), 1),
-              "vsh_trad_shader_init");
+        check(vsh_trad_shader_init(&ts, &light, VSH_ONE_SIDED, tm.data(), tm_bytes, 1), "vsh_trad_shader_init");
         std::vector<vsh_trad_voxel> tv(1000);
         for (size_t i = 0; i < tv.size(); ++i)
             tv[i] = {{vsh_q15(int(i * 37 % 65536) - 32768), vsh_q15(int(i * 91 % 65536) - 32768), 1000}, 0, 3};
@@ -266,15 +266,16 @@ void test_counted(Tests &t)
 
         std::vector<vsh_q14> q(VSH_QUARTER_ENTRIES);
         check(vsh_tables_build(VSH_LAYOUT_QUARTER, q.data(), VSH_QUARTER_BYTES), "vsh_tables_build");
-        std::vector<uint32_t> mt(vsh_material_table_size(1) / 4);
-        check(vsh_material_table_build(&mat, 1, mt.data(), vsh_material_table_size(1)), "vsh_material_table_build");
+        const size_t mt_bytes = vsh::size_of(vsh_material_table_size, "vsh_material_table_size", 1);
+        std::vector<uint32_t> mt(mt_bytes / 4);
+        check(vsh_material_table_build(&mat, 1, mt.data(), mt_bytes), "vsh_material_table_build");
         vsh_shader_config c{};
         c.kernel = VSH_KERNEL_QUARTER;
         c.layout = VSH_LAYOUT_QUARTER;
         c.tables = q.data();
         c.table_bytes = VSH_QUARTER_BYTES;
         c.materials = mt.data();
-        c.material_bytes = vsh_material_table_size(1);
+        c.material_bytes = mt_bytes;
         c.n_materials = 1;
         vsh_shader s{};
         check(vsh_shader_init(&s, &c), "vsh_shader_init");

@@ -90,7 +90,7 @@ void write_target_files(const Scene &scene, const std::vector<uint32_t> &packed,
     check(vsh_trad_voxels_float(&view, &params, floats.data(), floats.size()), "vsh_trad_voxels_float", vol.name);
 
     const uint32_t nm = static_cast<uint32_t>(scene.materials.size());
-    const size_t bytes = vsh_trad_float_materials_size(nm);
+    const size_t bytes = vsh::size_of(vsh_trad_float_materials_size, "vsh_trad_float_materials_size", nm);
     std::vector<vsh_trad_float_material> rows(bytes / sizeof(vsh_trad_float_material));
     check(vsh_trad_float_materials_build(scene.materials.data(), nm, rows.data(), bytes),
           "vsh_trad_float_materials_build", vol.name);
@@ -244,7 +244,7 @@ VolumeFigures measure_host(const Scene &scene, const HostSetup &setup)
     v.traced = sample.size();
 
     const uint32_t nm = v.materials;
-    const size_t material_bytes = vsh_material_table_size(nm);
+    const size_t material_bytes = vsh::size_of(vsh_material_table_size, "vsh_material_table_size", nm);
     std::vector<uint32_t> material_table((material_bytes + 3) / 4);
     check(vsh_material_table_build(scene.materials.data(), nm, material_table.data(), material_bytes),
           "vsh_material_table_build", name);

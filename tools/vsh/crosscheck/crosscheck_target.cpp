@@ -186,7 +186,7 @@ void Target::plan_volume(VolumeFigures &v)
         m.label = v.name + " material table";
         m.units = 1;
         m.expected_key = "materials_fnv";
-        const size_t bytes = vsh_material_table_size(v.materials);
+        const size_t bytes = vsh::size_of(vsh_material_table_size, "vsh_material_table_size", v.materials);
         std::vector<uint32_t> table(bytes / 4);
         check(vsh_material_table_build(v.material_defs.data(), v.materials, table.data(), bytes),
               "vsh_material_table_build", v.name);
@@ -199,7 +199,7 @@ void Target::plan_volume(VolumeFigures &v)
         m.label = v.name + " trad_fixed materials";
         m.units = 1;
         m.expected_key = "materials_fnv";
-        const size_t bytes = vsh_trad_materials_size(v.materials);
+        const size_t bytes = vsh::size_of(vsh_trad_materials_size, "vsh_trad_materials_size", v.materials);
         std::vector<vsh_trad_material> rows(bytes / sizeof(vsh_trad_material));
         check(vsh_trad_materials_build(v.material_defs.data(), v.materials, rows.data(), bytes),
               "vsh_trad_materials_build", v.name);
@@ -230,7 +230,7 @@ void Target::plan_shared(SharedFigures &s, const VolumeFigures &v, const LayoutT
             continue;
         TableBuild t;
         t.layout = vsh_layout_name(layout);
-        t.bytes = vsh_tables_size(layout);
+        t.bytes = vsh::size_of(vsh_tables_size, "vsh_tables_size", layout);
         t.entries = t.bytes / 2;
         t.static_mults = builder_mults;
         t.run.label = "table build " + t.layout;
@@ -260,7 +260,7 @@ void Target::plan_shared(SharedFigures &s, const VolumeFigures &v, const LayoutT
                 vsh_shader shader{};
                 vsh_shader_config c{};
                 std::vector<vsh_q14> lut(VSH_LUT_ENTRIES);
-                std::vector<uint32_t> mt(vsh_material_table_size(v.materials) / 4);
+                std::vector<uint32_t> mt(vsh::size_of(vsh_material_table_size, "vsh_material_table_size", v.materials) / 4);
                 check(vsh_material_table_build(v.material_defs.data(), v.materials, mt.data(), mt.size() * 4),
                       "vsh_material_table_build");
                 c.kernel = VSH_KERNEL_LUT;

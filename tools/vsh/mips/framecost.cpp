@@ -209,7 +209,7 @@ FrameReference render_frame_reference()
     c.kernel = VSH_KERNEL_QUARTER;
     c.layout = VSH_LAYOUT_QUARTER;
     c.tables = vsh_rom_tables(VSH_LAYOUT_QUARTER);
-    c.table_bytes = vsh_tables_size(VSH_LAYOUT_QUARTER);
+    c.table_bytes = vsh::size_of(vsh_tables_size, "vsh_tables_size", VSH_LAYOUT_QUARTER);
     c.materials = material_table.data();
     c.material_bytes = material_table.size() * 4;
     c.n_materials = XC_FRAME_MATERIALS;

@@ -70,8 +70,8 @@ BuiltPlan::BuiltPlan(const SceneFile &s, const LayoutTables &tables) : lights_(s
     scene_.effects = s.effects;
     scene_.depth_front = s.depth_front;
     scene_.depth_back = s.depth_back;
-    const size_t bytes = vsh_plan_workspace_size(&scene_);
-    if (bytes == 0)
+    size_t bytes = 0;
+    if (vsh_plan_workspace_size(&scene_, &bytes) != VSH_OK)
         throw Error(s.file.string(), "vsh_plan_workspace_size refuses the scene (see plan.h for its limits)");
     workspace_.assign((bytes + 3) / 4, 0);
     check(vsh_plan_build(&plan_, &scene_, workspace_.data(), workspace_.size() * 4), "vsh_plan_build", s.file.string());
@@ -79,7 +79,7 @@ BuiltPlan::BuiltPlan(const SceneFile &s, const LayoutTables &tables) : lights_(s
 
 size_t BuiltPlan::fg_table_bytes() const
 {
-    return plan_.family == VSH_PLAN_AMBIENT ? 0 : vsh_tables_size(plan_.layout);
+    return plan_.family == VSH_PLAN_AMBIENT ? 0 : vsh::size_of(vsh_tables_size, "vsh_tables_size", plan_.layout);
 }
 
 void BuiltPlan::shade(const uint32_t *voxels, uint32_t *rgba, size_t n) const
@@ -110,7 +110,7 @@ std::vector<uint32_t> shade_plain(const SceneFile &s, const LayoutTables &tables
     for (const vsh_scene_material &x : s.materials)
         m.push_back({x.ka, x.kd, x.r, x.g, x.b, x.a});
     const uint32_t n = uint32_t(m.size());
-    std::vector<uint32_t> table(vsh_material_table_size(n) / 4);
+    std::vector<uint32_t> table(vsh::size_of(vsh_material_table_size, "vsh_material_table_size", n) / 4);
     check(vsh_material_table_build(m.data(), n, table.data(), table.size() * 4), "vsh_material_table_build",
           s.file.string());
     vsh_light light;

@@ -41,7 +41,7 @@ const std::vector<vsh_q14> &layout_tables(vsh_layout layout)
     auto it = cache.find(layout);
     if (it != cache.end())
         return it->second;
-    const size_t bytes = vsh_tables_size(layout);
+    const size_t bytes = vsh::size_of(vsh_tables_size, "vsh_tables_size", layout);
     std::vector<vsh_q14> t(bytes / sizeof(vsh_q14));
     check(vsh_tables_build(layout, t.data(), bytes), "vsh_tables_build", vsh_layout_name(layout));
     return cache.emplace(layout, std::move(t)).first->second;
@@ -749,7 +749,7 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
         trad.scene = &scene;
         trad.dims = dims;
         trad.q15_voxels = &input.q15_voxels();
-        const size_t bytes = vsh_trad_materials_size(nm);
+        const size_t bytes = vsh::size_of(vsh_trad_materials_size, "vsh_trad_materials_size", nm);
         q15_mats.resize(bytes / sizeof(vsh_trad_material) + 1);
         check(vsh_trad_materials_build(mats.data(), nm, q15_mats.data(), bytes), "vsh_trad_materials_build", label);
         check(vsh_trad_shader_init(&q15_shader, &s.light.light, s.sides, q15_mats.data(), bytes, nm),
@@ -766,7 +766,7 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
         source.ny = dims[1];
         source.nz = dims[2];
         if (plain && !scene.has_ramp()) {
-            const size_t bytes = vsh_material_table_size(nm);
+            const size_t bytes = vsh::size_of(vsh_material_table_size, "vsh_material_table_size", nm);
             material_table.resize(bytes / 4 + 1);
             check(vsh_material_table_build(mats.data(), nm, material_table.data(), bytes), "vsh_material_table_build", label);
             vsh_shader_config c{};
@@ -828,9 +828,11 @@ RenderResult render_volume(RenderInput &input, const RenderSettings &s)
             sc.effects = s.effects;
             sc.depth_front = s.depth_front;
             sc.depth_back = s.depth_back;
-            const size_t bytes = vsh_plan_workspace_size(&sc);
-            if (bytes == 0)
-                throw Error(label, "the shading plan rejects this scene (vsh_plan_workspace_size is 0)");
+            size_t bytes = 0;
+            const vsh_status st = vsh_plan_workspace_size(&sc, &bytes);
+            if (st != VSH_OK)
+                throw Error(label, std::string("the shading plan rejects this scene (vsh_plan_workspace_size: ")
+                                       + vsh_status_name(st) + ")");
             plan_ws.resize(bytes / 4 + 1);
             check(vsh_plan_build(&plan, &sc, plan_ws.data(), bytes), "vsh_plan_build", label);
             if (!scene.gradient_table.empty())

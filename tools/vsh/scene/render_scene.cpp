@@ -116,7 +116,7 @@ RenderScene make_render_scene(vsh_scalar type, const std::array<double, 3> &aspe
         // 16-bit ones, counted from the type's minimum), white, opacity equal to the entry.
         s.classify_shift = wide ? 8u : 0u;
         s.mag_shift = wide ? 4 : 0;
-        s.classify.assign(vsh_classify_map_length(type, s.classify_shift), 0);
+        s.classify.assign(vsh::size_of(vsh_classify_map_length, "vsh_classify_map_length", type, s.classify_shift), 0);
         s.materials.push_back(material("air", 0.0, 0.0, 0, 0, 0, 0));
         for (uint32_t m = 1; m < 256; ++m)
             s.materials.push_back(material("value " + std::to_string(m), 0.1, 0.9, 255, 255, 255, static_cast<uint8_t>(m)));
@@ -129,7 +129,7 @@ RenderScene make_render_scene(vsh_scalar type, const std::array<double, 3> &aspe
         const int32_t soft_from = hu ? hu_soft_from : ct_soft_from, bone_from = hu ? hu_bone_from : ct_bone_from;
         s.classify_shift = wide ? 4u : 0u;
         s.mag_shift = wide ? 4 : 0;
-        s.classify.assign(vsh_classify_map_length(type, s.classify_shift), 0);
+        s.classify.assign(vsh::size_of(vsh_classify_map_length, "vsh_classify_map_length", type, s.classify_shift), 0);
         s.materials.push_back(material("air", 0.0, 0.0, 0, 0, 0, 0));
         s.materials.push_back(material("skin", 0.2, 0.8, 236, 180, 150, 100, 6, 40));
         s.materials.push_back(material("bone", 0.1, 0.9, 255, 248, 230, 255, 0, 0));

@@ -541,8 +541,8 @@ uint32_t SceneFile::material_of(int32_t value) const
 
 std::vector<uint8_t> SceneFile::classify_map() const
 {
-    const size_t entries = vsh_classify_map_length(volume.type, classify_shift);
-    if (entries == 0)
+    size_t entries = 0;
+    if (vsh_classify_map_length(volume.type, classify_shift, &entries) != VSH_OK)
         throw Error(file.string(), "/classification/classify_shift: vsh_classify_map_length gives no map for "
                                        + std::string(scalar_name(volume.type)) + " and shift "
                                        + std::to_string(classify_shift));

@@ -280,7 +280,7 @@ void apply_transfer(RenderScene &scene, vsh_scalar type, const TransferSpec &spe
         for (const ColourPoint &p : colour)
             col.push_back({tf_value(p.value), p.rgb[0], p.rgb[1], p.rgb[2]});
         scene.classify_shift = 0;
-        scene.classify.assign(vsh_classify_map_length(type, 0), 0);
+        scene.classify.assign(vsh::size_of(vsh_classify_map_length, "vsh_classify_map_length", type, 0), 0);
         std::vector<vsh_tf_class> classes(VSH_MAX_MATERIALS);
         const vsh_status st = vsh_tf_classify(op.data(), uint32_t(op.size()), col.empty() ? nullptr : col.data(),
                                               uint32_t(col.size()), type, 0, scene.classify.data(), scene.classify.size(),
@@ -311,7 +311,7 @@ void apply_transfer(RenderScene &scene, vsh_scalar type, const TransferSpec &spe
             m.mag_lo = m.mag_hi = 0;
         }
         const uint32_t n = uint32_t(alpha.size());
-        scene.gradient_table.assign(vsh_tf_opacity_table_size(n), 0);
+        scene.gradient_table.assign(vsh::size_of(vsh_tf_opacity_table_size, "vsh_tf_opacity_table_size", n), 0);
         const vsh_status st = vsh_tf_opacity_table(alpha.data(), n, points.data(), uint32_t(points.size()),
                                                    scene.gradient_table.data(), scene.gradient_table.size());
         if (st != VSH_OK)

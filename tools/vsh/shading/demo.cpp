@@ -107,7 +107,7 @@ bool demo_volume(const Scene &scene, const DemoContext &ctx, std::ostream &out)
     }
 
     const uint32_t nm = static_cast<uint32_t>(scene.materials.size());
-    const size_t material_bytes = vsh_material_table_size(nm);
+    const size_t material_bytes = vsh::size_of(vsh_material_table_size, "vsh_material_table_size", nm);
     std::vector<uint32_t> material_table((material_bytes + 3) / 4);
     check(vsh_material_table_build(scene.materials.data(), nm, material_table.data(), material_bytes),
           "vsh_material_table_build", name);

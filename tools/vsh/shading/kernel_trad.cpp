@@ -19,7 +19,7 @@ public:
         check(vsh_trad_voxels_float(&view, &params, voxels_.data(), n_), "vsh_trad_voxels_float", name);
 
         const uint32_t nm = material_count(in.scene);
-        const size_t bytes = vsh_trad_float_materials_size(nm);
+        const size_t bytes = vsh::size_of(vsh_trad_float_materials_size, "vsh_trad_float_materials_size", nm);
         materials_.resize((bytes + sizeof(vsh_trad_float_material) - 1) / sizeof(vsh_trad_float_material));
         check(vsh_trad_float_materials_build(in.scene.materials.data(), nm, materials_.data(), bytes),
               "vsh_trad_float_materials_build", name);
@@ -64,7 +64,7 @@ public:
         check(vsh_trad_voxels_q15(&view, &params, voxels_.data(), n_), "vsh_trad_voxels_q15", name);
 
         const uint32_t nm = material_count(in.scene);
-        const size_t bytes = vsh_trad_materials_size(nm);
+        const size_t bytes = vsh::size_of(vsh_trad_materials_size, "vsh_trad_materials_size", nm);
         materials_.resize((bytes + sizeof(vsh_trad_material) - 1) / sizeof(vsh_trad_material));
         check(vsh_trad_materials_build(in.scene.materials.data(), nm, materials_.data(), bytes),
               "vsh_trad_materials_build", name);

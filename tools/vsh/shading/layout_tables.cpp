@@ -23,11 +23,9 @@ size_t LayoutTables::slot(vsh_layout layout)
 LayoutTables::LayoutTables()
 {
     for (vsh_layout layout : layouts()) {
-        const size_t bytes = vsh_tables_size(layout);
         const char *name = vsh_layout_name(layout);
         const std::string label = name ? name : "layout " + std::to_string(static_cast<int>(layout));
-        if (bytes == 0)
-            throw Error("vsh_tables_size", "returned 0 for " + label);
+        const size_t bytes = size_of(vsh_tables_size, "vsh_tables_size", layout);
         auto &table = tables_[slot(layout)];
         table.assign((bytes + sizeof(vsh_q14) - 1) / sizeof(vsh_q14), 0);
         check(vsh_tables_build(layout, table.data(), bytes), "vsh_tables_build", label);

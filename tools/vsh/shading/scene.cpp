@@ -58,9 +58,9 @@ Scene make_scene(Volume volume)
     s.mag_shift = wide ? 4u : 0u;
     s.weights = gradient_weights(s.volume.aspect, s.volume.name);
 
-    const size_t entries = vsh_classify_map_length(type, s.classify_shift);
-    if (entries == 0)
-        throw Error(s.volume.name, "vsh_classify_map_length gave 0 entries for type "
+    size_t entries = 0;
+    if (vsh_classify_map_length(type, s.classify_shift, &entries) != VSH_OK)
+        throw Error(s.volume.name, "vsh_classify_map_length refuses type "
                                        + std::string(scalar_name(type)) + ", shift "
                                        + std::to_string(s.classify_shift));
     s.classify.assign(entries, 0);

@@ -176,7 +176,7 @@ void measure_volume(const Scene &scene, const TradeoffSettings &s, std::vector<C
     std::vector<uint32_t> packed8(n);
     check(vsh_normalize(&view, &params, packed8.data(), n), "vsh_normalize", name);
     const uint32_t nm = uint32_t(scene.materials.size());
-    std::vector<uint32_t> mtable(vsh_material_table_size(nm) / 4);
+    std::vector<uint32_t> mtable(vsh::size_of(vsh_material_table_size, "vsh_material_table_size", nm) / 4);
     check(vsh_material_table_build(scene.materials.data(), nm, mtable.data(), mtable.size() * 4),
           "vsh_material_table_build", name);
     const LightSetup light8 = make_light(s.light, "--light");
@@ -444,7 +444,7 @@ void measure_volume(const Scene &scene, const TradeoffSettings &s, std::vector<C
         std::vector<vsh_float_voxel> floats(n);
         check(vsh_trad_voxels_q15(&view, &params, trad.data(), n), "vsh_trad_voxels_q15", name);
         check(vsh_trad_voxels_float(&view, &params, floats.data(), n), "vsh_trad_voxels_float", name);
-        const size_t rows_bytes = vsh_trad_float_materials_size(nm);
+        const size_t rows_bytes = vsh::size_of(vsh_trad_float_materials_size, "vsh_trad_float_materials_size", nm);
         std::vector<vsh_trad_float_material> rows(rows_bytes / sizeof(vsh_trad_float_material));
         check(vsh_trad_float_materials_build(scene.materials.data(), nm, rows.data(), rows_bytes),
               "vsh_trad_float_materials_build", name);
