@@ -61,7 +61,7 @@ HostDemo render_host_demo()
                      material_table.data(), material_table.size() * 4u};
     vsh_rle_volume rle;
     require(fw_demo_volume(&m, &rle, &rle_need), "the demo volume");
-    std::vector<vsh_q14> tables(vsh::size_of(vsh_tables_size, "vsh_tables_size", VSH_LAYOUT_QUARTER) / 2u);
+    std::vector<vsh_q14> tables(VSH_QUARTER_BYTES / 2u);
     require(vsh_tables_build(VSH_LAYOUT_QUARTER, tables.data(), tables.size() * 2u), "vsh_tables_build");
     vsh_shader shader;
     require(fw_demo_shader(&m, tables.data(), tables.size() * 2u, &shader), "vsh_shader_init");
