@@ -95,7 +95,7 @@ static void build_shader(vsh_shader *shader)
     c.kernel = VSH_KERNEL_QUARTER;
     c.layout = VSH_LAYOUT_QUARTER;
     c.tables = vsh_rom_tables(VSH_LAYOUT_QUARTER);
-    c.table_bytes = vsh_tables_size(VSH_LAYOUT_QUARTER);
+    c.table_bytes = VSH_QUARTER_BYTES;
     c.materials = material_table;
     c.material_bytes = sizeof material_table;
     c.n_materials = XC_FRAME_MATERIALS;
@@ -153,7 +153,7 @@ int vsh_selftest_main(long *sp)
     build_volume(&rle);
     build_shader(&shader);
     xc_frame_view_params(&rp);
-    require(vsh_render_view_init(&rp, &view), "vsh_render_view_init");
+    require(vsh_render_view_init(&view, &rp), "vsh_render_view_init");
     require(vsh_render_rle_workspace_size(&view, &workspace_bytes), "vsh_render_rle_workspace_size");
     if (workspace_bytes > sizeof workspace)
         xc_fail("render workspace larger than the runner's buffer", "WORKSPACE_CAP");

@@ -209,7 +209,7 @@ FrameReference render_frame_reference()
     c.kernel = VSH_KERNEL_QUARTER;
     c.layout = VSH_LAYOUT_QUARTER;
     c.tables = vsh_rom_tables(VSH_LAYOUT_QUARTER);
-    c.table_bytes = vsh_tables_size(VSH_LAYOUT_QUARTER);
+    c.table_bytes = vsh::size_of(vsh_tables_size, "vsh_tables_size", VSH_LAYOUT_QUARTER);
     c.materials = material_table.data();
     c.material_bytes = material_table.size() * 4;
     c.n_materials = XC_FRAME_MATERIALS;
@@ -222,7 +222,7 @@ FrameReference render_frame_reference()
     vsh_render_params rp{};
     xc_frame_view_params(&rp);
     vsh_render_view view;
-    check(vsh_render_view_init(&rp, &view), "vsh_render_view_init");
+    check(vsh_render_view_init(&view, &rp), "vsh_render_view_init");
     r.inter_w = view.inter_w;
     r.inter_h = view.inter_h;
     size_t ws_bytes = 0;
