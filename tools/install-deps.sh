@@ -12,6 +12,7 @@ make                 build
 gcc                  host C compiler (the library, the tests)
 g++                  host C++17 compiler (the vsh tool)
 pkg-config           finds OpenImageIO's flags
+python3              the stack bound, the bad-input files, make results and its self-test
 libopenimageio-dev   images in and out (PNG, TIFF, DICOM)
 libglm-dev           the float reference of the host tool
 libteem-dev          NRRD volumes in and out (vsh render, vsh gen)
