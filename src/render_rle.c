@@ -295,7 +295,7 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     const vsh_render_view *v = f->v;
     const vsh_rle_lines *l = f->lines;
     slice_place p;
-    uint32_t r1, line0 = VSH_MUL(k, f->k_scale), line = line0, from = 0; /* line of row 0 */
+    uint32_t r1, line = VSH_MUL(k, f->k_scale), from = 0; /* line: row 0's, then each row's */
     vsh_status st;
     vshi_slice_place(v, k, &p);
     vshi_row_weights(p.fj, f->weights);
