@@ -377,13 +377,18 @@ static const vsh_rle_lines *lines_for(const vsh_rle_volume *rle, vsh_axis axis, 
         *k_scale = rle->ny;
         *step = 1u;
         return (rle->flags & VSH_RLE_X_RUNS) ? &rle->x_runs : NULL;
-    case VSH_AXIS_Y: /* rows z, slice y: line y + ny z */
-        *k_scale = 1u;
+    case VSH_AXIS_Y:
+        if (rle->flags & VSH_RLE_XY_RUNS) { /* rows z, slice y: line z + nz y, a slice's lines adjacent */
+            *k_scale = rle->nz;
+            *step = 1u;
+            return &rle->xy_runs;
+        }
+        *k_scale = 1u; /* rows z, slice y: line y + ny z */
         *step = rle->ny;
         return (rle->flags & VSH_RLE_X_RUNS) ? &rle->x_runs : NULL;
-    case VSH_AXIS_X: /* rows z, slice x: line x + nx z */
-        *k_scale = 1u;
-        *step = rle->nx;
+    case VSH_AXIS_X: /* rows z, slice x: line z + nz x */
+        *k_scale = rle->nz;
+        *step = 1u;
         return (rle->flags & VSH_RLE_Y_RUNS) ? &rle->y_runs : NULL;
     }
     return NULL;

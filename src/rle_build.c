@@ -3,9 +3,11 @@
  * A voxel is kept when opacity[material * 256 + magnitude] is non-zero (rle.h).
  * Each line is walked once to count and once to build; a run is a pair
  * (skip, count) of uint16, skip the transparent voxels before count kept ones.
- * x runs walk memory in order; y runs walk lines of stride nx (one pass per
- * classification, never per frame).  No multiplication per voxel: the line
- * start advances by additions.
+ * Each copy stores its lines in the order that puts one slice's lines next to
+ * each other for the principal axis it serves (copy_shape): x runs z after z,
+ * x runs by y y after y, y runs x after x (lines of stride nx; one pass per
+ * classification, never per frame).  No multiplication per voxel: line
+ * starts advance by additions.
  */
 #include "volshade/rle.h"
 #include "internal.h"
@@ -64,20 +66,43 @@ static size_t copy_bytes(uint64_t lines, uint64_t pairs, uint64_t kept_voxels)
     return (size_t)b;
 }
 
+/* The total of the copies asked for: bx bytes per x-run copy (one or two
+ * orders), by for the y runs; OVERFLOW beyond size_t. */
+static vsh_status sum_copies(uint32_t flags, size_t bx, size_t by, size_t *bytes)
+{
+    size_t total = 0;
+    if (flags & VSH_RLE_X_RUNS)
+        total = bx;
+    if (flags & VSH_RLE_XY_RUNS) {
+        if (total > SIZE_MAX - bx)
+            return VSH_ERR_OVERFLOW;
+        total += bx;
+    }
+    if (flags & VSH_RLE_Y_RUNS) {
+        if (total > SIZE_MAX - by)
+            return VSH_ERR_OVERFLOW;
+        total += by;
+    }
+    *bytes = total;
+    return VSH_OK;
+}
+
 static vsh_status check_args(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t rows, uint32_t flags)
 {
-    if (!dims_ok(nx, ny, nz) || rows == 0u || rows > 256u || flags == 0u || (flags & ~VSH_RLE_BOTH) != 0u)
+    if (!dims_ok(nx, ny, nz) || rows == 0u || rows > 256u || flags == 0u || (flags & ~VSH_RLE_ALL) != 0u)
         return VSH_ERR_RANGE;
     return VSH_OK;
 }
 
 /* Counts both copies; OVERFLOW when the kept voxels or the bytes do not fit. */
+/* Counts the copies asked for (x runs once for both of their orders) and
+ * their bytes; OVERFLOW when the kept voxels or the bytes do not fit. */
 static vsh_status measure(const uint32_t *voxels, uint32_t nx, uint32_t ny, uint32_t nz, const uint8_t *opacity,
                           uint32_t rows, uint32_t flags, copy_counts *cx, copy_counts *cy, size_t *bytes)
 {
     size_t bx = 0, by = 0;
     cx->pairs = cx->kept = cy->pairs = cy->kept = 0;
-    if (flags & VSH_RLE_X_RUNS) {
+    if (flags & (VSH_RLE_X_RUNS | VSH_RLE_XY_RUNS)) {
         count_copy(voxels, nx, ny, nz, 0, opacity, rows, cx);
         bx = copy_bytes((uint64_t)ny * nz, cx->pairs, cx->kept);
         if (bx == 0u || cx->kept > 0xFFFFFFFFu)
@@ -89,10 +114,7 @@ static vsh_status measure(const uint32_t *voxels, uint32_t nx, uint32_t ny, uint
         if (by == 0u || cy->kept > 0xFFFFFFFFu)
             return VSH_ERR_OVERFLOW;
     }
-    if (bx > SIZE_MAX - by)
-        return VSH_ERR_OVERFLOW;
-    *bytes = bx + by;
-    return VSH_OK;
+    return sum_copies(flags, bx, by, bytes);
 }
 
 static vsh_status check_volume(const uint32_t *voxels, size_t voxel_count, uint32_t nx, uint32_t ny, uint32_t nz,
@@ -138,7 +160,7 @@ vsh_status vsh_rle_bound(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t flags, 
         return s;
     if (voxels > 0xFFFFFFFFu)
         return VSH_ERR_OVERFLOW;
-    if (flags & VSH_RLE_X_RUNS) {
+    if (flags & (VSH_RLE_X_RUNS | VSH_RLE_XY_RUNS)) {
         bx = copy_bytes((uint64_t)ny * nz, (uint64_t)ny * nz * ((nx + 1u) / 2u), voxels);
         if (bx == 0u)
             return VSH_ERR_OVERFLOW;
@@ -148,10 +170,7 @@ vsh_status vsh_rle_bound(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t flags, 
         if (by == 0u)
             return VSH_ERR_OVERFLOW;
     }
-    if (bx > SIZE_MAX - by)
-        return VSH_ERR_OVERFLOW;
-    *bytes = bx + by;
-    return VSH_OK;
+    return sum_copies(flags, bx, by, bytes);
 }
 
 /* Bytes of the voxel array, saturating at SIZE_MAX (for the overlap check only). */
@@ -161,25 +180,55 @@ static size_t voxel_bytes(uint32_t nx, uint32_t ny, uint32_t nz)
     return b > (uint64_t)SIZE_MAX ? SIZE_MAX : (size_t)b;
 }
 
-/* Lays one copy out at `at` (4-byte aligned) and fills it; returns the bytes used. */
-static size_t build_copy(vsh_rle_lines *out, unsigned char *at, const uint32_t *voxels, uint32_t nx, uint32_t ny,
-                         uint32_t nz, int along_y, const uint8_t *opacity, uint32_t rows, const copy_counts *c)
+/* Where a copy's lines come from: line (a, b) is line a n_inner + b, its
+ * first voxel at voxels + a outer_step + b inner_step, its voxels voxel_step
+ * apart.  The order puts the lines of one slice of the axis the copy serves
+ * next to each other in memory. */
+typedef struct copy_shape {
+    uint32_t n_outer, n_inner, length;
+    size_t outer_step, inner_step, voxel_step;
+} copy_shape;
+
+static copy_shape shape_of(uint32_t flag, uint32_t nx, uint32_t ny, uint32_t nz)
 {
-    const uint32_t lines_per_z = along_y ? nx : ny, length = along_y ? ny : nx;
-    const size_t stride = along_y ? nx : 1u, plane = (size_t)nx * ny;
-    const uint32_t n_lines = lines_per_z * nz;
+    const size_t plane = (size_t)nx * ny;
+    copy_shape c;
+    switch (flag) {
+    case VSH_RLE_X_RUNS: /* line y + ny z: a slice z's lines adjacent */
+        c.n_outer = nz, c.n_inner = ny, c.length = nx;
+        c.outer_step = plane, c.inner_step = nx, c.voxel_step = 1u;
+        break;
+    case VSH_RLE_XY_RUNS: /* line z + nz y: a slice y's lines adjacent */
+        c.n_outer = ny, c.n_inner = nz, c.length = nx;
+        c.outer_step = nx, c.inner_step = plane, c.voxel_step = 1u;
+        break;
+    default: /* VSH_RLE_Y_RUNS, line z + nz x: a slice x's lines adjacent */
+        c.n_outer = nx, c.n_inner = nz, c.length = ny;
+        c.outer_step = 1u, c.inner_step = plane, c.voxel_step = nx;
+        break;
+    }
+    return c;
+}
+
+/* Lays one copy out at `at` (4-byte aligned) and fills it; returns the bytes used. */
+static size_t build_copy(vsh_rle_lines *out, unsigned char *at, const uint32_t *voxels, const copy_shape *sh,
+                         const uint8_t *opacity, uint32_t rows, const copy_counts *c)
+{
+    const uint32_t n_lines = sh->n_outer * sh->n_inner;
     uint32_t *line_pair = (uint32_t *)(void *)at;
     uint32_t *line_word = line_pair + n_lines + 1u;
     uint16_t *pairs = (uint16_t *)(void *)(line_word + n_lines + 1u);
     uint32_t *words = (uint32_t *)(void *)(pairs + 2u * c->pairs);
-    uint32_t line = 0, np = 0, nw = 0, a, z, i;
-    for (z = 0; z < nz; ++z)
-        for (a = 0; a < lines_per_z; ++a, ++line) {
-            const uint32_t *v = voxels + (size_t)z * plane + (along_y ? (size_t)a : (size_t)a * nx);
+    uint32_t line = 0, np = 0, nw = 0, a, b, i;
+    const uint32_t *outer = voxels;
+    for (a = 0; a < sh->n_outer; ++a, outer += sh->outer_step) {
+        const uint32_t *first = outer;
+        for (b = 0; b < sh->n_inner; ++b, ++line, first += sh->inner_step) {
+            const uint32_t *v = first;
             uint32_t skip = 0, count = 0;
             VSH_ST(&line_pair[line], np);
             VSH_ST(&line_word[line], nw);
-            for (i = 0; i < length; ++i, v += stride) {
+            for (i = 0; i < sh->length; ++i, v += sh->voxel_step) {
                 uint32_t w = VSH_LD(v);
                 if (kept(opacity, rows, w)) {
                     VSH_ST(&words[nw++], w);
@@ -200,16 +249,27 @@ static size_t build_copy(vsh_rle_lines *out, unsigned char *at, const uint32_t *
                 ++np;
             }
         }
+    }
     VSH_ST(&line_pair[n_lines], np);
     VSH_ST(&line_word[n_lines], nw);
     VSH_ASSERT(np == c->pairs && nw == c->kept);
     out->n_lines = n_lines;
-    out->length = length;
+    out->length = sh->length;
     out->line_pair = line_pair;
     out->line_word = line_word;
     out->pairs = pairs;
     out->words = words;
     return copy_bytes(n_lines, c->pairs, c->kept);
+}
+
+static vsh_rle_lines empty_copy(void)
+{
+    vsh_rle_lines l;
+    l.n_lines = l.length = 0;
+    l.line_pair = l.line_word = NULL;
+    l.pairs = NULL;
+    l.words = NULL;
+    return l;
 }
 
 vsh_status vsh_rle_build(vsh_rle_volume *rle, const uint32_t *voxels, size_t voxel_count, uint32_t nx, uint32_t ny,
@@ -219,6 +279,7 @@ vsh_status vsh_rle_build(vsh_rle_volume *rle, const uint32_t *voxels, size_t vox
     copy_counts cx, cy;
     size_t need = 0, used = 0;
     vsh_rle_volume r;
+    copy_shape sh;
     vsh_status s;
     if (rle == NULL || memory == NULL)
         return VSH_ERR_NULL;
@@ -239,17 +300,20 @@ vsh_status vsh_rle_build(vsh_rle_volume *rle, const uint32_t *voxels, size_t vox
     r.ny = ny;
     r.nz = nz;
     r.flags = flags;
-    r.x_runs.n_lines = r.y_runs.n_lines = 0;
-    r.x_runs.length = r.y_runs.length = 0;
-    r.x_runs.line_pair = r.y_runs.line_pair = NULL;
-    r.x_runs.line_word = r.y_runs.line_word = NULL;
-    r.x_runs.pairs = r.y_runs.pairs = NULL;
-    r.x_runs.words = r.y_runs.words = NULL;
-    if (flags & VSH_RLE_X_RUNS)
-        used += build_copy(&r.x_runs, (unsigned char *)memory, voxels, nx, ny, nz, 0, opacity, rows, &cx);
-    if (flags & VSH_RLE_Y_RUNS)
-        used += build_copy(&r.y_runs, (unsigned char *)memory + used, voxels, nx, ny, nz, 1, opacity, rows, &cy);
-    r.kept = (uint32_t)((flags & VSH_RLE_X_RUNS) ? cx.kept : cy.kept);
+    r.x_runs = r.y_runs = r.xy_runs = empty_copy();
+    if (flags & VSH_RLE_X_RUNS) {
+        sh = shape_of(VSH_RLE_X_RUNS, nx, ny, nz);
+        used += build_copy(&r.x_runs, (unsigned char *)memory + used, voxels, &sh, opacity, rows, &cx);
+    }
+    if (flags & VSH_RLE_Y_RUNS) {
+        sh = shape_of(VSH_RLE_Y_RUNS, nx, ny, nz);
+        used += build_copy(&r.y_runs, (unsigned char *)memory + used, voxels, &sh, opacity, rows, &cy);
+    }
+    if (flags & VSH_RLE_XY_RUNS) {
+        sh = shape_of(VSH_RLE_XY_RUNS, nx, ny, nz);
+        used += build_copy(&r.xy_runs, (unsigned char *)memory + used, voxels, &sh, opacity, rows, &cx);
+    }
+    r.kept = (uint32_t)((flags & VSH_RLE_Y_RUNS) ? cy.kept : cx.kept);
     r.bytes = used;
     *rle = r;
     return VSH_OK;

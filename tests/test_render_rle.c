@@ -162,13 +162,15 @@ static void test_same_bits_shaders(void **state)
         vol_make(&v, kind, n, &r);
         for (int i = 0; i < NM * 256; i++)
             v.opacity[i] = m[i >> 8].a;
+        /* two copies (axis y reads its slice's lines ny apart) and all three (axis y streams x runs by y) */
+        const uint32_t copies = kind == 1 ? VSH_RLE_BOTH : VSH_RLE_ALL;
         size_t bytes = 0;
         assert_int_equal(vsh_rle_measure(v.words, (size_t)n[0] * n[1] * n[2], n[0], n[1], n[2], v.opacity, NM,
-                                         VSH_RLE_BOTH, &bytes), VSH_OK);
+                                         copies, &bytes), VSH_OK);
         void *mem = tu_alloc(bytes);
         vsh_rle_volume rle;
         assert_int_equal(vsh_rle_build(&rle, v.words, (size_t)n[0] * n[1] * n[2], n[0], n[1], n[2], v.opacity, NM,
-                                       VSH_RLE_BOTH, mem, bytes), VSH_OK);
+                                       copies, mem, bytes), VSH_OK);
         TU_CHECK(&t, rle.bytes == bytes, "kind %d: used %zu of %zu bytes", kind, rle.bytes, bytes);
         for (int s = 0; s < FX_NSH; s++)
             for (int d = 0; d < 10; d++)
@@ -181,7 +183,8 @@ static void test_same_bits_shaders(void **state)
                     assert_int_equal(vsh_render_view_init(&view, &p), VSH_OK);
                     vsh_render_source src = {v.words, n[0], n[1], n[2], &sh.sh[s], NULL, NULL};
                     char what[96];
-                    snprintf(what, sizeof what, "kind %d %s dir %d thr %u", kind, fx_shader_names[s], d, thr[q]);
+                    snprintf(what, sizeof what, "kind %d copies %u %s dir %d thr %u", kind, copies,
+                             fx_shader_names[s], d, thr[q]);
                     compare(&t, &view, &rle, vsh_render_shade_voxels, &src, vsh_rle_span_shader, &sh.sh[s], what,
                             &visited, &full);
                 }
@@ -243,10 +246,10 @@ static void test_same_bits_plan(void **state)
             v.opacity[mat * 256 + g] = (uint8_t)a;
         }
     size_t bytes = 0, count = (size_t)n[0] * n[1] * n[2];
-    assert_int_equal(vsh_rle_measure(v.words, count, n[0], n[1], n[2], v.opacity, NM, VSH_RLE_BOTH, &bytes), VSH_OK);
+    assert_int_equal(vsh_rle_measure(v.words, count, n[0], n[1], n[2], v.opacity, NM, VSH_RLE_ALL, &bytes), VSH_OK);
     void *mem = tu_alloc(bytes);
     vsh_rle_volume rle;
-    assert_int_equal(vsh_rle_build(&rle, v.words, count, n[0], n[1], n[2], v.opacity, NM, VSH_RLE_BOTH, mem, bytes),
+    assert_int_equal(vsh_rle_build(&rle, v.words, count, n[0], n[1], n[2], v.opacity, NM, VSH_RLE_ALL, mem, bytes),
                      VSH_OK);
     for (int d = 0; d < 10; d++) {
         vsh_render_params p;
@@ -378,6 +381,60 @@ static void test_runs_layout(void **state)
     assert_int_equal(rle.y_runs.pairs[3], 2);
 }
 
+/* Line order of the three copies: every voxel kept, its position in its
+ * phi and theta codes, so each copy's words spell out the order of its lines. */
+static void test_copy_order(void **state)
+{
+    (void)state;
+    enum { NX = 3, NY = 4, NZ = 2 };
+    uint32_t w[NX * NY * NZ];
+    uint8_t op[256];
+    memset(op, 7, sizeof op);
+    for (uint32_t z = 0; z < NZ; z++)
+        for (uint32_t y = 0; y < NY; y++)
+            for (uint32_t x = 0; x < NX; x++)
+                w[x + NX * (y + NY * z)] = vsh_voxel_pack(0, 5, x + 16u * y, z);
+    size_t bytes = 0, two = 0;
+    assert_int_equal(vsh_rle_measure(w, NX * NY * NZ, NX, NY, NZ, op, 1, VSH_RLE_ALL, &bytes), VSH_OK);
+    assert_int_equal(vsh_rle_measure(w, NX * NY * NZ, NX, NY, NZ, op, 1, VSH_RLE_BOTH, &two), VSH_OK);
+    /* x runs by y: the x-run copy again, 8 (ny nz + 1) + 4 ny nz + 4 nx ny nz bytes */
+    assert_int_equal(bytes - two, 8u * (NY * NZ + 1u) + 4u * NY * NZ + 4u * NX * NY * NZ);
+    uint32_t mem[256];
+    assert_true(bytes <= sizeof mem);
+    vsh_rle_volume rle;
+    assert_int_equal(vsh_rle_build(&rle, w, NX * NY * NZ, NX, NY, NZ, op, 1, VSH_RLE_ALL, mem, sizeof mem), VSH_OK);
+    assert_int_equal(rle.bytes, bytes);
+    assert_int_equal(rle.flags, VSH_RLE_ALL);
+    uint32_t i = 0;
+    for (uint32_t z = 0; z < NZ; z++) /* x runs: line y + ny z */
+        for (uint32_t y = 0; y < NY; y++)
+            for (uint32_t x = 0; x < NX; x++, i++) {
+                assert_int_equal(rle.x_runs.words[i], w[x + NX * (y + NY * z)]);
+                assert_int_equal(rle.x_runs.line_word[y + NY * z], (y + NY * z) * NX);
+            }
+    i = 0;
+    for (uint32_t y = 0; y < NY; y++) /* x runs by y: line z + nz y */
+        for (uint32_t z = 0; z < NZ; z++)
+            for (uint32_t x = 0; x < NX; x++, i++) {
+                assert_int_equal(rle.xy_runs.words[i], w[x + NX * (y + NY * z)]);
+                assert_int_equal(rle.xy_runs.line_word[z + NZ * y], (z + NZ * y) * NX);
+            }
+    i = 0;
+    for (uint32_t x = 0; x < NX; x++) /* y runs: line z + nz x */
+        for (uint32_t z = 0; z < NZ; z++)
+            for (uint32_t y = 0; y < NY; y++, i++) {
+                assert_int_equal(rle.y_runs.words[i], w[x + NX * (y + NY * z)]);
+                assert_int_equal(rle.y_runs.line_word[z + NZ * x], (z + NZ * x) * NY);
+            }
+    assert_int_equal(rle.xy_runs.n_lines, NY * NZ);
+    assert_int_equal(rle.y_runs.n_lines, NX * NZ);
+    size_t bound = 0, bound_two = 0;
+    assert_int_equal(vsh_rle_bound(NX, NY, NZ, VSH_RLE_ALL, &bound), VSH_OK);
+    assert_int_equal(vsh_rle_bound(NX, NY, NZ, VSH_RLE_BOTH, &bound_two), VSH_OK);
+    assert_true(bound >= bytes && bound > bound_two);
+    assert_int_equal(vsh_rle_measure(w, NX * NY * NZ, NX, NY, NZ, op, 1, 0x8u, &bytes), VSH_ERR_RANGE);
+}
+
 /* Nothing visible: zero kept voxels render black, with zero samples. */
 static void test_nothing_visible(void **state)
 {
@@ -444,7 +501,7 @@ static void test_errors(void **state)
     assert_int_equal(vsh_rle_measure(w, 64, 4, 4, 4, op, 0, VSH_RLE_BOTH, &bytes), VSH_ERR_RANGE);
     assert_int_equal(vsh_rle_measure(w, 64, 4, 4, 4, op, 257, VSH_RLE_BOTH, &bytes), VSH_ERR_RANGE);
     assert_int_equal(vsh_rle_measure(w, 64, 4, 4, 4, op, 1, 0, &bytes), VSH_ERR_RANGE);
-    assert_int_equal(vsh_rle_measure(w, 64, 4, 4, 4, op, 1, 4, &bytes), VSH_ERR_RANGE);
+    assert_int_equal(vsh_rle_measure(w, 64, 4, 4, 4, op, 1, 8, &bytes), VSH_ERR_RANGE);
     assert_int_equal(vsh_rle_measure(w, 63, 4, 4, 4, op, 1, VSH_RLE_BOTH, &bytes), VSH_ERR_SIZE);
     assert_int_equal(vsh_rle_measure(w, 64, 4, 4, 4, op, 1, VSH_RLE_BOTH, &bytes), VSH_OK);
     assert_int_equal(vsh_rle_build(&rle, w, 64, 4, 4, 4, op, 1, VSH_RLE_BOTH, mem, bytes - 4), VSH_ERR_SIZE);
@@ -488,6 +545,17 @@ static void test_errors(void **state)
     assert_int_equal(vsh_render_rle(&vz, &rle, NULL, NULL, ws, wr, img, ib, NULL), VSH_ERR_NULL);
     assert_int_equal(vsh_render_rle(NULL, &rle, failing_span, NULL, ws, wr, img, ib, NULL), VSH_ERR_NULL);
     assert_int_equal(vsh_render_rle(&vz, &rle, failing_span, NULL, ws, wr, NULL, ib, NULL), VSH_ERR_NULL);
+    /* only the x runs by y: axis y renders (and the failing span is reached), x and z are refused */
+    vsh_render_view vy;
+    params_of(&p, n, dirs[2], ups[2], VSH_RENDER_ERT_DEFAULT, sp);
+    assert_int_equal(vsh_render_view_init(&vy, &p), VSH_OK);
+    assert_int_equal(vy.axis, VSH_AXIS_Y);
+    vsh_rle_volume only_xy;
+    assert_int_equal(vsh_rle_build(&only_xy, w, 64, 4, 4, 4, op, 1, VSH_RLE_XY_RUNS, mem, sizeof mem), VSH_OK);
+    assert_int_equal(vsh_render_rle(&vy, &only_xy, failing_span, NULL, ws, wr, img, ib, NULL), VSH_ERR_LAYOUT);
+    assert_int_equal(vsh_render_rle(&vx, &only_xy, failing_span, NULL, ws, wr, img, ib, NULL), VSH_ERR_RANGE);
+    assert_int_equal(vsh_render_rle(&vz, &only_xy, failing_span, NULL, ws, wr, img, ib, NULL), VSH_ERR_RANGE);
+    assert_int_equal(vsh_rle_build(&rle, w, 64, 4, 4, 4, op, 1, VSH_RLE_X_RUNS, mem, sizeof mem), VSH_OK);
     vsh_rle_volume other = rle;
     other.nz = 5;
     assert_int_equal(vsh_render_rle_composite(&vz, &other, failing_span, NULL, ws, wr, NULL), VSH_ERR_RANGE);
@@ -502,6 +570,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_runs_layout),
+        cmocka_unit_test(test_copy_order),
         cmocka_unit_test(test_same_bits_shaders),
         cmocka_unit_test(test_same_bits_plan),
         cmocka_unit_test(test_wrong_classification_differs),

@@ -25,11 +25,19 @@
  * Copies.  A scanline runs along the slice's fastest axis i.  For principal
  * axes z and y that axis is x in both (render.h: k = z -> (x, y), k = y ->
  * (x, z)), and the scanline (y, z) is the same voxels in both; only k = x
- * needs scanlines along y.  So the volume holds two copies, "x runs" (lines
- * (y, z), index y + ny z) and "y runs" (lines (x, z), index x + nx z), where
- * VolPack keeps three: 2/3 of its voxel storage for the same classification.
- * vsh_rle_build builds both; a volume whose x-run copy alone is built (flags)
- * renders views whose principal axis is y or z and refuses x (VSH_ERR_RANGE).
+ * needs scanlines along y.  Each copy stores its lines so that one slice's
+ * lines are adjacent in memory for the axis it serves, which is what makes
+ * a frame stream through them:
+ *   "x runs"      lines (y, z), index y + ny z: principal axis z (and y);
+ *   "x runs by y" the same lines, index z + nz y: principal axis y;
+ *   "y runs"      lines (x, z), index z + nz x: principal axis x.
+ * VSH_RLE_BOTH (x runs and y runs) renders every view in 2/3 of VolPack's
+ * voxel storage; a y-axis view then reads its slice's lines ny apart.
+ * VSH_RLE_ALL adds "x runs by y", VolPack's three copies, for views along y
+ * that stream as views along z do.  A copy may be left out when the views
+ * to render do not need it: a render whose axis has no copy built is
+ * refused (VSH_ERR_RANGE).  The renderer picks "x runs by y" for axis y when
+ * it is built, else "x runs"; the images are the same bits.
  *
  * Formats.  Classification: `opacity`, rows x 256 bytes, alpha of material
  * row m (voxel bits 24..31) and magnitude code g (bits 16..23) at
@@ -82,9 +90,11 @@
 extern "C" {
 #endif
 
-#define VSH_RLE_X_RUNS 0x1u /* lines along x: principal axes y and z */
-#define VSH_RLE_Y_RUNS 0x2u /* lines along y: principal axis x */
+#define VSH_RLE_X_RUNS 0x1u  /* lines along x, z after z: principal axes z and y */
+#define VSH_RLE_Y_RUNS 0x2u  /* lines along y, x after x: principal axis x */
+#define VSH_RLE_XY_RUNS 0x4u /* lines along x, y after y: principal axis y */
 #define VSH_RLE_BOTH (VSH_RLE_X_RUNS | VSH_RLE_Y_RUNS)
+#define VSH_RLE_ALL (VSH_RLE_X_RUNS | VSH_RLE_Y_RUNS | VSH_RLE_XY_RUNS)
 
 /* One copy: the runs of every scanline along one axis. */
 typedef struct vsh_rle_lines {
@@ -99,9 +109,9 @@ typedef struct vsh_rle_lines {
 /* Treat as read-only; filled by vsh_rle_build.  Points into the caller's memory. */
 typedef struct vsh_rle_volume {
     uint32_t nx, ny, nz;
-    uint32_t flags;            /* VSH_RLE_X_RUNS | VSH_RLE_Y_RUNS built */
+    uint32_t flags;            /* the copies built: VSH_RLE_X_RUNS, _Y_RUNS, _XY_RUNS */
     uint32_t kept;             /* voxels the classification keeps (at most 2^32 - 1) */
-    vsh_rle_lines x_runs, y_runs;
+    vsh_rle_lines x_runs, y_runs, xy_runs;
     size_t bytes;              /* memory in use */
 } vsh_rle_volume;
 

@@ -29,6 +29,7 @@ struct Options {
     std::string png_dir = "build/bench";
     std::string volumes = "cthead,sphere,brainsmall";
     int rounds = 3;
+    std::string copies = "per-axis";
     bool den_given = false; // --den on the command line
 };
 
@@ -71,7 +72,7 @@ int run(const Options &o)
                  "renderers one after another within each frame, in an order rotating from frame to frame";
     info.volpack_setup = VolpackFrames::setup_note();
     info.volshade_setup =
-        "vsh_rle_build once (both run copies) from the packed voxels and a 256 x 256 opacity table that keeps "
+        "vsh_rle_build once (the run copies the cameras' principal axes read, rle.h) from the packed voxels and a 256 x 256 opacity table that keeps "
         "exactly the voxels VolPack keeps (value ramp x gradient ramp >= 0.05); ERT 62259 (0.95 in Q16); paper128 "
         "tables; plan: material = value, 256 scene materials (alpha = value ramp, mag_lo/mag_hi = gradient ramp, Ka "
         "0.15 Kd 0.85, one white light, one-sided), vsh_plan_build per light, vsh_rle_span_plan; table: material = "
@@ -99,7 +100,7 @@ int run(const Options &o)
         FrameVolume v = name == "cthead"   ? load_frame_cthead(shared_folder(o.shared))
                         : name == "sphere" ? load_frame_sphere()
                                            : load_frame_brainsmall(o.den);
-        VolumeFrames f = run_volume_frames(v, tables, o.rounds);
+        VolumeFrames f = run_volume_frames(v, tables, o.rounds, o.copies == "two");
         rows.insert(rows.end(), f.rows.begin(), f.rows.end());
         std::string note = v.label + ": " + v.source + "; " + v.volume.dims_string() + ", spacing " +
                            v.volume.aspect_string() + "; " + ramps_text(v) + "; kept " +
@@ -147,6 +148,11 @@ int main(int argc, char **argv)
         app.add_option("--den", o.den, "VolPack's brainsmall.den (Debian package libvolpack1-dev)")->capture_default_str();
         app.add_option("--volumes", o.volumes, "comma-separated: cthead, sphere, brainsmall")->capture_default_str();
         app.add_option("--rounds", o.rounds, "timed passes over each orbit's 36 frames")->capture_default_str();
+        app.add_option("--copies", o.copies,
+                       "run copies: per-axis (the copy whose lines are adjacent for each camera's principal axis) or "
+                       "two (VSH_RLE_BOTH: x and y runs, a y-axis view reads its lines ny apart)")
+            ->check(CLI::IsMember({"per-axis", "two"}))
+            ->capture_default_str();
         app.add_option("--png-dir", o.png_dir, "folder for frames_<volume>.png, one frame of each renderer "
                                                "(empty: none)")
             ->capture_default_str();

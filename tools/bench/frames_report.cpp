@@ -51,6 +51,8 @@ json row_json(const FrameRow &r)
                               {"shaded", {r.shaded_min, r.shaded_max}},
                               {"samples", {r.samples_min, r.samples_max}}}},
             {"rle_bytes", r.rle_bytes},
+            {"rle_copies", r.rle_copies},
+            {"rle_bytes_all_copies", r.rle_bytes_all},
             {"volpack_bytes", r.volpack_bytes},
             {"kept_voxels", r.kept},
             {"volume_voxels", r.voxels},
@@ -115,7 +117,9 @@ void print_frames_report(std::ostream &out, const std::vector<FrameRow> &rows, c
         if (r.scenario == "light_orbit")
             out << "  " << r.volume << ": rle_bytes <= volpack_bytes: "
                 << (r.rle_bytes <= r.volpack_bytes ? "met" : "MISSED") << " (" << r.rle_bytes << " vs "
-                << r.volpack_bytes << ", " << fixed(ratio(double(r.rle_bytes), double(r.volpack_bytes)), 2) << "x)\n";
+                << r.volpack_bytes << ", " << fixed(ratio(double(r.rle_bytes), double(r.volpack_bytes)), 2)
+                << "x; copies " << r.rle_copies << "; all three copies " << r.rle_bytes_all << ", "
+                << fixed(ratio(double(r.rle_bytes_all), double(r.volpack_bytes)), 2) << "x)\n";
     out << "\nSet-up:\n  VolPack: " << info.volpack_setup << "\n  volshade: " << info.volshade_setup << "\n  orbits: "
         << info.orbits << "\n";
     for (const std::string &n : info.volume_notes)

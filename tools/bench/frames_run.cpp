@@ -93,6 +93,17 @@ std::string compare_note(const std::string &what, const RgbImage &a, const RgbIm
 
 } // namespace
 
+// "x+xy+y"-style names of the run copies built (rle.h's flags).
+std::string copy_names(uint32_t copies)
+{
+    std::string out;
+    const std::pair<uint32_t, const char *> names[] = {{VSH_RLE_X_RUNS, "x"}, {VSH_RLE_XY_RUNS, "x_by_y"}, {VSH_RLE_Y_RUNS, "y"}};
+    for (const auto &n : names)
+        if (copies & n.first)
+            out += (out.empty() ? "" : "+") + std::string(n.second);
+    return out;
+}
+
 FrameSpread frame_spread(std::vector<double> ms)
 {
     FrameSpread s;
@@ -105,21 +116,25 @@ FrameSpread frame_spread(std::vector<double> ms)
     return s;
 }
 
-VolumeFrames run_volume_frames(const FrameVolume &v, const LayoutTables &tables, int rounds)
+VolumeFrames run_volume_frames(const FrameVolume &v, const LayoutTables &tables, int rounds, bool two_copies)
 {
     VolumeFrames out;
     VolpackFrames vp(v);
-    VolshadeFrames plan(v, FrameShading::plan, tables), table(v, FrameShading::table, tables);
+    const std::vector<LightSetup> lights = light_orbit(v);
+    const std::vector<FrameCamera> cameras = view_orbit(v);
+    const FrameCamera still_camera = fixed_camera(v);
+    const LightSetup still_light = fixed_light(v);
+    std::vector<FrameCamera> every_camera = cameras;
+    every_camera.push_back(still_camera);
+    const uint32_t copies = two_copies ? VSH_RLE_BOTH : 0u;
+    VolshadeFrames plan(v, FrameShading::plan, tables, every_camera, copies),
+        table(v, FrameShading::table, tables, every_camera, copies);
     out.volpack_classify_s = vp.classify_seconds();
     out.rle_build_s = table.build_seconds();
     out.volpack_raw_bytes = vp.raw_bytes();
     if (plan.kept() != table.kept() || plan.rle_bytes() != table.rle_bytes())
         throw Error(v.label, "the plan and table classifications keep different voxels");
 
-    const std::vector<LightSetup> lights = light_orbit(v);
-    const std::vector<FrameCamera> cameras = view_orbit(v);
-    const FrameCamera still_camera = fixed_camera(v);
-    const LightSetup still_light = fixed_light(v);
     constexpr int light_picture = 4, view_picture = 9;
 
     for (int scenario = 0; scenario < 2; ++scenario) {
@@ -227,6 +242,8 @@ VolumeFrames run_volume_frames(const FrameVolume &v, const LayoutTables &tables,
         row.samples = fa.median, row.samples_min = fa.min, row.samples_max = fa.max;
         row.skipped = median_of(sk);
         row.rle_bytes = table.rle_bytes();
+        row.rle_bytes_all = table.all_copies_bytes();
+        row.rle_copies = copy_names(table.copies());
         row.volpack_bytes = vp.classified_bytes();
         row.kept = table.kept();
         row.voxels = v.volume.voxels();

@@ -33,6 +33,8 @@ struct FrameRow {
     double visited = 0, shaded = 0, samples = 0, skipped = 0;
     double visited_min = 0, visited_max = 0, shaded_min = 0, shaded_max = 0, samples_min = 0, samples_max = 0;
     size_t rle_bytes = 0, volpack_bytes = 0, kept = 0, voxels = 0;
+    size_t rle_bytes_all = 0; // all three run copies (VSH_RLE_ALL); rle_bytes: the copies the cameras use
+    std::string rle_copies;   // which those are
     int rounds = 0;
 };
 
@@ -48,6 +50,7 @@ struct VolumeFrames {
 
 // Warm-up frame, then `rounds` passes over the 36 frames; within a frame the three renderers run
 // one after another, in an order that rotates from frame to frame.
-VolumeFrames run_volume_frames(const FrameVolume &v, const LayoutTables &tables, int rounds);
+// two_copies: build VSH_RLE_BOTH, not the copies the cameras' axes read.
+VolumeFrames run_volume_frames(const FrameVolume &v, const LayoutTables &tables, int rounds, bool two_copies = false);
 
 } // namespace vsh::bench

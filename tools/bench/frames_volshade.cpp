@@ -47,7 +47,8 @@ vsh_status record_span(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *
 
 } // namespace
 
-VolshadeFrames::VolshadeFrames(const FrameVolume &v, FrameShading shading, const LayoutTables &tables)
+VolshadeFrames::VolshadeFrames(const FrameVolume &v, FrameShading shading, const LayoutTables &tables,
+                               const std::vector<FrameCamera> &cameras, uint32_t copies)
     : v_(v), shading_(shading)
 {
     tables_ = tables.data(VSH_LAYOUT_PAPER128);
@@ -79,15 +80,21 @@ VolshadeFrames::VolshadeFrames(const FrameVolume &v, FrameShading shading, const
     }
 
     const Volume &vol = v.volume;
-    progress_line(v.label + " (" + name() + "): vsh_rle_measure + vsh_rle_build (both run copies)");
+    copies_ = copies != 0u ? copies : copies_for(cameras);
+    progress_line(v.label + " (" + name() + "): vsh_rle_measure + vsh_rle_build (the copies the cameras use)");
+    size_t all = 0;
+    check(vsh_rle_measure(words_.data(), words_.size(), vol.nx, vol.ny, vol.nz, opacity_.data(), 256, VSH_RLE_ALL,
+                          &all),
+          "vsh_rle_measure", v.label);
+    all_copies_bytes_ = all;
     const auto t0 = std::chrono::steady_clock::now();
     size_t bytes = 0;
-    check(vsh_rle_measure(words_.data(), words_.size(), vol.nx, vol.ny, vol.nz, opacity_.data(), 256, VSH_RLE_BOTH,
+    check(vsh_rle_measure(words_.data(), words_.size(), vol.nx, vol.ny, vol.nz, opacity_.data(), 256, copies_,
                           &bytes),
           "vsh_rle_measure", v.label);
     rle_memory_.assign((bytes + 3) / 4, 0);
     check(vsh_rle_build(&rle_, words_.data(), words_.size(), vol.nx, vol.ny, vol.nz, opacity_.data(), 256,
-                        VSH_RLE_BOTH, rle_memory_.data(), rle_memory_.size() * 4),
+                        copies_, rle_memory_.data(), rle_memory_.size() * 4),
           "vsh_rle_build", v.label);
     build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     image_.assign(size_t(v.width) * v.height * 3, 0);
@@ -169,7 +176,7 @@ void VolshadeFrames::build_table_shader(const LayoutTables &tables)
     check(vsh_shader_init(&shader_, &c), "vsh_shader_init", v_.label);
 }
 
-void VolshadeFrames::set_camera(const FrameCamera &c)
+vsh_render_params VolshadeFrames::params_for(const FrameCamera &c) const
 {
     const Volume &vol = v_.volume;
     vsh_render_params p{};
@@ -185,6 +192,25 @@ void VolshadeFrames::set_camera(const FrameCamera &c)
     p.width = v_.width;
     p.height = v_.height;
     p.ert_threshold = VSH_RENDER_ERT_DEFAULT;
+    return p;
+}
+
+uint32_t VolshadeFrames::copies_for(const std::vector<FrameCamera> &cameras) const
+{
+    uint32_t copies = 0;
+    for (const FrameCamera &c : cameras) {
+        const vsh_render_params p = params_for(c);
+        vsh_render_view view{};
+        check(vsh_render_view_init(&view, &p), "vsh_render_view_init", v_.label);
+        // the copy whose lines are adjacent for the view's principal axis (rle.h)
+        copies |= view.axis == VSH_AXIS_X ? VSH_RLE_Y_RUNS : view.axis == VSH_AXIS_Y ? VSH_RLE_XY_RUNS : VSH_RLE_X_RUNS;
+    }
+    return copies;
+}
+
+void VolshadeFrames::set_camera(const FrameCamera &c)
+{
+    const vsh_render_params p = params_for(c);
     check(vsh_render_view_init(&view_, &p), "vsh_render_view_init", v_.label);
     size_t bytes = 0, full = 0;
     check(vsh_render_rle_workspace_size(&view_, &bytes), "vsh_render_rle_workspace_size", v_.label);

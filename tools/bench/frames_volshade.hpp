@@ -31,7 +31,10 @@ struct FrameSplit {
 
 class VolshadeFrames {
 public:
-    VolshadeFrames(const FrameVolume &v, FrameShading shading, const LayoutTables &tables);
+    // Builds `copies` (rle.h's flags), or when 0 the run copies the cameras' principal axes read
+    // (rle.h: the one whose lines are adjacent for each axis).
+    VolshadeFrames(const FrameVolume &v, FrameShading shading, const LayoutTables &tables,
+                   const std::vector<FrameCamera> &cameras, uint32_t copies = 0);
 
     void set_camera(const FrameCamera &c); // vsh_render_view_init (workspace grown if this view needs more)
     void set_light(const LightSetup &l);   // plan: vsh_plan_build; table: vsh_shader_set_light
@@ -41,11 +44,15 @@ public:
     const vsh_rle_stats &stats() const { return stats_; }
     RgbImage image() const;
     size_t rle_bytes() const { return rle_.bytes; }
+    size_t all_copies_bytes() const { return all_copies_bytes_; } // VSH_RLE_ALL: VolPack's three copies
+    uint32_t copies() const { return copies_; }
     uint32_t kept() const { return rle_.kept; }
     double build_seconds() const { return build_s_; }
     const char *name() const { return shading_ == FrameShading::plan ? "plan" : "table"; }
 
 private:
+    vsh_render_params params_for(const FrameCamera &c) const;
+    uint32_t copies_for(const std::vector<FrameCamera> &cameras) const;
     void build_plan_scene();
     void build_table_shader(const LayoutTables &tables);
 
@@ -55,6 +62,8 @@ private:
     std::vector<uint8_t> opacity_;        // 256 x 256 classification table
     std::vector<uint32_t> rle_memory_;
     vsh_rle_volume rle_{};
+    uint32_t copies_ = 0;
+    size_t all_copies_bytes_ = 0;
     double build_s_ = 0;
 
     // plan

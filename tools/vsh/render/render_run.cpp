@@ -611,11 +611,11 @@ const vsh_rle_volume &RenderInput::runs(const std::vector<uint8_t> &opacity, uin
     const std::vector<uint32_t> &words = packed();
     const auto start = std::chrono::steady_clock::now();
     size_t bytes = 0;
-    check(vsh_rle_measure(words.data(), words.size(), dims_[0], dims_[1], dims_[2], opacity.data(), rows, VSH_RLE_BOTH,
+    check(vsh_rle_measure(words.data(), words.size(), dims_[0], dims_[1], dims_[2], opacity.data(), rows, VSH_RLE_ALL,
                           &bytes), "vsh_rle_measure", name_);
     rle_memory_.assign(bytes / 4 + 1, 0u);
     check(vsh_rle_build(&rle_, words.data(), words.size(), dims_[0], dims_[1], dims_[2], opacity.data(), rows,
-                        VSH_RLE_BOTH, rle_memory_.data(), rle_memory_.size() * 4), "vsh_rle_build", name_);
+                        VSH_RLE_ALL, rle_memory_.data(), rle_memory_.size() * 4), "vsh_rle_build", name_);
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     rle_opacity_ = opacity;
     return rle_;
