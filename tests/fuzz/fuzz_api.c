@@ -287,7 +287,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     for (m = 0; m < 256u; ++m)
                         for (g = 0; g < 256u; ++g)
                             opacity[m * 256u + g] = (uint8_t)(mtable[(size_t)(m & shader.material_mask) * VSH_NL_LEVELS] >> 24);
-                    if (vsh_rle_measure(words, voxels, vol.nx, vol.ny, vol.nz, opacity, 256, VSH_RLE_BOTH, &rb) != VSH_OK)
+                    /* two copies or all three (the y axis then reads x runs by y): the same image either way */
+                    const uint32_t copies = (words[0] & 1u) ? VSH_RLE_ALL : VSH_RLE_BOTH;
+                    if (vsh_rle_measure(words, voxels, vol.nx, vol.ny, vol.nz, opacity, 256, copies, &rb) != VSH_OK)
                         violated("vsh_rle_measure refused a valid volume");
                     if (vsh_render_rle_workspace_size(&view, &rws) != VSH_OK)
                         violated("a view from vsh_render_view_init has no run-length workspace size");
@@ -296,7 +298,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                         uint8_t *rimage = malloc(img + 1u);
                         ((uint8_t *)rwork)[rws] = 0x5A;
                         rimage[img] = 0x5A;
-                        if (vsh_rle_build(&rle, words, voxels, vol.nx, vol.ny, vol.nz, opacity, 256, VSH_RLE_BOTH, runs,
+                        if (vsh_rle_build(&rle, words, voxels, vol.nx, vol.ny, vol.nz, opacity, 256, copies, runs,
                                           rb) != VSH_OK)
                             violated("vsh_rle_build failed with the bytes vsh_rle_measure gave");
                         if (vsh_render_rle(&view, &rle, vsh_rle_span_shader, &shader, rwork, rws, rimage, img, &rs)
