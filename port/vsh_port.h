@@ -18,7 +18,12 @@
  * and may define VSH_PORT_TABLE_BUDGET, the bytes the N.L tables may occupy
  * (src/budget.c, volshade/budget.h; with VSH_PORT_TABLE_BUDGET_BEYOND_CACHE 1
  * when that is a level beyond the data cache, e.g. an L2, which budget.c's
- * compile-time check then allows).
+ * compile-time check then allows), and VSH_PORT_DCACHE_WAY_BYTES, the bytes
+ * of one way of the data cache (size / ways; default VSH_PORT_DCACHE_BYTES,
+ * a direct-mapped cache such as the R3000 systems'): the period of its set
+ * index, which the placement rule of vsh_placement.h colours buffers by.
+ * The core does not read it; the R3000 demo firmware does
+ * (tools/firmware/demo_main.c places its buffers by it).
  *
  * Nothing else is asked for, because nothing else is read.  The cache's line
  * size and associativity change no code (`vsh cacheprof` simulates a set of
@@ -46,6 +51,9 @@
 #endif
 #ifndef VSH_PORT_TABLE_BUDGET_BEYOND_CACHE
 #define VSH_PORT_TABLE_BUDGET_BEYOND_CACHE 0
+#endif
+#ifndef VSH_PORT_DCACHE_WAY_BYTES
+#define VSH_PORT_DCACHE_WAY_BYTES VSH_PORT_DCACHE_BYTES
 #endif
 
 #endif /* VSH_PORT_H */

@@ -2,7 +2,8 @@
  *
  * The machine's script defines the MEMORY regions ROM and RAM, and
  * STACK_BYTES, __vector_tlb and __vector_general.  ROM: the start code,
- * .text, .rodata (the ROM tables of volshade/rom.h among it), then the load
+ * .text, .rodata (the ROM tables of volshade/rom.h first, each 64-byte
+ * aligned for the cache placement rule), then the load
  * image of .data.  RAM: .data (copied by crt0), .bss (cleared by crt0; the
  * demo's work buffers live here), then the stack, growing down from
  * __stack_top.  Symbols for crt0.S: __data_load, __data_start, __data_end,
@@ -17,7 +18,17 @@ SECTIONS
         *(.text .text.*)
     } > ROM
 
-    .rodata : ALIGN(8) {
+    /* The ROM tables of volshade/rom.h each on a 64-byte boundary: the cache
+     * placement rule (port/vsh_placement.h) colours in 64-byte units from
+     * the tables' address, so lines of up to 64 bytes never straddle the
+     * tables and a neighbour (7 B to 62 B of padding). */
+    .rodata : ALIGN(64) {
+        . = ALIGN(64);
+        *(.rodata.vsh_rom_quarter)
+        . = ALIGN(64);
+        *(.rodata.vsh_rom_paper128)
+        . = ALIGN(64);
+        *(.rodata.vsh_rom_paper768)
         *(.rodata .rodata.*)
         . = ALIGN(8);
     } > ROM

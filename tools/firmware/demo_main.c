@@ -10,6 +10,9 @@
  * Console protocol, one item per line (build/host/fwcheck reads it):
  *   demo <machine> tables=<rom|ram>
  *   volume N^3 kept=K rle_bytes=B workspace=W
+ *   placement way=W tables=0xT+TB materials=0xM+MB voxels=0xV+VB colours=0xC+CB
+ *                                      (FW_DEMO_PLACED: every address and the bytes the
+ *                                      frames used of it; fwcheck --placement checks the rule)
  *   fault <what>: <status name> expected <status name>
  *   frame K WxH crc32=XXXXXXXX        (K = 0 .. FW_DEMO_FRAMES - 1)
  *   count K N                          (boards with a CP0 Count: Count ticks of frame K)
@@ -21,12 +24,17 @@
 #include "../../port/baremetal/bm_runtime.h"
 #include "demo_scene.h"
 #include "volshade.h"
+#include "vsh_placement.h"
+#include "vsh_port.h"
 
 #ifndef FW_DEMO_ROM_TABLES
 #define FW_DEMO_ROM_TABLES 1
 #endif
 #ifndef FW_DEMO_BAD_POINTER
 #define FW_DEMO_BAD_POINTER 0
+#endif
+#ifndef FW_DEMO_PLACED
+#define FW_DEMO_PLACED 0
 #endif
 
 /* The sphere's runs and the view's workspace, with room: 64^3 needs 595,912 and 112,148
@@ -40,11 +48,24 @@ static uint8_t samples[FW_DEMO_VOXELS];
 static uint32_t words[FW_DEMO_VOXELS];
 static uint8_t opacity[XC_FRAME_MATERIALS * 256u];
 static uint32_t rle_memory[FW_RLE_BYTES / 4u];
-static uint32_t workspace[FW_WORKSPACE_BYTES / 4u + 1u]; /* one spare word for the unaligned case */
-static uint32_t material_table[XC_FRAME_MATERIALS * VSH_NL_LEVELS];
 static uint8_t image[FW_DEMO_IMAGE_BYTES];
+#define FW_MATERIAL_BYTES (XC_FRAME_MATERIALS * VSH_NL_LEVELS * 4u)
+#if FW_DEMO_PLACED
+/* Placed by place_buffers: the RAM tables at a way boundary (the RAM variant), the material table
+ * just before the tables in set space, the workspace so that its shade streams fall in the sets
+ * neither uses.  Each can take up to a way of slack. */
+#define FW_WAY VSH_PORT_DCACHE_WAY_BYTES
+static uint32_t arena[(4u * FW_WAY + FW_WORKSPACE_BYTES) / 4u + 1u];
+#else
+static uint32_t workspace_memory[FW_WORKSPACE_BYTES / 4u + 1u]; /* one spare word for the unaligned case */
+static uint32_t material_memory[FW_MATERIAL_BYTES / 4u];
 #if !FW_DEMO_ROM_TABLES
-static vsh_q14 ram_tables[VSH_QUARTER_ENTRIES];
+static vsh_q14 ram_table_memory[VSH_QUARTER_ENTRIES];
+#endif
+#endif
+static uint32_t *workspace, *material_table;
+#if !FW_DEMO_ROM_TABLES
+static vsh_q14 *ram_tables;
 #endif
 
 static int fail(const char *call, vsh_status st)
@@ -77,10 +98,122 @@ static const vsh_q14 *demo_tables(vsh_status *st)
     *st = t != NULL ? VSH_OK : VSH_ERR_NULL;
     return t;
 #else
-    *st = vsh_tables_build(VSH_LAYOUT_QUARTER, ram_tables, sizeof ram_tables);
+    *st = vsh_tables_build(VSH_LAYOUT_QUARTER, ram_tables, VSH_QUARTER_BYTES);
     return ram_tables;
 #endif
 }
+
+/* The span function the frames shade through: vsh_rle_span_shader, after noting the extent of the
+ * voxel words it reads and the colours it writes (the streams the placement rule colours).  In
+ * probe mode it only notes them and stops the render (VSH_ERR_RANGE): the first call names
+ * where the library carved its gather buffer in the workspace. */
+typedef struct fw_streams {
+    int probe;
+    uintptr_t voxels, colours;       /* the first call's pointers (0: no call yet) */
+    uint32_t voxel_bytes, colour_bytes; /* the largest extent from them a call used */
+    uint32_t moved;                  /* calls whose pointers differed from the first call's */
+} fw_streams;
+
+static fw_streams streams;
+
+static vsh_status fw_span(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n)
+{
+    const uint32_t bytes = (uint32_t)n * 4u;
+    if (streams.voxels == 0u) {
+        streams.voxels = (uintptr_t)voxels;
+        streams.colours = (uintptr_t)rgba;
+    } else if ((uintptr_t)voxels != streams.voxels || (uintptr_t)rgba != streams.colours) {
+        ++streams.moved;
+    }
+    if (bytes > streams.voxel_bytes)
+        streams.voxel_bytes = streams.colour_bytes = bytes;
+    if (streams.probe)
+        return VSH_ERR_RANGE;
+    return vsh_rle_span_shader(ctx, k, voxels, rgba, n);
+}
+
+#if FW_DEMO_PLACED
+static uintptr_t align_up(uintptr_t a, uint32_t to)
+{
+    return (a + (to - 1u)) & ~(uintptr_t)(to - 1u);
+}
+#endif
+
+/* The tables and the material table (before the shader exists). */
+static void place_resident(void)
+{
+#if FW_DEMO_PLACED
+    uintptr_t at = (uintptr_t)arena, tables;
+#if FW_DEMO_ROM_TABLES
+    tables = (uintptr_t)vsh_rom_tables(VSH_LAYOUT_QUARTER); /* in ROM, wherever the link put it */
+#else
+    tables = align_up(at, FW_WAY);
+    ram_tables = (vsh_q14 *)tables;
+    at = tables + VSH_QUARTER_BYTES;
+#endif
+    material_table = (uint32_t *)vsh_place_materials(at, tables, FW_MATERIAL_BYTES, FW_WAY);
+#else
+    material_table = material_memory;
+#if !FW_DEMO_ROM_TABLES
+    ram_tables = ram_table_memory;
+#endif
+#endif
+}
+
+/* The workspace: a probe render finds the gather buffer's offset in it, then the workspace moves
+ * so that the gather and colour buffers start at the stream window's start. */
+static vsh_status place_workspace(const vsh_render_view *view, const vsh_rle_volume *rle, vsh_shader *shader,
+                                  const vsh_q14 *tables, size_t need)
+{
+#if FW_DEMO_PLACED
+    uint32_t begin, length;
+    vsh_status st;
+    workspace = (uint32_t *)align_up((uintptr_t)material_table + FW_MATERIAL_BYTES, VSH_PLACE_ALIGN);
+    streams.probe = 1;
+    st = vsh_render_rle(view, rle, fw_span, shader, workspace, need, image, sizeof image, NULL);
+    streams.probe = 0;
+    if (st != VSH_ERR_RANGE || streams.voxels == 0u)
+        return st == VSH_OK ? VSH_ERR_RANGE : st;
+    (void)vsh_place_window(FW_WAY, FW_MATERIAL_BYTES, VSH_QUARTER_BYTES, &begin, &length);
+    workspace = (uint32_t *)vsh_place_stream_base((uintptr_t)workspace, (uintptr_t)tables,
+                                                  (uint32_t)(streams.voxels - (uintptr_t)workspace), begin, FW_WAY);
+    streams.voxels = streams.colours = 0u;
+    streams.voxel_bytes = streams.colour_bytes = 0u;
+    return VSH_OK;
+#else
+    (void)view, (void)rle, (void)shader, (void)tables, (void)need;
+    workspace = workspace_memory;
+    return VSH_OK;
+#endif
+}
+
+#if FW_DEMO_PLACED
+static void put_extent(const char *name, uintptr_t a, uint32_t bytes)
+{
+    bm_puts(name);
+    bm_puts("=0x");
+    bm_put_hex32((uint32_t)a);
+    bm_puts("+");
+    bm_put_u32(bytes);
+}
+
+/* After the frames: where every placed buffer is, and how much of each the frames used. */
+static void report_placement(const vsh_q14 *tables)
+{
+    bm_puts("placement way=");
+    bm_put_u32(FW_WAY);
+    put_extent(" tables", (uintptr_t)tables, VSH_QUARTER_BYTES);
+    put_extent(" materials", (uintptr_t)material_table, FW_MATERIAL_BYTES);
+    put_extent(" voxels", streams.voxels, streams.voxel_bytes);
+    put_extent(" colours", streams.colours, streams.colour_bytes);
+    bm_puts(streams.moved ? " moved\n" : "\n");
+}
+#else
+static void report_placement(const vsh_q14 *tables)
+{
+    (void)tables;
+}
+#endif
 
 /* The three refusals the issue asks for, each on the real buffers. */
 static int check_faults(const vsh_render_view *view, const vsh_rle_volume *rle, const vsh_shader *lit,
@@ -180,8 +313,7 @@ static void report_calibration(void)
 
 int bm_main(void)
 {
-    const fw_demo_memory m = { samples, words, opacity, rle_memory, sizeof rle_memory, material_table,
-                               sizeof material_table };
+    fw_demo_memory m;
     vsh_rle_volume rle;
     vsh_shader shader;
     vsh_render_view view;
@@ -193,6 +325,14 @@ int bm_main(void)
     bm_puts("demo ");
     bm_puts(bm_machine_name);
     bm_puts(FW_DEMO_ROM_TABLES ? " tables=rom\n" : " tables=ram\n");
+    place_resident();
+    m.samples = samples;
+    m.words = words;
+    m.opacity = opacity;
+    m.rle_memory = rle_memory;
+    m.rle_bytes = sizeof rle_memory;
+    m.material_table = material_table;
+    m.material_bytes = FW_MATERIAL_BYTES;
     st = fw_demo_volume(&m, &rle, &need);
     if (st != VSH_OK)
         return fail(need > sizeof rle_memory ? "the runs (FW_RLE_BYTES too small)" : "the volume", st);
@@ -218,6 +358,9 @@ int bm_main(void)
     bm_puts(" workspace=");
     bm_put_u32((uint32_t)need);
     bm_puts("\n");
+    st = place_workspace(&view, &rle, &shader, tables, need);
+    if (st != VSH_OK)
+        return fail("the workspace's placement probe", st);
     st = vsh_shader_set_light(&shader, (vsh_light){ 0 });
     if (st != VSH_OK)
         return fail("vsh_shader_set_light", st);
@@ -229,11 +372,12 @@ int bm_main(void)
 #endif
     for (f = 0; f < FW_DEMO_FRAMES; ++f) {
         const uint32_t start = bm_cycle_counter();
-        st = fw_demo_frame(f, &shader, &view, &rle, workspace, need, image, &stats);
+        st = fw_demo_frame(f, fw_span, &shader, &view, &rle, workspace, need, image, &stats);
         if (st != VSH_OK)
             return fail("a frame", st);
         report_frame(f, bm_cycle_counter() - start);
     }
+    report_placement(tables);
     if (bm_have_cycle_counter)
         report_calibration();
     send_image(FW_DEMO_SHOWN_FRAME);

@@ -136,17 +136,18 @@ static inline vsh_status fw_demo_view(vsh_render_view *view)
     return vsh_render_view_init(view, &p);
 }
 
-/* Frame f: its light move, then the run-length render into image. */
-static inline vsh_status fw_demo_frame(uint32_t frame, vsh_shader *shader, const vsh_render_view *view,
-                                       const vsh_rle_volume *rle, void *workspace, size_t workspace_bytes,
-                                       uint8_t *image, vsh_rle_stats *stats)
+/* Frame f: its light move, then the run-length render into image, each slice shaded by span (ctx:
+ * the shader; vsh_rle_span_shader, or the firmware's wrapper that notes where the streams are). */
+static inline vsh_status fw_demo_frame(uint32_t frame, vsh_rle_span_fn span, vsh_shader *shader,
+                                       const vsh_render_view *view, const vsh_rle_volume *rle, void *workspace,
+                                       size_t workspace_bytes, uint8_t *image, vsh_rle_stats *stats)
 {
     vsh_light light;
     vsh_status st = xc_frame_light(frame * FW_DEMO_ORBIT_STRIDE, &light);
     if (st == VSH_OK)
         st = vsh_shader_set_light(shader, light);
     if (st == VSH_OK)
-        st = vsh_render_rle(view, rle, vsh_rle_span_shader, shader, workspace, workspace_bytes, image,
+        st = vsh_render_rle(view, rle, span, shader, workspace, workspace_bytes, image,
                             FW_DEMO_IMAGE_BYTES, stats);
     return st;
 }

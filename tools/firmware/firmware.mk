@@ -21,6 +21,12 @@ FWD_TARGETS := r3000-be mips32-be mips32-le
 ifneq ($(filter $(TARGET),$(FWD_TARGETS)),)
 FWD        := $(FW)/firmware
 FWD_CFLAGS := $(FW_CFLAGS) -Iport/baremetal -Itools/firmware -fcallgraph-info=su -ffunction-sections -fdata-sections
+# The R3000 images place their buffers by the cache rule of port/vsh_placement.h (64 KiB
+# direct-mapped D-cache, VSH_PORT_DCACHE_WAY_BYTES) and fwcheck checks the addresses they report;
+# the Malta images keep the linker's .bss placement.
+FWD_PLACED := $(if $(filter r3000-%,$(TARGET)),1,0)
+FWD_DEMO_CFLAGS := $(FWD_CFLAGS) -DFW_DEMO_PLACED=$(FWD_PLACED)
+FWD_PLACEMENT_CHECK := $(if $(filter 1,$(FWD_PLACED)),--placement)
 FWD_LDFLAGS := -nostdlib -static -Wl,--build-id=none -Wl,--gc-sections -Lport/baremetal -T port/$(FW_PORT)/$(FW_BOARD).ld
 FWD_LIB_OBJ := $(patsubst src/%.c,$(FWD)/lib/%.o,$(CORE_SRC))
 FWD_ROM_OBJ := $(FWD)/lib/gen/vsh_rom_tables.o
@@ -58,13 +64,13 @@ $(FWD)/rt/$(FW_BOARD).o: port/$(FW_PORT)/$(FW_BOARD).c $(FWD_HDRS)
 
 $(FWD)/demo-rom.o: tools/firmware/demo_main.c $(FWD_HDRS)
 	@mkdir -p $(@D)
-	$(FW_CC) $(FWD_CFLAGS) -DFW_DEMO_ROM_TABLES=1 -c $< -o $@
+	$(FW_CC) $(FWD_DEMO_CFLAGS) -DFW_DEMO_ROM_TABLES=1 -c $< -o $@
 $(FWD)/demo-ram.o: tools/firmware/demo_main.c $(FWD_HDRS)
 	@mkdir -p $(@D)
-	$(FW_CC) $(FWD_CFLAGS) -DFW_DEMO_ROM_TABLES=0 -c $< -o $@
+	$(FW_CC) $(FWD_DEMO_CFLAGS) -DFW_DEMO_ROM_TABLES=0 -c $< -o $@
 $(FWD)/demo-fault.o: tools/firmware/demo_main.c $(FWD_HDRS)
 	@mkdir -p $(@D)
-	$(FW_CC) $(FWD_CFLAGS) -DFW_DEMO_ROM_TABLES=1 -DFW_DEMO_BAD_POINTER=1 -c $< -o $@
+	$(FW_CC) $(FWD_DEMO_CFLAGS) -DFW_DEMO_ROM_TABLES=1 -DFW_DEMO_BAD_POINTER=1 -c $< -o $@
 
 # The library objects go in as an archive, so an image holds only what it calls (the RAM
 # variant links no ROM tables).
@@ -87,7 +93,7 @@ $(FWD)/demo-%.bin: $(FWD)/demo-%.elf
 # entry points.  The bindings are keyed by calling function, not line: edits that move lines
 # leave them alone, and firmware-boot first proves that (and that a new indirect call is refused).
 FWD_CI = $(FWD_LIB_OBJ:.o=.ci) $(FWD_ROM_OBJ:.o=.ci) $(FWD_RT_OBJ:.o=.ci)
-FWD_BIND := --bind vsh_render_rle_composite=vsh_rle_span_shader
+FWD_BIND := --bind vsh_render_rle_composite=tools/firmware/demo_main.c:fw_span
 
 .PHONY: firmware-stack firmware-map
 firmware-stack: $(FWD_IMAGES)
@@ -104,7 +110,7 @@ ifeq ($(TARGET),r3000-be)
 FWD_COUNT_OBJ := $(FWD)/count/demo-128.o $(FWD)/count/malta.o $(filter-out $(FWD)/rt/$(FW_BOARD).o,$(FWD_RT_OBJ))
 $(FWD)/count/demo-128.o: tools/firmware/demo_main.c $(FWD_HDRS)
 	@mkdir -p $(@D)
-	$(FW_CC) $(FWD_CFLAGS) -DFW_DEMO_ROM_TABLES=1 -DFW_DEMO_N=128u -c $< -o $@
+	$(FW_CC) $(FWD_CFLAGS) -DFW_DEMO_ROM_TABLES=1 -DFW_DEMO_N=128u -DFW_DEMO_PLACED=0 -c $< -o $@
 $(FWD)/count/malta.o: port/mips32/malta.c $(FWD_HDRS)
 	@mkdir -p $(@D)
 	$(FW_CC) $(FWD_CFLAGS) -c $< -o $@
@@ -128,7 +134,7 @@ firmware-boot: $(FWD_IMAGES) $(FWD_IMAGES:.elf=.bin)
 	             $(filter-out $(FWD)/rt/crt0.ci,$(FWD_CI)) $(FWD)/demo-$$v.ci) || exit 1; \
 	    echo "== boot $(TARGET) demo-$$v.elf on $(FW_BOARD) (static stack bound $$bound bytes)"; \
 	    sh tools/firmware/boot.sh 60 $(FWD)/demo-$$v.log $(FW_BOOT) $(FW_BOOT_PREFIX)$(FWD)/demo-$$v.$(FW_BOOT_FORMAT); st=$$?; \
-	    $(FWCHECK) --log $(FWD)/demo-$$v.log --halt-status $$st --stack-bound $$bound \
+	    $(FWCHECK) --log $(FWD)/demo-$$v.log --halt-status $$st --stack-bound $$bound $(FWD_PLACEMENT_CHECK) \
 	        --png $(FWD)/demo-$$v.png || exit 1; \
 	done
 	@echo "== boot $(TARGET) demo-fault.elf on $(FW_BOARD)"; \
@@ -143,7 +149,7 @@ FWCHECK_SRC := tools/firmware/fwcheck.cpp tools/firmware/fw_console.cpp
 FWCHECK_VSH_OBJ := $(BUILD)/host/libvshtools.a
 
 ifeq ($(TARGET),host)
-$(FWCHECK): $(FWCHECK_SRC) tools/firmware/fw_console.hpp tools/firmware/demo_scene.h tools/crosscheck/frame_scene.h \
+$(FWCHECK): $(FWCHECK_SRC) tools/firmware/fw_console.hpp tools/firmware/demo_scene.h tools/crosscheck/frame_scene.h port/vsh_placement.h \
             $(FWCHECK_VSH_OBJ) $(HOST_LIB)
 	$(CXX) $(CXXFLAGS_TOOL) -Itools/firmware $(FWCHECK_SRC) $(TOOL_LINK) -o $@
 

@@ -43,6 +43,19 @@ void read_size(const std::string &path, const std::string &text, uint32_t &w, ui
     h = number(path, text.substr(x + 1), 10);
 }
 
+// "key=0xADDRESS+BYTES".
+FwExtent read_extent(const std::string &path, const std::string &token, const std::string &key)
+{
+    const std::string v = field(path, token, key);
+    const size_t plus = v.find('+');
+    if (!starts_with(v, "0x") || plus == std::string::npos)
+        throw Error(path, "expected " + key + "=0xADDRESS+BYTES, got \"" + token + "\"");
+    FwExtent e;
+    e.address = number(path, v.substr(2, plus - 2), 16);
+    e.bytes = number(path, v.substr(plus + 1), 10);
+    return e;
+}
+
 void read_row(const std::string &path, FwConsole &c, std::istringstream &in, uint32_t &next_row)
 {
     std::string index, hex;
@@ -130,6 +143,20 @@ FwConsole read_fw_console(const std::string &path)
             c.stack_used = number(path, n, 10);
             c.stack_size = number(path, m, 10);
             c.stack_reported = true;
+        } else if (word == "placement") {
+            std::string way, tables, materials, voxels, colours, moved;
+            in >> way >> tables >> materials >> voxels >> colours >> moved;
+            if (c.has_placement)
+                throw Error(path, "a second placement line");
+            c.way = number(path, field(path, way, "way"), 10);
+            c.tables = read_extent(path, tables, "tables");
+            c.materials = read_extent(path, materials, "materials");
+            c.voxels = read_extent(path, voxels, "voxels");
+            c.colours = read_extent(path, colours, "colours");
+            if (!moved.empty() && moved != "moved")
+                throw Error(path, "placement line ends in \"" + moved + "\"");
+            c.streams_moved = moved == "moved";
+            c.has_placement = true;
         } else if (word == "exception") {
             c.exception = line;
         } else if (word == "halt") {

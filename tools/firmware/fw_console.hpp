@@ -12,6 +12,11 @@ struct FwFault {
     std::string what, got, expected;
 };
 
+// One placed buffer of the "placement" line: "name=0xADDRESS+BYTES".
+struct FwExtent {
+    uint32_t address = 0, bytes = 0;
+};
+
 struct FwConsole {
     std::string banner;                      // "demo <machine> tables=<rom|ram>"
     bool has_volume = false;
@@ -26,6 +31,10 @@ struct FwConsole {
     std::vector<uint8_t> image;              // image_w x image_h x 3, rows in order
     uint32_t stack_used = 0, stack_size = 0;
     bool stack_reported = false;
+    bool has_placement = false;              // the "placement ..." line (FW_DEMO_PLACED images)
+    uint32_t way = 0;
+    FwExtent tables, materials, voxels, colours;
+    bool streams_moved = false;              // a shade call's streams were not where the first call's were
     std::string exception;                   // the "exception ..." line, if any
     std::string failure;                     // a "demo failed: ..." line, if any
     bool ok = false;                         // "demo ok" seen

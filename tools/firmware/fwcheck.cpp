@@ -1,6 +1,6 @@
 // fwcheck.cpp - the host checker of the bare-metal demo: its frames against the host library's, bit for bit; the full frame as a PNG.
 //
-//   fwcheck --log LOG --halt-status N [--stack-bound B] [--png OUT.png] [--exception-at ADDR]
+//   fwcheck --log LOG --halt-status N [--stack-bound B] [--placement] [--png OUT.png] [--exception-at ADDR]
 //
 // A host program of its own (build/host/fwcheck, firmware.mk), linked with the host library and
 // the vsh tool's PNG writer.
@@ -9,7 +9,9 @@
 // halt 0, the three refused calls with the statuses they must return, the volume's kept voxels
 // and bytes, every frame's CRC-32, and the last frame in full, all equal to the host's.  The
 // bad-pointer build (--exception-at) must report the same refusals, then an exception whose
-// bad address is the given one, and halt with the exception status, never "demo ok".
+// bad address is the given one, and halt with the exception status, never "demo ok".  With
+// --placement (the R3000 images) the run must also report where it placed its material table,
+// tables and shade streams, and those addresses must follow port/vsh_placement.h's rule.
 #include <cstdio>
 #include <iostream>
 #include <vector>
@@ -22,6 +24,7 @@
 
 extern "C" {
 #include "demo_scene.h"
+#include "vsh_placement.h"
 }
 
 namespace vsh {
@@ -33,6 +36,7 @@ struct FwCheckOptions {
     std::string png;           // where to write the full frame (normal run)
     long stack_bound = -1;     // the static bound; the painted high-water mark must be within it
     std::string exception_at;  // the bad-pointer build: the address its exception must name
+    bool placement = false;    // require the placement line and check its addresses against the rule
 };
 
 constexpr int kExceptionStatus = 3; // BM_EXIT_EXCEPTION of port/baremetal/bm_runtime.h
@@ -76,7 +80,7 @@ HostDemo render_host_demo()
     h.workspace = static_cast<uint32_t>(need);
     for (uint32_t f = 0; f < FW_DEMO_FRAMES; ++f) {
         vsh_rle_stats stats;
-        require(fw_demo_frame(f, &shader, &view, &rle, workspace.data(), need, image.data(), &stats), "a frame");
+        require(fw_demo_frame(f, vsh_rle_span_shader, &shader, &view, &rle, workspace.data(), need, image.data(), &stats), "a frame");
         h.crc.push_back(fw_crc32(image.data(), image.size()));
     }
     h.shown = image;
@@ -128,6 +132,44 @@ void check_exception(const FwCheckOptions &o, const FwConsole &c)
     std::cout << "fwcheck: " << o.log << ": " << c.exception << ", halt " << c.halt_code << "\n";
 }
 
+// The rule of port/vsh_placement.h on the addresses the image reports: the material table just
+// before the tables in set space, and every byte the shade calls read and wrote in the window of
+// sets the two leave free.  Returns the summary for the pass line.
+std::string check_placement(const std::string &log, const FwConsole &c)
+{
+    if (!c.has_placement)
+        throw Error(log, "no placement line (an image built with FW_DEMO_PLACED=1 prints one)");
+    const uint32_t way = c.way;
+    if (way < VSH_PLACE_ALIGN || (way & (way - 1u)) != 0)
+        throw Error(log, "placement: way " + std::to_string(way) + " is not a power of two of at least 64");
+    const uintptr_t t = c.tables.address;
+    if (t % VSH_PLACE_ALIGN != 0)
+        throw Error(log, "placement: the tables at " + std::to_string(t) + " are not on a " +
+                             std::to_string(VSH_PLACE_ALIGN) + "-byte boundary (the rule colours in those units)");
+    const uint32_t m_at = vsh_place_offset(c.materials.address, t, way);
+    const uint32_t m_want = (0u - vsh_place_round(c.materials.bytes)) & (way - 1u);
+    if (m_at != m_want)
+        throw Error(log, "placement: the material table is at set offset " + std::to_string(m_at) +
+                             " from the tables, not " + std::to_string(m_want) + " (just before them)");
+    uint32_t begin = 0, length = 0;
+    if (!vsh_place_window(way, c.materials.bytes, c.tables.bytes, &begin, &length))
+        throw Error(log, "placement: material table and tables leave no window in a " + std::to_string(way) + " B way");
+    if (c.voxels.address == 0 || c.voxels.bytes == 0 || c.colours.bytes == 0)
+        throw Error(log, "placement: no shade call was seen");
+    if (c.streams_moved)
+        throw Error(log, "placement: the shade streams moved between calls (only the first call's were reported)");
+    for (const auto &[name, e] : {std::pair<const char *, FwExtent>{"voxels", c.voxels}, {"colours", c.colours}})
+        if (!vsh_place_in_window(e.address, e.bytes, t, begin, length, way))
+            throw Error(log, std::string("placement: the ") + name + " [set offset " +
+                                 std::to_string(vsh_place_offset(e.address, t, way)) + " + " + std::to_string(e.bytes) +
+                                 ") from the tables leave the window [" + std::to_string(begin) + " + " +
+                                 std::to_string(length) + ")");
+    return "placement checked (materials at -" + std::to_string(vsh_place_round(c.materials.bytes)) +
+           ", streams " + std::to_string(c.voxels.bytes) + " + " + std::to_string(c.colours.bytes) + " B in the " +
+           std::to_string(length) + " B window at +" + std::to_string(begin) + " of every " + std::to_string(way) +
+           " B from the tables)";
+}
+
 void check_demo(const FwCheckOptions &o, const FwConsole &c)
 {
     if (!c.failure.empty())
@@ -164,6 +206,7 @@ void check_demo(const FwCheckOptions &o, const FwConsole &c)
     if (o.stack_bound >= 0 && (!c.stack_reported || long(c.stack_used) > o.stack_bound))
         throw Error(o.log, "stack high-water mark " + std::to_string(c.stack_used) + " bytes above the static bound " +
                                std::to_string(o.stack_bound));
+    const std::string placed = o.placement ? check_placement(o.log, c) : std::string();
     if (!o.png.empty()) {
         RgbImage png(c.image_w, c.image_h);
         png.rgb = c.image;
@@ -183,7 +226,7 @@ void check_demo(const FwCheckOptions &o, const FwConsole &c)
             std::cout << " (" << uint64_t(double(ticks) * c.calibration_instructions / c.calibration_ticks + 0.5)
                       << " instructions)";
     }
-    std::cout << (o.png.empty() ? "" : ", PNG " + o.png) << "\n";
+    std::cout << (placed.empty() ? "" : ", " + placed) << (o.png.empty() ? "" : ", PNG " + o.png) << "\n";
 }
 
 void add_options(CLI::App *c, FwCheckOptions &o)
@@ -192,6 +235,8 @@ void add_options(CLI::App *c, FwCheckOptions &o)
     c->add_option("--halt-status", o.halt_status, "boot.sh's exit status: the image's \"halt N\"")->required();
     c->add_option("--stack-bound", o.stack_bound,
                   "The static stack bound in bytes: fail if the painted high-water mark is above it");
+    c->add_flag("--placement", o.placement,
+                "Require the placement line and check its addresses against port/vsh_placement.h's rule");
     c->add_option("--png", o.png, "Write the full frame here as a PNG (after every check passed)");
     c->add_option("--exception-at", o.exception_at,
                   "Check the bad-pointer build instead: its exception's bad address must be in this address's 4 KiB page (hex)");
