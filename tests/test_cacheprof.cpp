@@ -25,6 +25,10 @@ extern "C" {
 #include "cachesim/cacheprof_report.hpp"
 #include "image/plot.hpp"
 
+extern "C" {
+#include "vsh_placement.h"
+}
+
 using namespace vsh;
 
 namespace {
@@ -113,6 +117,61 @@ void test_aligned_layout_too_big(void **)
     }
 }
 
+// shipped (the firmware's carving, port/vsh_placement.h): tables @0 at a way boundary, the
+// materials at the next address past them at set offset -round_up(2056, 64) = -2112, i.e. 63424;
+// the streams in [33344, 63424): the aligned window translated by -2112, so no stream word shares a
+// set with resident data either.
+void test_shipped_layout(void **)
+{
+    const CacheConfig cache = geometry(65536, 4, 1);
+    const uint64_t stream = 100000;
+    const ArenaLayout s(Placement::shipped, cache, quarter_like(stream));
+    assert_int_equal(s.address(Region::tables, 0), 0);
+    assert_int_equal(s.address(Region::materials, 0), 65536 - 2112);
+    assert_int_equal(s.window_begin(), 33344);
+    assert_int_equal(s.window_end(), 65536 - 2112);
+    const ArenaLayout a(Placement::aligned, cache, quarter_like(stream));
+    assert_int_equal(a.window_end() - a.window_begin(), s.window_end() - s.window_begin());
+    for (Region r : {Region::voxels, Region::output})
+        for (uint64_t off = 0; off < stream; off += 4) {
+            const uint64_t set_offset = s.address(r, off) % 65536;
+            assert_true(set_offset >= 33344 && set_offset < 65536 - 2112);
+            // one translation in set space maps aligned onto shipped
+            assert_int_equal((a.address(r, off) + 65536 - 2112) % 65536, set_offset);
+        }
+    assert_int_equal((a.address(Region::materials, 0) + 65536 - 2112) % 65536, s.address(Region::materials, 0) % 65536);
+    assert_int_equal((a.address(Region::tables, 0) + 65536 - 2112) % 65536, s.address(Region::tables, 0) % 65536);
+}
+
+// The header's rule on its own: the window, the squeezed window, the carving helpers and the check.
+void test_placement_rule(void **)
+{
+    uint32_t begin = 0, length = 0;
+    assert_int_equal(vsh_place_round(1), 64);
+    assert_int_equal(vsh_place_round(64), 64);
+    assert_int_equal(vsh_place_window(65536, 8224, VSH_QUARTER_BYTES, &begin, &length), 1);
+    assert_int_equal(begin, 33344);                        // round_up(33282, 64)
+    assert_int_equal(length, 65536 - 8256 - 33344);        // 23936
+    assert_int_equal(vsh_place_window(65536, 8224, VSH_LUT_BYTES, &begin, &length), 0);
+    assert_int_equal(begin, 65536 - 8256 - 1024);          // the last 1 KiB before the materials
+    assert_int_equal(length, 1024);
+    assert_int_equal(vsh_place_window(1024, 0, 4096, &begin, &length), 0);
+    assert_int_equal(begin, 1024 - 256);                   // a quarter of a small way
+    assert_int_equal(length, 256);
+    const uintptr_t tables = 0x80123440u;                  // any set offset
+    const uintptr_t m = vsh_place_materials(0x80400004u, tables, 8224, 65536);
+    assert_true(m >= 0x80400004u && m < 0x80400004u + 65536);
+    assert_int_equal(vsh_place_offset(m, tables, 65536), 65536 - 8256);
+    const uintptr_t ws = vsh_place_stream_base(m + 8224, tables, 112, 33344, 65536);
+    assert_int_equal(vsh_place_offset(ws + 112, tables, 65536), 33344);
+    assert_true(vsh_place_in_window(ws + 112, 23936, tables, 33344, 23936, 65536));
+    assert_false(vsh_place_in_window(ws + 112, 23940, tables, 33344, 23936, 65536));   // one word too many
+    assert_false(vsh_place_in_window(ws + 108, 4, tables, 33344, 23936, 65536));       // one word before
+    assert_true(vsh_place_in_window(ws + 108, 0, tables, 33344, 23936, 65536));        // empty: in
+    // a window that wraps past the way's end
+    assert_true(vsh_place_in_window(tables + 65536 - 64, 128, tables, 65536 - 64, 1024, 65536));
+}
+
 // A hand-fed bank: regions by host address, per-region counts, distinct lines, the `other` region.
 void test_bank_accounting(void **)
 {
@@ -192,8 +251,8 @@ void test_quarter_compulsory_misses(void **)
     const LightSetup light = make_light({0.3, 0.5, 0.81}, "test");
     const std::vector<CacheConfig> caches = {geometry(65536, 4, 1), geometry(65536, 16, 1), geometry(262144, 4, 1)};
     const auto rows = profile_layout(sample, "quarter", light, 0, VSH_ONE_SIDED, tables, caches,
-                                     {Placement::naive, Placement::aligned});
-    assert_int_equal(rows.size(), 6);
+                                     {Placement::naive, Placement::aligned, Placement::shipped});
+    assert_int_equal(rows.size(), 9);
     for (const ProfileRow &r : rows) {
         assert_int_equal(r.accesses(), 5 * n); // voxel word, two table entries, material word, output store
         assert_int_equal(r.write_arounds(), n);
@@ -209,6 +268,12 @@ void test_quarter_compulsory_misses(void **)
     const ProfileRow &n4 = row_for(rows, Placement::naive, "64K-dm-4B-wt");
     assert_int_equal(fills(n4, Region::voxels), n);
     assert_true(fills(n4, Region::tables) + fills(n4, Region::materials) > n4.lines_touched);
+    // The firmware's carving is the aligned rule translated in set space: every region's fills equal.
+    for (const char *label : {"64K-dm-4B-wt", "64K-dm-16B-wt", "256K-dm-4B-wt"}) {
+        const ProfileRow &a = row_for(rows, Placement::aligned, label), &sh = row_for(rows, Placement::shipped, label);
+        for (size_t r = 0; r < region_count; ++r)
+            assert_int_equal(a.regions[r].fills, sh.regions[r].fills);
+    }
     // 256 KiB holds tables, materials and the whole stream: naive and aligned are both compulsory only.
     for (Placement p : {Placement::naive, Placement::aligned}) {
         const ProfileRow &big = row_for(rows, p, "256K-dm-4B-wt");
@@ -250,6 +315,16 @@ void test_trad_and_lut_streams(void **)
     assert_int_equal(l4.table_bytes, VSH_LUT_BYTES);
     assert_int_equal(l4.regions[index_of(Region::tables)].accesses(), 0);
     assert_int_equal(l4.regions[index_of(Region::lut)].loads, n);
+
+    // The 128 KiB LUT does not fit a 64 KiB way: both coloured placements squeeze the streams into
+    // the last 1 KiB before the materials, and still miss alike.
+    const auto lut_placed = profile_layout(sample, "lut", light, 0, VSH_ONE_SIDED, tables, {geometry(65536, 4, 1)},
+                                           {Placement::aligned, Placement::shipped});
+    const ProfileRow &la = row_for(lut_placed, Placement::aligned, "64K-dm-4B-wt");
+    const ProfileRow &ls = row_for(lut_placed, Placement::shipped, "64K-dm-4B-wt");
+    assert_true(la.misses() > n); // the LUT's lines conflict: more than the voxel stream's
+    for (size_t r = 0; r < region_count; ++r)
+        assert_int_equal(la.regions[r].fills, ls.regions[r].fills);
 }
 
 void test_base_cycles(void **)
@@ -366,7 +441,8 @@ int main()
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_naive_layout),           cmocka_unit_test(test_aligned_layout),
-        cmocka_unit_test(test_aligned_layout_too_big), cmocka_unit_test(test_bank_accounting),
+        cmocka_unit_test(test_aligned_layout_too_big), cmocka_unit_test(test_shipped_layout),
+        cmocka_unit_test(test_placement_rule),         cmocka_unit_test(test_bank_accounting),
         cmocka_unit_test(test_quarter_compulsory_misses), cmocka_unit_test(test_trad_and_lut_streams),
         cmocka_unit_test(test_base_cycles),            cmocka_unit_test(test_caches_and_summary),
         cmocka_unit_test(test_plot_png),

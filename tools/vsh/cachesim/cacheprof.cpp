@@ -9,13 +9,14 @@
 #include "base/error.hpp"
 
 extern "C" {
+#include "../../../port/vsh_placement.h"
 #include "volshade/tracemem.h"
 }
 
 namespace vsh {
 namespace {
 
-constexpr uint64_t region_align = 64; // the largest simulated line
+constexpr uint64_t region_align = VSH_PLACE_ALIGN; // the largest simulated line
 
 uint64_t round_up(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
 
@@ -50,7 +51,15 @@ bool is_resident(Region region)
     return region == Region::tables || region == Region::lut || region == Region::materials;
 }
 
-const char *placement_name(Placement placement) { return placement == Placement::naive ? "naive" : "aligned"; }
+const char *placement_name(Placement placement)
+{
+    switch (placement) {
+    case Placement::naive: return "naive";
+    case Placement::aligned: return "aligned";
+    case Placement::shipped: return "shipped";
+    }
+    return "?";
+}
 
 Placement parse_placement(const std::string &text, const std::string &option)
 {
@@ -58,7 +67,9 @@ Placement parse_placement(const std::string &text, const std::string &option)
         return Placement::naive;
     if (text == "aligned")
         return Placement::aligned;
-    throw Error(option, "unknown placement '" + text + "' (known: naive, aligned, both)");
+    if (text == "shipped")
+        return Placement::shipped;
+    throw Error(option, "unknown placement '" + text + "' (known: naive, aligned, shipped, both)");
 }
 
 ArenaLayout::ArenaLayout(Placement placement, const CacheConfig &cache, const RegionBytes &bytes)
@@ -85,22 +96,43 @@ ArenaLayout::ArenaLayout(Placement placement, const CacheConfig &cache, const Re
         return;
     }
 
-    for (Region r : {Region::materials, Region::tables, Region::lut})
-        place(r);
-    const uint64_t footprint = at;
-    const uint64_t min_window = way >= 4096 ? 1024 : way / 4;
-    if (footprint < way && way - footprint >= min_window) {
-        window_begin_ = footprint;
-        window_end_ = way;
+    // Both coloured placements follow port/vsh_placement.h: the material table just before the
+    // tables in set space, the streams in the window the two leave.  aligned: the materials at a
+    // way boundary (T = R).  shipped: the R3000 firmware's carving (tools/firmware/demo_main.c,
+    // its RAM variant) - the tables at a way boundary, the materials at the next address past
+    // them at set offset T - R (vsh_place_materials).
+    const uint64_t material_bytes = size(Region::materials);
+    const uint64_t table_bytes = size(Region::tables) + size(Region::lut); // one of the two is used
+    if (material_bytes > 0xffffffc0u || table_bytes > 0xffffffc0u)
+        throw Error("cacheprof", "a resident region of " + std::to_string(std::max(material_bytes, table_bytes))
+                                     + " B is beyond the placement rule's 32-bit sizes");
+    const uint32_t r_bytes = vsh_place_round(static_cast<uint32_t>(material_bytes));
+    uint32_t rel_begin = 0, length = 0;
+    const bool fits = vsh_place_window(static_cast<uint32_t>(way), static_cast<uint32_t>(material_bytes),
+                                       static_cast<uint32_t>(table_bytes), &rel_begin, &length) != 0;
+    uint64_t tables_at = 0, footprint_end = 0;
+    if (placement == Placement::aligned) {
+        for (Region r : {Region::materials, Region::tables, Region::lut})
+            place(r);
+        tables_at = material_bytes ? r_bytes : 0;
+        footprint_end = at;
     } else {
-        window_begin_ = way - min_window;
-        window_end_ = way;
+        tables_at = 0;
+        for (Region r : {Region::tables, Region::lut})
+            place(r);
+        Part &m = parts_[index_of(Region::materials)];
+        m.base = vsh_place_materials(static_cast<uintptr_t>(at), static_cast<uintptr_t>(tables_at),
+                                     static_cast<uint32_t>(material_bytes), static_cast<uint32_t>(way));
+        footprint_end = material_bytes ? round_up(m.base + material_bytes, region_align) : at;
     }
-    const uint64_t half = (window_end_ - window_begin_) / 2;
+    // The window within a way, absolute: it may run past the way's end (a wrap), kept as one range.
+    window_begin_ = (tables_at + rel_begin) % way;
+    window_end_ = window_begin_ + length;
+    const uint64_t half = length / 2;
     const uint32_t chunk_shift = std::max<uint32_t>(log2_floor(half), half >= region_align ? 6u : 2u);
     const uint64_t chunk = uint64_t{1} << chunk_shift;
     const uint32_t stride_shift = log2_floor(way);
-    const uint64_t origin = std::max(round_up(footprint, way), way);
+    const uint64_t origin = std::max(round_up(footprint_end, way), way);
 
     Part &voxels = parts_[index_of(Region::voxels)];
     voxels.base = origin + window_begin_;
@@ -114,11 +146,21 @@ ArenaLayout::ArenaLayout(Placement placement, const CacheConfig &cache, const Re
     const uint64_t output_chunks = (size(Region::output) + chunk - 1) / chunk;
     parts_[index_of(Region::other)].base = origin + (voxel_chunks + output_chunks + 1) * way + (uint64_t{1} << 44);
 
-    const bool fits = window_begin_ == footprint;
-    description_ = "materials @0, tables/LUT @" + std::to_string(size(Region::materials) ? round_up(size(Region::materials), region_align) : 0)
-                 + ", resident " + std::to_string(footprint) + " B; streams in [" + std::to_string(window_begin_) + ", "
-                 + std::to_string(window_end_) + ") of every " + std::to_string(way) + " B" + (fits ? "" : " (resident data does not fit: streams squeezed into the last " + std::to_string(min_window) + " B)")
-                 + ", " + std::to_string(chunk) + " B chunks";
+    const uint64_t footprint = uint64_t{r_bytes} + round_up(table_bytes, region_align);
+    const std::string squeezed = fits ? "" : " (resident data does not fit: streams squeezed into the last "
+                                                 + std::to_string(vsh_place_min_window(static_cast<uint32_t>(way)))
+                                                 + " B" + (placement == Placement::shipped ? " before the materials)" : ")");
+    const std::string streams = "streams in [" + std::to_string(window_begin_) + ", " + std::to_string(window_end_)
+                              + ") of every " + std::to_string(way) + " B" + squeezed + ", " + std::to_string(chunk)
+                              + " B chunks";
+    if (placement == Placement::aligned)
+        description_ = "materials @0, tables/LUT @" + std::to_string(tables_at) + ", resident " + std::to_string(footprint)
+                     + " B; " + streams;
+    else
+        description_ = "firmware's carving: tables/LUT @0, materials @"
+                     + std::to_string(parts_[index_of(Region::materials)].base) + " (set offset "
+                     + std::to_string(parts_[index_of(Region::materials)].base % way) + "), resident "
+                     + std::to_string(footprint) + " B; " + streams;
 }
 
 SimulatorBank::SimulatorBank(const KernelMemory &memory, const std::vector<CacheConfig> &caches,

@@ -16,6 +16,11 @@
 //            get a power-of-two chunk of half the window (at least 64 B), and chunk k of a stream
 //            lies at k * W past the stream's origin - a coloured layout: shading span by span,
 //            the spans' voxel and output words never map onto a table line.
+//   shipped  the R3000 firmware's carving (tools/firmware/demo_main.c): the same rule
+//            (port/vsh_placement.h) computed by the functions the firmware calls - tables at a
+//            way boundary, the material table at the next address at set offset -R, the
+//            streams in the same window relative to the tables.  A translation of aligned by
+//            -R in set space, so a cold cache misses exactly as often on both.
 #pragma once
 
 #include <array>
@@ -39,9 +44,9 @@ inline size_t index_of(Region r) { return static_cast<size_t>(r); }
 // Regions that stay resident if they fit (tables, lut, materials), as opposed to the streams.
 bool is_resident(Region region);
 
-enum class Placement : uint8_t { naive, aligned };
+enum class Placement : uint8_t { naive, aligned, shipped };
 const char *placement_name(Placement placement);
-Placement parse_placement(const std::string &text, const std::string &option); // naive | aligned
+Placement parse_placement(const std::string &text, const std::string &option); // naive | aligned | shipped
 
 using RegionBytes = std::array<uint64_t, region_count>;
 

@@ -306,6 +306,10 @@ VolumeFigures measure_host(const Scene &scene, const HostSetup &setup)
                 k.misses16_naive = it->second;
             if (const auto it = m.aligned16.find(k.name); it != m.aligned16.end())
                 k.misses16_aligned = it->second;
+            if (const auto it = m.shipped.find(k.name); it != m.shipped.end())
+                k.misses_shipped = it->second;
+            if (const auto it = m.shipped16.find(k.name); it != m.shipped16.end())
+                k.misses16_shipped = it->second;
         }
     }
 

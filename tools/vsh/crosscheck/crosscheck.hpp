@@ -75,6 +75,7 @@ struct KernelFigures {
     // Data-cache misses per voxel from the cache simulator (crosscheck_cache.hpp), per placement.
     std::optional<double> misses_naive, misses_aligned;
     std::optional<double> misses16_naive, misses16_aligned; // the same cache with 16-byte lines
+    std::optional<double> misses_shipped, misses16_shipped; // the R3000 firmware's placement (cacheprof.hpp)
 };
 
 struct VolumeFigures {

@@ -19,7 +19,7 @@ CacheMisses simulate_r3000_misses(const Scene &scene, const LightSetup &light, v
     CacheConfig r3000_16 = r3000;
     r3000_16.line_bytes = 16;
     const std::vector<CacheConfig> caches = {r3000, r3000_16};
-    const std::vector<Placement> placements = {Placement::naive, Placement::aligned};
+    const std::vector<Placement> placements = {Placement::naive, Placement::aligned, Placement::shipped};
 
     CacheMisses m;
     m.cache = r3000.describe();
@@ -32,11 +32,11 @@ CacheMisses simulate_r3000_misses(const Scene &scene, const LightSetup &light, v
         if (std::find(known.begin(), known.end(), k) == known.end())
             continue;
         for (const ProfileRow &row : profile_layout(sample, k, light, 0, sides, tables, caches, placements)) {
-            const bool naive = row.placement == Placement::naive;
-            if (row.cache.line_bytes == 16)
-                (naive ? m.naive16 : m.aligned16)[k] = row.misses_per_voxel();
-            else
-                (naive ? m.naive : m.aligned)[k] = row.misses_per_voxel();
+            const bool b16 = row.cache.line_bytes == 16;
+            std::map<std::string, double> &into = row.placement == Placement::naive     ? (b16 ? m.naive16 : m.naive)
+                                                : row.placement == Placement::aligned ? (b16 ? m.aligned16 : m.aligned)
+                                                                                      : (b16 ? m.shipped16 : m.shipped);
+            into[k] = row.misses_per_voxel();
         }
     }
     return m;

@@ -22,6 +22,7 @@ struct CacheMisses {
     std::string sampling; // which slices were shaded
     std::map<std::string, double> naive, aligned; // per kernel, per placement (cacheprof.hpp)
     std::map<std::string, double> naive16, aligned16; // the same with 16-byte lines
+    std::map<std::string, double> shipped, shipped16; // the firmware's placement (port/vsh_placement.h's carving)
 };
 
 // Kernels the simulator has no traced build of are left out of the maps.

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "base/text_table.hpp"
+#include "cachesim/cacheprof.hpp"
 #include "crosscheck/crosscheck_json.hpp"
 
 namespace vsh {
@@ -56,17 +57,21 @@ double stream_cycles(const KernelFigures &k, const r3000::CostModel &m)
     return traced(&k) ? r3000::with_misses(core_cycles(k), k.input_words, m) : nan;
 }
 
-// Core cycles plus the cache simulator's misses (naive placement, or aligned).
-double sim_cycles(const KernelFigures &k, const r3000::CostModel &m, bool aligned = false)
+// Core cycles plus the cache simulator's misses (naive placement, aligned, or the firmware's: shipped).
+double sim_cycles(const KernelFigures &k, const r3000::CostModel &m, Placement p = Placement::naive)
 {
-    const std::optional<double> &misses = aligned ? k.misses_aligned : k.misses_naive;
+    const std::optional<double> &misses = p == Placement::aligned   ? k.misses_aligned
+                                        : p == Placement::shipped ? k.misses_shipped
+                                                                  : k.misses_naive;
     return traced(&k) && misses ? r3000::with_misses(core_cycles(k), *misses, m) : nan;
 }
 
 // Core cycles plus the simulator's misses with 16-byte lines, each a 4-word block refill.
-double sim16_cycles(const KernelFigures &k, const r3000::CostModel &m, bool aligned = false)
+double sim16_cycles(const KernelFigures &k, const r3000::CostModel &m, Placement p = Placement::naive)
 {
-    const std::optional<double> &misses = aligned ? k.misses16_aligned : k.misses16_naive;
+    const std::optional<double> &misses = p == Placement::aligned   ? k.misses16_aligned
+                                        : p == Placement::shipped ? k.misses16_shipped
+                                                                  : k.misses16_naive;
     return traced(&k) && misses ? core_cycles(k) + *misses * r3000::fill_penalty(16, m) : nan;
 }
 
@@ -229,13 +234,14 @@ void print_times(std::ostream &out, const VolumeFigures &v, const RunInfo &info)
     out << "3. Time per voxel: host (median of " << info.runs << " runs, [min - max]); modelled R3000 from the dynamic "
            "MIPS I trace (r3000_model.hpp): core = no cache miss; +misses = the cache simulator's misses";
     if (!v.cache.empty())
-        out << " (" << v.cache << ", cold, " << v.cache_sampling << "; naive placement, aligned in brackets)";
+        out << " (" << v.cache << ", cold, " << v.cache_sampling
+            << "; naive placement, aligned in brackets, shipped = the R3000 firmware's placement)";
     out << " x " << info.model.miss_penalty << " cycles; 16B = the same cache with 16-byte lines, a miss a 4-word "
            "block refill of "
         << r3000::fill_penalty(16, info.model) << " cycles (" << info.model.miss_penalty << " + 3 x "
         << info.model.refill_word << "); +stream = one assumed miss per streamed input word\n";
     TextTable t({"kernel", "host ns", "[min - max]", "instr", "loads", "nops", "stalls", "R3000 core", "misses",
-                 "R3000 +misses", "16B misses", "R3000 16B", "+stream", "us @40MHz"});
+                 "R3000 +misses", "16B misses", "R3000 16B", "shipped", "16B shipped", "+stream", "us @40MHz"});
     for (const KernelFigures &k : v.kernels) {
         const bool tr = traced(&k);
         const TraceCounts &c = k.dynamic.trace;
@@ -245,9 +251,10 @@ void print_times(std::ostream &out, const VolumeFigures &v, const RunInfo &info)
         t.add({k.name, fixed(k.host_ns.median, 3), "[" + fixed(k.host_ns.min, 3) + " - " + fixed(k.host_ns.max, 3) + "]",
                tr ? fixed(k.dynamic.per_unit(c.instructions), 2) : "-", tr ? fixed(k.dynamic.per_unit(c.loads), 2) : "-",
                tr ? fixed(k.dynamic.per_unit(c.nops), 2) : "-", tr ? fixed(k.dynamic.per_unit(c.stall_cycles), 2) : "-",
-               num(core_cycles(k), 2), misses, with_aligned(sim_cycles(k, info.model), sim_cycles(k, info.model, true), 2),
+               num(core_cycles(k), 2), misses, with_aligned(sim_cycles(k, info.model), sim_cycles(k, info.model, Placement::aligned), 2),
                k.misses16_naive ? with_aligned(*k.misses16_naive, k.misses16_aligned.value_or(nan), 3) : "-",
-               with_aligned(sim16_cycles(k, info.model), sim16_cycles(k, info.model, true), 2),
+               with_aligned(sim16_cycles(k, info.model), sim16_cycles(k, info.model, Placement::aligned), 2),
+               num(sim_cycles(k, info.model, Placement::shipped), 2), num(sim16_cycles(k, info.model, Placement::shipped), 2),
                num(stream_cycles(k, info.model), 2),
                num(modelled(k, info.model) / info.model.clock_mhz, 3)});
     }
@@ -581,15 +588,19 @@ void write_json(std::ostream &out, const RunInfo &info, const std::vector<Volume
             j.field("r3000_cycles_per_voxel", modelled(k, info.model));
             j.field("r3000_cycles_per_voxel_core", core_cycles(k));
             j.field("r3000_cycles_per_voxel_sim_naive", sim_cycles(k, info.model));
-            j.field("r3000_cycles_per_voxel_sim_aligned", sim_cycles(k, info.model, true));
+            j.field("r3000_cycles_per_voxel_sim_aligned", sim_cycles(k, info.model, Placement::aligned));
             j.field("r3000_cycles_per_voxel_sim16_naive", sim16_cycles(k, info.model));
-            j.field("r3000_cycles_per_voxel_sim16_aligned", sim16_cycles(k, info.model, true));
+            j.field("r3000_cycles_per_voxel_sim16_aligned", sim16_cycles(k, info.model, Placement::aligned));
+            j.field("r3000_cycles_per_voxel_sim_shipped", sim_cycles(k, info.model, Placement::shipped));
+            j.field("r3000_cycles_per_voxel_sim16_shipped", sim16_cycles(k, info.model, Placement::shipped));
             j.field("r3000_cycles_per_voxel_stream", stream_cycles(k, info.model));
             j.field("r3000_misses_source", k.misses_naive ? "cache simulator" : "stream assumption");
             j.key("dcache_misses_per_voxel_naive").value(k.misses_naive);
             j.key("dcache_misses_per_voxel_aligned").value(k.misses_aligned);
             j.key("dcache16_misses_per_voxel_naive").value(k.misses16_naive);
             j.key("dcache16_misses_per_voxel_aligned").value(k.misses16_aligned);
+            j.key("dcache_misses_per_voxel_shipped").value(k.misses_shipped);
+            j.key("dcache16_misses_per_voxel_shipped").value(k.misses16_shipped);
             j.field("input_words_per_voxel", k.input_words);
             j.key("trace");
             json_counts(j, k.dynamic);

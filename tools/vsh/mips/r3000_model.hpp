@@ -19,7 +19,9 @@
 //              The misses per voxel come from issue 8's cache simulator (cacheprof.hpp), replaying
 //              each kernel's exact loads and stores through the R3000 port's cache (64 KiB direct-
 //              mapped, 4-byte lines, write-through, no write-allocate), cold at the start; "naive"
-//              placement (regions back to back) is the headline, "aligned" is reported beside it.
+//              placement (regions back to back) is the headline, "aligned" is reported beside it,
+//              and "shipped", the R3000 demo firmware's own carving by port/vsh_placement.h (the
+//              aligned rule translated in set space, so its misses equal aligned's).
 //              Without the simulator (--no-cache-sim) the estimate is one miss per word of voxel
 //              input streamed in (one-word lines: each new input word misses once), table and
 //              material lookups assumed to hit.  Stores go through the write buffer (4 entries) and
