@@ -147,6 +147,9 @@ endif
 FWCHECK     := $(BUILD)/host/fwcheck
 FWCHECK_SRC := tools/firmware/fwcheck.cpp tools/firmware/fw_console.cpp
 FWCHECK_VSH_OBJ := $(BUILD)/host/libvshtools.a
+# TOOL_LINK names the variant archive too (tools/variant/variant.mk, included before this file):
+# without it as a prerequisite a fresh tree's first firmware-boot fails to link fwcheck.
+FWCHECK_VSH_OBJ += $(VARIANT_HOST_LIB)
 
 ifeq ($(TARGET),host)
 $(FWCHECK): $(FWCHECK_SRC) tools/firmware/fw_console.hpp tools/firmware/demo_scene.h tools/crosscheck/frame_scene.h port/vsh_placement.h \
