@@ -94,6 +94,7 @@ static inline void sse2_store_words(uint32_t *out, const unsigned char *base, __
 
 static void levels_sse2(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
 {
+    const uint16_t *levels = s->lut_levels; /* local: the stores to out cannot reload it */
     const unsigned char *base = (const unsigned char *)(const void *)s->materials;
     const __m128i code_mask = _mm_set1_epi32(0xFFFF);
     const __m128i row_mask = _mm_set1_epi32((int)(s->material_mask << 2));
@@ -102,7 +103,7 @@ static void levels_sse2(const vsh_shader *s, const uint32_t *in, uint32_t *out, 
         const __m128i w = _mm_loadu_si128((const __m128i *)(const void *)(in + i));
         const __m128i keep = _mm_andnot_si128(sse2_flat(w), code_mask);
         const __m128i row4 = _mm_and_si128(_mm_srli_epi32(w, VSH_VOXEL_MATERIAL_SHIFT - 2), row_mask);
-        const __m128i level = _mm_and_si128(sse2_entries(s->lut_levels, w), keep);
+        const __m128i level = _mm_and_si128(sse2_entries(levels, w), keep);
         sse2_store_words(out + i, base, _mm_add_epi32(_mm_add_epi32(_mm_slli_epi32(row4, VSH_OPT_NL_BITS), row4), level));
     }
     levels_tail(s, in + i, out + i, n - i);
@@ -152,6 +153,11 @@ void vshi_kernel_lut_sse2(const vsh_shader *s, const uint32_t *in, uint32_t *out
 
 #define VSHI_AVX2 __attribute__((target("avx2")))
 
+/* avx2_clean: each AVX2 loop ends with vzeroupper itself.  GCC 12 leaves it
+ * out before a tail call (levels_avx2's jump to levels_tail), and dirty upper
+ * halves make every later legacy-SSE instruction of the program (the SSE2
+ * loop, the floor, libm) slow: measured 3-4x on lut_sse2 in the same run. */
+
 /* The 32 bits at byte 2 * code' of `table`, code' = code except 0xFFFF ->
  * 0xFFFE; `last` gets all ones in the lanes where code was 0xFFFF (their
  * entry is the high half). */
@@ -171,6 +177,7 @@ static VSHI_AVX2 VSH_ALWAYS_INLINE __m256i avx2_flat(__m256i w)
 
 static VSHI_AVX2 void levels_avx2(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
 {
+    const uint16_t *levels = s->lut_levels;
     const int *base = (const int *)(const void *)s->materials;
     const __m256i code_mask = _mm256_set1_epi32(0xFFFF);
     const __m256i sixteen = _mm256_set1_epi32(16);
@@ -179,13 +186,14 @@ static VSHI_AVX2 void levels_avx2(const vsh_shader *s, const uint32_t *in, uint3
     for (; i + 8u <= n; i += 8u) {
         const __m256i w = _mm256_loadu_si256((const __m256i *)(const void *)(in + i));
         __m256i last;
-        const __m256i pairs = avx2_pairs(s->lut_levels, w, &last);
+        const __m256i pairs = avx2_pairs(levels, w, &last);
         const __m256i keep = _mm256_andnot_si256(avx2_flat(w), code_mask);
         const __m256i level = _mm256_and_si256(_mm256_srlv_epi32(pairs, _mm256_and_si256(last, sixteen)), keep);
         const __m256i row4 = _mm256_and_si256(_mm256_srli_epi32(w, VSH_VOXEL_MATERIAL_SHIFT - 2), row_mask);
         const __m256i off = _mm256_add_epi32(_mm256_add_epi32(_mm256_slli_epi32(row4, VSH_OPT_NL_BITS), row4), level);
         _mm256_storeu_si256((__m256i *)(void *)(out + i), _mm256_i32gather_epi32(base, off, 1));
     }
+    _mm256_zeroupper(); /* see avx2_clean */
     levels_tail(s, in + i, out + i, n - i);
 }
 
@@ -216,6 +224,7 @@ static VSHI_AVX2 VSH_ALWAYS_INLINE void lut_avx2(const vsh_shader *s, const uint
         x = _mm256_add_epi32(_mm256_add_epi32(_mm256_slli_epi32(row, VSH_OPT_NL_BITS), row), x);
         _mm256_storeu_si256((__m256i *)(void *)(out + i), _mm256_i32gather_epi32(base, x, 4));
     }
+    _mm256_zeroupper(); /* see avx2_clean */
     lut_tail(s, in + i, out + i, n - i, two_sided);
 }
 

@@ -1,5 +1,7 @@
-// volshade_methods.cpp - the floors and volshade's kernels (trad_float, trad_fixed, paper768, paper128, quarter, lut, lut_levels, and the reference loops *_ref) as Methods.
+// volshade_methods.cpp - the floors and volshade's kernels (trad_float, trad_fixed, paper768, paper128, quarter, lut, lut_levels, the reference loops *_ref, the x86 SIMD loops *_sse2 / *_avx2) as Methods.
 #include <algorithm>
+
+#include "../../src/host/kernel_lut_x86.h"
 
 #include "floor_pass.hpp"
 #include "lookup_floor.hpp"
@@ -162,6 +164,23 @@ const TableSpec table_specs[] = {
     {"lut_ref", VSH_KERNEL_LUT, lut_source_layout, vsh_kernel_lut_ref, "reference loop of lut", false},
 };
 
+#if defined(VSHI_HAVE_LUT_X86)
+// The LUT kernel's x86-64 SIMD loops (src/host/kernel_lut_x86.c), beside the scalar ones: same bits.
+const TableSpec sse2_specs[] = {
+    {"lut_sse2", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_sse2,
+     "lut, 4 voxels per step: index arithmetic in SSE2, the LUT and material loads scalar (pextrw / pinsrw, movd)",
+     false},
+    {"lut_levels_sse2", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_sse2,
+     "lut_levels, 4 voxels per step: index arithmetic in SSE2, the level and material loads scalar", true},
+};
+const TableSpec avx2_specs[] = {
+    {"lut_avx2", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_avx2,
+     "lut, 8 voxels per step in AVX2: LUT entries and material words by vpgatherdd", false},
+    {"lut_levels_avx2", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_avx2,
+     "lut_levels, 8 voxels per step in AVX2: level entries and material words by vpgatherdd", true},
+};
+#endif
+
 const TableSpec lookup_floor_spec = {
     "lookup_floor", VSH_KERNEL_LUT, lut_source_layout, lookup_floor_kernel,
     "loads the packed voxel, its entry of lut_levels' 65,536-entry offset table, the material word at that offset "
@@ -237,6 +256,13 @@ std::vector<std::unique_ptr<Method>> make_volshade_methods(const BenchVolume &vo
     out.push_back(std::make_unique<TradFixedMethod>(volume));
     for (const TableSpec &spec : table_specs)
         out.push_back(std::make_unique<TableMethod>(volume, tables, spec));
+#if defined(VSHI_HAVE_LUT_X86)
+    for (const TableSpec &spec : sse2_specs)
+        out.push_back(std::make_unique<TableMethod>(volume, tables, spec));
+    if (vshi_lut_x86_has_avx2()) // a CPU without AVX2 runs no AVX2 method (the report then has no such row)
+        for (const TableSpec &spec : avx2_specs)
+            out.push_back(std::make_unique<TableMethod>(volume, tables, spec));
+#endif
     return out;
 }
 
