@@ -1,4 +1,4 @@
-/* test_lut_simd.c - the LUT kernel's SSE2 / AVX2 loops (src/host/kernel_lut_x86.c) word for word against the scalar vsh_kernel_lut. */
+/* test_lut_simd.c - the LUT kernel's SSE2 / AVX2 loops (src/host/kernel_lut_x86.c) word for word against a scalar oracle and vsh_kernel_lut_ref. */
 #define _DEFAULT_SOURCE /* MAP_ANONYMOUS */
 #include "support/fixture.h"
 #include "support/testutil.h"
@@ -146,23 +146,47 @@ static void make_shader(vsh_shader *sh, unsigned mt, vsh_sides sides, int levels
     assert_int_equal(vsh_shader_set_light(sh, fx_light(phi, theta)), VSH_OK);
 }
 
+/* The scalar oracle, shade.h's contract voxel by voxel from the shader's own tables: with a level
+ * table its byte offset (0 for magnitude 0) into the material row; without, the LUT's N.L clamped,
+ * sided, 0 for magnitude 0, rounded to a level.  Independent of the library's kernels, so it stays
+ * a check when vsh_kernel_lut itself calls the SIMD loop. */
+static void oracle(const vsh_shader *sh, const uint32_t *in, uint32_t *out, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        const uint32_t w = in[i], code = w & 0xFFFFu, row = vsh_voxel_material(w) & sh->material_mask;
+        uint32_t level = 0;
+        if (vsh_voxel_magnitude(w) != 0u)
+            level = sh->lut_levels != NULL ? sh->lut_levels[code] / 4u
+                                           : fx_level(fx_sided(fx_clamp_q14(sh->lut[code]), sh->sides));
+        out[i] = sh->materials[row * VSH_NL_LEVELS + level];
+    }
+}
+
 static void expect_same(const uint32_t *in, const uint32_t *ref, const uint32_t *out, size_t n, const char *path,
                         const char *what)
 {
     size_t i;
     for (i = 0; i < n; ++i)
         if (ref[i] != out[i])
-            fail_msg("%s, %s: voxel %zu (word 0x%08x): scalar 0x%08x, SIMD 0x%08x", path, what, i, (unsigned)in[i],
+            fail_msg("%s, %s: voxel %zu (word 0x%08x): expected 0x%08x, got 0x%08x", path, what, i, (unsigned)in[i],
                      (unsigned)ref[i], (unsigned)out[i]);
 }
 
-/* Whole sets, then spans of 0..33 voxels from unaligned starts with guard words around the output. */
-static void compare(const vsh_shader *sh, kernel_fn fn, const char *path, const char *what, int spans)
+/* Whole sets, then spans of 0..33 voxels from unaligned starts with guard words around the output.
+ * Against the oracle; with the library's own tables (not random ones) also against the scalar
+ * reference loop vsh_kernel_lut_ref, which reads the LUT only. */
+static void compare(const vsh_shader *sh, kernel_fn fn, const char *path, const char *what, int spans, int real)
 {
     char label[160];
     size_t s, start, len;
     for (s = 0; s < NSETS; ++s) {
-        vsh_kernel_lut(sh, g.in[s], g.ref, g.n[s]);
+        oracle(sh, g.in[s], g.ref, g.n[s]);
+        if (real) {
+            vsh_kernel_lut_ref(sh, g.in[s], g.out, g.n[s]);
+            snprintf(label, sizeof label, "%s, %s: the oracle against vsh_kernel_lut_ref", what, set_names[s]);
+            expect_same(g.in[s], g.ref, g.out, g.n[s], "scalar", label);
+        }
         memset(g.out, 0, g.n[s] * 4u);
         fn(sh, g.in[s], g.out, g.n[s]);
         snprintf(label, sizeof label, "%s, %s", what, set_names[s]);
@@ -170,7 +194,7 @@ static void compare(const vsh_shader *sh, kernel_fn fn, const char *path, const 
     }
     if (!spans)
         return;
-    vsh_kernel_lut(sh, g.in[SET_RANDOM], g.ref, NV);
+    oracle(sh, g.in[SET_RANDOM], g.ref, NV);
     for (start = 0; start < 40u; start += (start < 9u ? 1u : 13u))
         for (len = 0; len <= 33u; ++len) {
             size_t i;
@@ -205,7 +229,7 @@ static void check_path(kernel_fn fn, const char *path)
                     snprintf(what, sizeof what, "%s %u materials %s-sided light (%u, %u)", lv ? "lut_levels" : "lut",
                              (unsigned)g.n_materials[mt], sd ? "two" : "one", (unsigned)lights[l][0],
                              (unsigned)lights[l][1]);
-                    compare(&sh, fn, path, what, l == NL - 1u);
+                    compare(&sh, fn, path, what, l == NL - 1u, 1);
                 }
                 /* the light stays set; the tables are overwritten behind the shader's back */
                 if (lv) {
@@ -221,7 +245,7 @@ static void check_path(kernel_fn fn, const char *path)
                 }
                 snprintf(what, sizeof what, "%s %u materials %s-sided, random table", lv ? "lut_levels" : "lut",
                          (unsigned)g.n_materials[mt], sd ? "two" : "one");
-                compare(&sh, fn, path, what, 1);
+                compare(&sh, fn, path, what, 1, 0);
             }
 }
 
@@ -241,11 +265,10 @@ static void test_avx2(void **state)
     check_path(vshi_kernel_lut_avx2, "avx2");
 }
 
-/* The run-time pick: whichever loop it takes on this CPU gives the scalar bits. */
+/* The pick (the loop vsh_kernel_lut would call) gives the scalar bits. */
 static void test_pick(void **state)
 {
     (void)state;
-    print_message("vshi_kernel_lut_x86 picks %s on this CPU\n", vshi_lut_x86_has_avx2() ? "AVX2" : "SSE2");
     check_path(vshi_kernel_lut_x86, "x86 pick");
 }
 

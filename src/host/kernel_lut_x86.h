@@ -13,8 +13,9 @@
  *   vshi_kernel_lut_avx2   8 voxels per step: the arithmetic in AVX2 and both
  *                          loads as _mm256_i32gather_epi32; only on a CPU with
  *                          AVX2 (vshi_lut_x86_has_avx2)
- *   vshi_kernel_lut_x86    the pick at run time: AVX2 when the CPU has it,
- *                          else SSE2
+ *   vshi_kernel_lut_x86    the pick, by what measured fastest: the SSE2 loop
+ *                          on every x86-64 (AVX2 measured slower than SSE2 on
+ *                          Zen 4 with and without the level table)
  */
 #ifndef VSH_KERNEL_LUT_X86_H
 #define VSH_KERNEL_LUT_X86_H

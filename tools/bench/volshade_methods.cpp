@@ -179,6 +179,12 @@ const TableSpec avx2_specs[] = {
     {"lut_levels_avx2", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_avx2,
      "lut_levels, 8 voxels per step in AVX2: level entries and material words by vpgatherdd", true},
 };
+// The pick between them (vshi_kernel_lut_x86: SSE2, what measured fastest), as vsh_kernel_lut would call it.
+const TableSpec pick_specs[] = {
+    {"lut_x86", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_x86, "lut through the x86 pick (SSE2)", false},
+    {"lut_levels_x86", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_x86,
+     "lut_levels through the x86 pick (SSE2)", true},
+};
 #endif
 
 const TableSpec lookup_floor_spec = {
@@ -262,6 +268,8 @@ std::vector<std::unique_ptr<Method>> make_volshade_methods(const BenchVolume &vo
     if (vshi_lut_x86_has_avx2()) // a CPU without AVX2 runs no AVX2 method (the report then has no such row)
         for (const TableSpec &spec : avx2_specs)
             out.push_back(std::make_unique<TableMethod>(volume, tables, spec));
+    for (const TableSpec &spec : pick_specs)
+        out.push_back(std::make_unique<TableMethod>(volume, tables, spec));
 #endif
     return out;
 }
