@@ -9,6 +9,11 @@
  * takes the bin it falls in.  A gradient along the z axis (rho = 0) is coded
  * exactly: phi 0 or 255, theta 0, and so are the three phi bin edges an
  * integer vector can hit.  Binary angles are kept in uint32.
+ * With VSH_OPT_ZERO_CODE = 1 vsh_encode_gradient keeps normal code 0 (phi 0,
+ * theta 0) for the zero gradient alone: a gradient that would get it takes
+ * theta 1 or 255, the side its azimuth lies on (the +z axis: theta 1).  Lights
+ * and view directions (light.c) stay on the whole grid: vshi_encode_direction
+ * with reserve_zero 0.
  */
 #include "volshade/normalize.h"
 #include "cordic.h"
@@ -58,6 +63,12 @@ static uint32_t phi_code(uint32_t brad)
 vsh_status vsh_encode_gradient(const int32_t g[3], uint32_t mag_shift,
                                uint32_t *magnitude, uint32_t *phi, uint32_t *theta)
 {
+    return vshi_encode_direction(g, mag_shift, magnitude, phi, theta, VSH_OPT_ZERO_CODE);
+}
+
+vsh_status vshi_encode_direction(const int32_t g[3], uint32_t mag_shift, uint32_t *magnitude, uint32_t *phi,
+                                 uint32_t *theta, int reserve_zero)
+{
     uint32_t ax, ay, az, m;
     int32_t s, st, x, y, z, rho_k, len_k2;
     uint32_t theta_brad, phi_brad;
@@ -81,7 +92,7 @@ vsh_status vsh_encode_gradient(const int32_t g[3], uint32_t mag_shift,
         }
         *magnitude = magnitude_code(az, 0, mag_shift);
         *phi = g[2] > 0 ? 0u : 255u;
-        *theta = 0u;
+        *theta = (reserve_zero && g[2] > 0) ? 1u : 0u; /* code 0 reserved: any phi-0 code is as near */
         return VSH_OK;
     }
 
@@ -114,6 +125,8 @@ vsh_status vsh_encode_gradient(const int32_t g[3], uint32_t mag_shift,
         *phi = 128u;
     else if ((uint64_t)ax * ax + (uint64_t)ay * ay == (uint64_t)az * az)
         *phi = g[2] > 0 ? 64u : 192u;
+    if (reserve_zero && *phi == 0u && *theta == 0u) /* code 0 is reserved: the nearer neighbour by azimuth */
+        *theta = g[1] >= 0 ? 1u : 255u; /* exact: the sign of gy, as the float encoder */
     {
         uint32_t len = (uint32_t)(((int64_t)len_k2 * VSHI_CORDIC_INV_GAIN2_Q30 + ((int64_t)1 << 29)) >> 30);
         *magnitude = magnitude_code(len, s, mag_shift);

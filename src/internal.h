@@ -92,6 +92,12 @@ static inline int vshi_bytes_overlap(const void *a, size_t a_bytes, const void *
 vsh_status vshi_check_materials(const vsh_material *materials, uint32_t n_materials, const void *out,
                                 uint32_t *rows);
 
+/* vsh_encode_gradient's arithmetic; reserve_zero 1 keeps normal code 0 for the
+ * zero gradient (VSH_OPT_ZERO_CODE, encode.c), 0 codes every direction to its
+ * nearest code (lights and views, light.c). */
+vsh_status vshi_encode_direction(const int32_t g[3], uint32_t mag_shift, uint32_t *magnitude, uint32_t *phi,
+                                 uint32_t *theta, int reserve_zero);
+
 /* The size query of a per-material table of row_bytes a row (rows as in
  * material.h): NULL, RANGE (n 0 or above 256); *bytes written on success. */
 vsh_status vshi_rows_size(uint32_t n_materials, size_t row_bytes, size_t *bytes);

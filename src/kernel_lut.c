@@ -56,11 +56,16 @@ static VSH_ALWAYS_INLINE uint32_t lut_voxel(const vsh_q14 *lut, const uint32_t *
 
 /* One voxel from the level table, which already holds the sided, rounded
  * level as a byte offset in the material row: only the zero-gradient rule is
- * left. */
+ * left, and with VSH_OPT_ZERO_CODE = 1 not even that (the zero gradient has
+ * code 0 to itself, whose entry is level 0). */
 static VSH_ALWAYS_INLINE uint32_t lut_levels_voxel(const uint16_t *levels, const uint32_t *materials, uint32_t mask,
                                                    uint32_t w)
 {
+#if VSH_OPT_ZERO_CODE
+    const uint32_t level_bytes = (uint32_t)VSH_LD(&levels[w & 0xFFFFu]);
+#else
     const uint32_t level_bytes = (uint32_t)VSH_LD(&levels[w & 0xFFFFu]) & vshi_gradient_mask(w);
+#endif
     return vshi_tuned_word_at(level_bytes, w, materials, mask);
 }
 

@@ -32,7 +32,7 @@ vsh_status vsh_light_from_vector(int32_t x, int32_t y, int32_t z, vsh_light *lig
     g[0] = x;
     g[1] = y;
     g[2] = z;
-    st = vsh_encode_gradient(g, 0u, &mag, &phi, &theta);
+    st = vshi_encode_direction(g, 0u, &mag, &phi, &theta, 0); /* the whole grid, code 0 too (VSH_OPT_ZERO_CODE) */
     if (st != VSH_OK)
         return st;
     return vsh_light_from_codes(phi, theta, light);

@@ -82,7 +82,9 @@ static int32_t clamp_q14(int32_t v)
 }
 
 /* The level table from the LUT: the reference tail's sides and rounding, as
- * the level's byte offset in a material row (4 * level). */
+ * the level's byte offset in a material row (4 * level).  VSH_OPT_ZERO_CODE = 1:
+ * code 0 is the zero gradient's alone (options.h), so its entry is level 0 and
+ * the tuned loop needs no zero-gradient mask. */
 static void build_lut_levels(vsh_shader *s)
 {
     const int two = s->sides == VSH_TWO_SIDED;
@@ -91,6 +93,8 @@ static void build_lut_levels(vsh_shader *s)
         uint32_t nl = (uint32_t)vshi_sided_nl(s->lut[code], two);
         s->lut_levels[code] = (uint16_t)(((nl + (1u << (13 - VSH_OPT_NL_BITS))) >> (14 - VSH_OPT_NL_BITS)) << 2);
     }
+    if (VSH_OPT_ZERO_CODE)
+        s->lut_levels[0] = 0u;
 }
 
 vsh_status vsh_shader_set_light(vsh_shader *shader, vsh_light light)

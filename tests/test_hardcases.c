@@ -472,11 +472,12 @@ static void hard_tiny_gradients_code_deterministically_and_int_float_agree_withi
 
     /* C: a one-LSB step, f = 1000 + [coordinate >= 3] (or its mirror), seen
      * by the central difference at coordinates 2 and 3: the normal -grad f
-     * is exactly along an axis; phi pi/2 is the lower edge of bin 128 */
+     * is exactly along an axis; phi pi/2 is the lower edge of bin 128; +z is
+     * theta 1 when code 0 is the zero gradient's (VSH_OPT_ZERO_CODE) */
     static const struct {
         int axis, sign;
         uint32_t phi, theta;
-    } steps[6] = {{0, 1, 128, 128}, {0, -1, 128, 0}, {1, 1, 128, 192}, {1, -1, 128, 64}, {2, 1, 255, 0}, {2, -1, 0, 0}};
+    } steps[6] = {{0, 1, 128, 128}, {0, -1, 128, 0}, {1, 1, 128, 192}, {1, -1, 128, 64}, {2, 1, 255, 0}, {2, -1, 0, VSH_OPT_ZERO_CODE ? 1u : 0u}};
     for (unsigned si = 0; si < 6; si++) {
         int32_t f[216];
         for (uint32_t i = 0; i < 216u; i++) {

@@ -144,8 +144,9 @@ static void hard_poles_nl_is_independent_of_theta_within_derived_bound(void **st
             assert_int_equal(vsh_encode_gradient(g, 0, &m, &ph, &th), VSH_OK);
             assert_int_equal(vsh_encode_gradient_float(g, 0, &mf, &pf, &tf), VSH_OK);
             uint32_t want = sg > 0 ? 0u : 255u;
-            TU_CHECK(&t, ph == want && th == 0 && pf == want && tf == 0, "g=(0,0,%d): int (%u,%u) float (%u,%u)", g[2], ph,
-                     th, pf, tf);
+            uint32_t want_t = VSH_OPT_ZERO_CODE && sg > 0 ? 1u : 0u; /* code 0 reserved for the zero gradient */
+            TU_CHECK(&t, ph == want && th == want_t && pf == want && tf == want_t, "g=(0,0,%d): int (%u,%u) float (%u,%u)",
+                     g[2], ph, th, pf, tf);
         }
     const double qbound = 16384.0 * 2.0 * sin(OR_U / 4.0) + B;
     for (uint32_t pl = 0; pl < 256u; pl++)
@@ -153,7 +154,7 @@ static void hard_poles_nl_is_independent_of_theta_within_derived_bound(void **st
             vsh_light L = fx_light(pl, thetas[ti]);
             assert_int_equal(vsh_shader_set_light(&s.sh[0], L), VSH_OK);
             for (int sg = -1; sg <= 1; sg += 2) {
-                uint32_t c = sg > 0 ? 0u : 255u << 8;
+                uint32_t c = sg > 0 ? (VSH_OPT_ZERO_CODE ? 1u : 0u) : 255u << 8; /* the true pole's code */
                 double truth = 16384.0 * sg * dir((uint32_t)pl << 8 | thetas[ti])[2];
                 double e = fabs((double)vsh_shader_code_nl(&s.sh[0], c) - truth);
                 tu_worst_add(&wq, e, "light(%u,%u) pole %+d", pl, thetas[ti], sg);
@@ -388,6 +389,7 @@ static void hard_theta_seam_wraps_exactly_and_nl_is_continuous_across_it(void **
         assert_int_equal(vsh_encode_gradient_float(g, 0, &mf, &pf, &tf), VSH_OK);
         or_code ex;
         or_encode_int(g[0], g[1], g[2], &ex);
+        or_reserve_zero_code(g[1], &ex);
         uint32_t centre = side > 0 ? 0u : 128u;
         TU_CHECK(&t, or_theta_diff(ti, centre) <= 1 && or_theta_diff(tf, centre) <= 1, "g=(%d,%d,%d): theta %u / %u", g[0],
                  g[1], g[2], ti, tf);

@@ -38,7 +38,7 @@ static struct {
     size_t material_bytes;
     vsh_q14 *lut;
     uint16_t *levels;
-    uint32_t *voxels; /* every normal code, materials 0..255, magnitude 0 on every 5th */
+    uint32_t *voxels; /* every normal code, materials 0..255, magnitude 0 on every 5th (code 0 under VSH_OPT_ZERO_CODE) */
     uint32_t *ref, *out;
 } g;
 
@@ -67,7 +67,11 @@ static int setup(void **state)
     g.out = tu_alloc((NV + 8u) * 4u);
     for (i = 0; i < NV; ++i) {
         uint32_t magnitude = i % 5u == 0u ? 0u : 1u + (i * 37u) % 255u;
-        g.voxels[i] = ((i * 7u + (i >> 8)) & 255u) << 24 | magnitude << 16 | i;
+        /* VSH_OPT_ZERO_CODE = 1: only the words the encoder can write (a zero
+         * gradient has code 0, a gradient never); test_zero_code.c covers every
+         * code with a gradient */
+        uint32_t code = VSH_OPT_ZERO_CODE && magnitude == 0u ? 0u : i;
+        g.voxels[i] = ((i * 7u + (i >> 8)) & 255u) << 24 | magnitude << 16 | code;
     }
     return 0;
 }

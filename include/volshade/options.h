@@ -111,6 +111,29 @@
 #define VSH_OPT_LUT_UNROLL 4
 #endif
 
+/* VSH_OPT_ZERO_CODE: 1 reserves normal code 0 (phi 0, theta 0) for the zero
+ * gradient: vsh_encode_gradient (and so vsh_normalize) never writes it for a
+ * non-zero gradient - a direction that would round to it takes the
+ * neighbouring phi-0 code on its side, theta 1 (gy >= 0, the +z axis too: the
+ * pole is as far from every phi-0 code centre) or 255 - and the LUT kernel's
+ * level table (vsh_shader_attach_lut_levels) holds level 0 at code 0, so the
+ * tuned level-table loop needs no zero-gradient mask (4 MIPS I instructions a
+ * voxel fewer).  Same bits as the reference loops for every word the encoder
+ * writes.  Format: the zero gradient's word is unchanged (magnitude 0, phi 0,
+ * theta 0; the octahedral encoder's VSH_OCTA_ZERO_CODE is 0 already); the words
+ * of gradients within pi/256 of +z that rounded to theta 0 move one theta code
+ * (N.L changes by at most 1.5e-4); lights and views keep the whole grid
+ * (vsh_light_from_vector still gives code 0 for +z).  A volume encoded under 0
+ * shades as before under 1 except through a level table, which shades its
+ * code-0 gradients (+z normals) as zero gradients.  No size changes.  ABI: no.
+ * 0 leaves code 0 to +z and masks. */
+#ifndef VSH_OPT_ZERO_CODE
+#define VSH_OPT_ZERO_CODE 0
+#endif
+#if VSH_OPT_ZERO_CODE != 0 && VSH_OPT_ZERO_CODE != 1
+#error "VSH_OPT_ZERO_CODE must be 0 or 1: set it in your VSH_CONFIG_FILE or with -D"
+#endif
+
 /* VSH_OPT_BUDGET_MATERIALS: how many materials' tables the compile-time cache
  * budget (budget.h) keeps room for beside the N.L tables: the budget is the
  * port's data-cache bytes less this many VSH_NL_LEVELS-word material rows,

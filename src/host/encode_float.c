@@ -32,7 +32,7 @@ vsh_status vsh_encode_gradient_float(const int32_t g[3], uint32_t mag_shift,
     *magnitude = code < 1.0 ? 1u : code > 255.0 ? 255u : (uint32_t)code;
     if (rho == 0.0) { /* on the z axis: no azimuth to take */
         *phi = gz > 0.0 ? 0u : 255u;
-        *theta = 0u;
+        *theta = (VSH_OPT_ZERO_CODE && gz > 0.0) ? 1u : 0u; /* code 0 reserved (options.h) */
         return VSH_OK;
     }
     {
@@ -45,6 +45,8 @@ vsh_status vsh_encode_gradient_float(const int32_t g[3], uint32_t mag_shift,
         else if (gx * gx + gy * gy == gz * gz)
             *phi = gz > 0.0 ? 64u : 192u;
         *theta = (uint32_t)((int32_t)t & 255);
+        if (VSH_OPT_ZERO_CODE && *phi == 0u && *theta == 0u) /* code 0 reserved: the side of the azimuth */
+            *theta = gy >= 0.0 ? 1u : 255u;
     }
     return VSH_OK;
 }

@@ -1,6 +1,8 @@
 /* oracle.c - the tests' double-precision reference, written from the header contracts with libm only. */
 #include "support/oracle.h"
 
+#include "volshade/options.h"
+
 #include <math.h>
 #include <stdlib.h>
 
@@ -190,4 +192,11 @@ double or_channel_real(uint32_t ka, uint32_t kd, double nl, uint32_t colour)
     double i = (double)ka / 32768.0 + (double)kd / 32768.0 * nl;
     if (i > 1.0) i = 1.0;
     return i * (double)colour;
+}
+
+void or_reserve_zero_code(int64_t y, or_code *c)
+{
+    if (!VSH_OPT_ZERO_CODE || c->phi != 0u || c->theta != 0u)
+        return;
+    c->theta = y >= 0 ? 1u : 255u; /* exact: either neighbour rounds the same side as the rule */
 }

@@ -44,6 +44,13 @@ void or_encode(double x, double y, double z, or_code *c);
  * the poles) are resolved exactly: half-open bins put a tie in the upper bin. */
 void or_encode_int(int64_t x, int64_t y, int64_t z, or_code *c);
 
+/* A voxel normal's code under VSH_OPT_ZERO_CODE = 1 (options.h): when c is
+ * code 0 (phi 0, theta 0), theta becomes 1 if y >= 0 (the side of the
+ * azimuth; the +z axis too), else 255; the margins stay (at theta_pos
+ * +-1/2 both codes agree with the rule).  Under 0 it leaves c alone.  For
+ * gradients only: lights keep code 0. */
+void or_reserve_zero_code(int64_t y, or_code *c);
+
 /* |a - b| for phi codes, and the circular distance for theta codes. */
 uint32_t or_phi_diff(uint32_t a, uint32_t b);
 uint32_t or_theta_diff(uint32_t a, uint32_t b);
