@@ -105,7 +105,19 @@ vsh_status vshi_rows_size(uint32_t n_materials, size_t row_bytes, size_t *bytes)
 /* Bytes of a material table of `rows` rows (rows already checked). */
 static inline size_t vshi_material_table_bytes(uint32_t rows)
 {
-    return (size_t)rows * VSH_NL_LEVELS * sizeof(uint32_t);
+    return (size_t)rows * VSH_MATERIAL_ROW_WORDS * sizeof(uint32_t);
+}
+
+/* The word offset of material row `row`: row * VSH_MATERIAL_ROW_WORDS with no
+ * multiplication, (row << B) + row, or row << (B + 1) with
+ * VSH_OPT_MATERIAL_STRIDE_POW2 = 1. */
+static inline uint32_t vshi_material_row_offset(uint32_t row)
+{
+#if VSH_OPT_MATERIAL_STRIDE_POW2
+    return row << (VSH_OPT_NL_BITS + 1);
+#else
+    return (row << VSH_OPT_NL_BITS) + row;
+#endif
 }
 
 #endif /* VSH_INTERNAL_H */

@@ -5,6 +5,7 @@
  *   I = min(I, 2^(15+B))               (Ka + Kd * N.L above one clamps)
  *   channel = (I * colour + 2^(14+B)) >> (15+B)   (<= 255 * 2^(15+B) < 2^32)
  * so colour 255 at I = 1 gives exactly 255.
+ * Rows are VSH_MATERIAL_ROW_WORDS apart (VSH_OPT_MATERIAL_STRIDE_POW2).
  */
 #include "volshade/material.h"
 #include "internal.h"
@@ -85,7 +86,7 @@ vsh_status vsh_material_table_build(const vsh_material *materials, uint32_t n_ma
     if (!VSH_IS_ALIGNED(table, 4))
         return VSH_ERR_ALIGN;
     for (m = 0; m < rows; ++m)
-        for (level = 0; level < VSH_NL_LEVELS; ++level)
-            *table++ = m < n_materials ? vsh_material_shade_level(&materials[m], level) : 0u;
+        for (level = 0; level < VSH_MATERIAL_ROW_WORDS; ++level) /* words past the top level: padding, 0 */
+            *table++ = m < n_materials && level < VSH_NL_LEVELS ? vsh_material_shade_level(&materials[m], level) : 0u;
     return VSH_OK;
 }

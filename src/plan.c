@@ -103,7 +103,7 @@ typedef struct parts {
 static size_t plan_parts(const needs *n, parts *p)
 {
     const size_t per_light = (size_t)n->rows * LEVELS * 2u;
-    p->rgba = n->family == VSH_PLAN_DIFFUSE1 ? (size_t)n->rows * LEVELS : 0u;
+    p->rgba = n->family == VSH_PLAN_DIFFUSE1 ? (size_t)n->rows * VSH_MATERIAL_ROW_WORDS : 0u; /* material.h's rows */
     p->ambient_rgba = n->family == VSH_PLAN_AMBIENT ? n->rows : 0u;
     p->ambient_lanes = n->family == VSH_PLAN_LANES ? (size_t)n->rows * 2u : 0u;
     p->diffuse = n->family == VSH_PLAN_LANES && (n->effects & VSH_EFFECT_DIFFUSE) ? per_light * n->lights : 0u;
@@ -213,7 +213,8 @@ static void build_lanes(const vsh_scene *s, const needs *n, vsh_plan *plan, uint
     }
 }
 
-/* One light, diffuse only: an RGBA8 table as material.h's, light folded in:
+/* One light, diffuse only: an RGBA8 table as material.h's (rows
+ * VSH_MATERIAL_ROW_WORDS apart, padding words 0), light folded in:
  * channel = min(255, round(Ka A col + e_c Kd col level / 2^B)) in Q16. */
 static void build_rgba(const vsh_scene *s, const needs *n, uint32_t *w)
 {
@@ -222,9 +223,9 @@ static void build_rgba(const vsh_scene *s, const needs *n, uint32_t *w)
     for (c = 0; c < 3; ++c)
         e[c] = uq15_mul(light->intensity, light->colour[c]);
     for (m = 0; m < n->rows; ++m)
-        for (level = 0; level < LEVELS; ++level) {
+        for (level = 0; level < VSH_MATERIAL_ROW_WORDS; ++level) {
             uint32_t word = 0;
-            if (m < s->n_materials) {
+            if (m < s->n_materials && level < LEVELS) {
                 const vsh_scene_material *mat = &s->materials[m];
                 uint32_t ka = uq15_mul(mat->ka, s->ambient);
                 for (c = 0; c < 3; ++c) {

@@ -4,8 +4,9 @@
  *   clamp to [-2^14, 2^14] and apply the sides (one: max(0, .); two: |.|),
  *   zero-gradient rule (magnitude code 0 -> N.L = 0),
  *   round to the nearest material level, (nl + 2^(13-B)) >> (14-B),
- *   read materials[(material & mask) * (2^B + 1) + level] - the row offset
- *   is (row << B) + row: no multiplication.
+ *   read materials[(material & mask) * VSH_MATERIAL_ROW_WORDS + level] - the
+ *   row offset is (row << B) + row, or row << (B + 1) with
+ *   VSH_OPT_MATERIAL_STRIDE_POW2 = 1: no multiplication.
  * `two_sided` is a compile-time constant at every call (each kernel_*.c's
  * reference loop is inlined once per sidedness), so each instance carries no
  * branch on the sides.
@@ -41,7 +42,7 @@ static inline uint32_t vshi_shade_word(uint32_t nl, uint32_t voxel, const uint32
 {
     uint32_t level = (nl + (1u << (13 - VSH_OPT_NL_BITS))) >> (14 - VSH_OPT_NL_BITS);
     uint32_t row = (voxel >> VSH_VOXEL_MATERIAL_SHIFT) & mask;
-    return VSH_LD(&materials[(row << VSH_OPT_NL_BITS) + row + level]);
+    return VSH_LD(&materials[vshi_material_row_offset(row) + level]);
 }
 
 #endif /* VSH_SHADE_WORD_H */

@@ -51,21 +51,32 @@ static inline uint32_t vshi_tuned_level(int32_t raw, uint32_t w, int two_sided)
     return ((uint32_t)x & keep) >> VSHI_TUNED_LEVEL_SHIFT;
 }
 
-/* The RGBA8 word at `level` of the voxel's material row (row * (2^B + 1) by
- * shift and add). */
-static inline uint32_t vshi_tuned_word(uint32_t level, uint32_t w, const uint32_t *materials, uint32_t mask)
-{
-    uint32_t row = (w >> VSH_VOXEL_MATERIAL_SHIFT) & mask;
-    return VSH_LD(&materials[(row << VSH_OPT_NL_BITS) + row + level]);
-}
-
 /* The same word from the level's byte offset in the row (4 * level, as the
- * LUT's level table holds it): row * 4 * (2^B + 1) as (4 row << B) + 4 row. */
+ * LUT's level table holds it): the row's byte offset row * 4 * (2^B + 1) as
+ * (4 row << B) + 4 row, or with VSH_OPT_MATERIAL_STRIDE_POW2 = 1 row << (B + 3)
+ * as one shift and one mask of the voxel word. */
 static inline uint32_t vshi_tuned_word_at(uint32_t level_bytes, uint32_t w, const uint32_t *materials, uint32_t mask)
 {
-    const uint32_t row4 = (w >> (VSH_VOXEL_MATERIAL_SHIFT - 2)) & (mask << 2);
     const unsigned char *base = (const unsigned char *)(const void *)materials;
-    return VSH_LD((const uint32_t *)(const void *)(base + (row4 << VSH_OPT_NL_BITS) + row4 + level_bytes));
+#if VSH_OPT_MATERIAL_STRIDE_POW2
+    const uint32_t row_bytes = (w >> (VSH_VOXEL_MATERIAL_SHIFT - 3 - VSH_OPT_NL_BITS)) & (mask << (3 + VSH_OPT_NL_BITS));
+#else
+    const uint32_t row4 = (w >> (VSH_VOXEL_MATERIAL_SHIFT - 2)) & (mask << 2);
+    const uint32_t row_bytes = (row4 << VSH_OPT_NL_BITS) + row4;
+#endif
+    return VSH_LD((const uint32_t *)(const void *)(base + row_bytes + level_bytes));
+}
+
+/* The RGBA8 word at `level` of the voxel's material row (row *
+ * VSH_MATERIAL_ROW_WORDS by shift and add, or one shift). */
+static inline uint32_t vshi_tuned_word(uint32_t level, uint32_t w, const uint32_t *materials, uint32_t mask)
+{
+#if VSH_OPT_MATERIAL_STRIDE_POW2
+    return vshi_tuned_word_at(level << 2, w, materials, mask); /* the row's byte offset: one shift, one mask */
+#else
+    uint32_t row = (w >> VSH_VOXEL_MATERIAL_SHIFT) & mask;
+    return VSH_LD(&materials[vshi_material_row_offset(row) + level]);
+#endif
 }
 
 /* The traced build (VSH_TRACE_MEM) keeps one voxel per iteration: the same

@@ -512,7 +512,7 @@ static void hard_index_extremes_read_only_inside_every_table(void **state)
                 assert_int_equal(vsh_shade_nl(&s.sh[k], vox, nl, NV), VSH_OK);
                 for (uint32_t c = 0; c < NV; c++) {
                     int32_t w = fx_sided(want[c], (vsh_sides)sides);
-                    uint32_t word = mt[vsh_voxel_material(vox[c]) * VSH_NL_LEVELS + fx_level(w)];
+                    uint32_t word = mt[vsh_voxel_material(vox[c]) * VSH_MATERIAL_ROW_WORDS + fx_level(w)];
                     TU_CHECK(&t, nl[c] == w && out[c] == word,
                              "%s %s light(%u,%u) code(%u,%u): nl %d want %d, rgba 0x%08x want 0x%08x", fx_shader_names[k],
                              sides ? "two" : "one", L.phi, L.theta, c >> 8, c & 0xFFu, nl[c], w, out[c], word);
@@ -539,7 +539,7 @@ static void hard_index_extremes_read_only_inside_every_table(void **state)
             assert_int_equal(vsh_shade(&s.sh[k], vox, out, NV), VSH_OK);
             for (uint32_t c = 0; c < NV; c++) {
                 uint32_t row = vsh_voxel_material(vox[c]) & (rows - 1u);
-                uint32_t word = row < nms[mi] ? small[row * VSH_NL_LEVELS + fx_level(want[c])] : 0u;
+                uint32_t word = row < nms[mi] ? small[row * VSH_MATERIAL_ROW_WORDS + fx_level(want[c])] : 0u;
                 TU_CHECK(&t, out[c] == word, "%s %u materials, voxel 0x%08x: 0x%08x want 0x%08x", fx_shader_names[k],
                          nms[mi], vox[c], out[c], word);
             }

@@ -105,7 +105,7 @@ static void hard_nl_sum_is_clamped_in_32_bits_never_wrapped_in_16(void **state)
                         at_min += sum == -32768;
                     }
                     int32_t want = fx_sided(fx_clamp_q14(sum), (vsh_sides)sides);
-                    uint32_t word = mt[vsh_voxel_material(vox[c]) * VSH_NL_LEVELS + fx_level(want)];
+                    uint32_t word = mt[vsh_voxel_material(vox[c]) * VSH_MATERIAL_ROW_WORDS + fx_level(want)];
                     tu_worst_add(&we, fabs((double)nl[c] - want), "%s light(%u,%u) code(%u,%u) sum %d", fx_shader_names[k],
                                  L.phi, L.theta, p, c & 0xFFu, sum);
                     TU_CHECK(&t, raw[c] == fx_clamp_q14(sum) && nl[c] == want && out[c] == word,
@@ -564,7 +564,7 @@ static void hard_random_pairs_stay_within_the_derived_table_bound(void **state)
             TU_CHECK(&t, e <= B, "light(%u,%u) code(%u,%u): %d exact %.4f", L.phi, L.theta, c >> 8, c & 0xFFu, v, ex);
             TU_CHECK(&t, vsh_shader_code_nl(&s.sh[1], c) == v && vsh_shader_code_nl(&s.sh[2], c) == v,
                      "light(%u,%u) code %u: the table kernels differ", L.phi, L.theta, c);
-            uint32_t word = mt[(vsh_voxel_material(vox[i]) & 7u) * VSH_NL_LEVELS + fx_level(v < 0 ? -v : v)];
+            uint32_t word = mt[(vsh_voxel_material(vox[i]) & 7u) * VSH_MATERIAL_ROW_WORDS + fx_level(v < 0 ? -v : v)];
             TU_CHECK(&t, out[i] == word, "%s light(%u,%u) voxel 0x%08x: 0x%08x want 0x%08x", fx_shader_names[ks], L.phi,
                      L.theta, vox[i], out[i], word);
             pairs++;

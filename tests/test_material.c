@@ -10,6 +10,9 @@
 #include "volshade.h"
 
 #define NLB VSH_OPT_NL_BITS
+/* The row stride the option documents, written out here rather than taken
+ * from the header's VSH_MATERIAL_ROW_WORDS, so a wrong macro fails. */
+#define STRIDE (VSH_OPT_MATERIAL_STRIDE_POW2 ? 2u << NLB : (1u << NLB) + 1u)
 
 static const vsh_material fixed_materials[] = {
     {0, 32768, 255, 128, 1, 10},       /* Ka = 0, Kd = 1 */
@@ -103,22 +106,79 @@ static void test_table_rows_and_padding(void **state)
         uint32_t rows = vsh_material_table_rows(n);
         TU_CHECK(&t, rows == next_pow2(n), "rows(%u) = %u", n, rows);
         size_t sz = fx_material_table_size(n);
-        TU_CHECK(&t, sz == (size_t)next_pow2(n) * VSH_NL_LEVELS * 4u, "size(%u) = %zu", n, sz);
+        TU_CHECK(&t, sz == (size_t)next_pow2(n) * STRIDE * 4u, "size(%u) = %zu", n, sz);
         if (n > 12 && n % 17 != 0 && n != 128 && n != 129 && n != 255 && n != 256) continue;
         size_t words = sz / 4u;
         uint32_t *tab = tu_alloc(sz + 64u);
         for (size_t j = 0; j < words + 16u; j++) tab[j] = 0xDEADBEEFu;
         assert_int_equal(vsh_material_table_build(mats, n, tab, sz), VSH_OK);
         for (uint32_t row = 0; row < rows; row++) {
-            for (uint32_t level = 0; level < VSH_NL_LEVELS; level++) {
-                uint32_t got = tab[row * VSH_NL_LEVELS + level];
-                uint32_t want = row < n ? expected_word(&mats[row], level) : 0u;
+            for (uint32_t level = 0; level < STRIDE; level++) { /* past the top level: the padding, 0 */
+                uint32_t got = tab[row * STRIDE + level];
+                uint32_t want = row < n && level < VSH_NL_LEVELS ? expected_word(&mats[row], level) : 0u;
                 TU_CHECK(&t, got == want, "n=%u row %u level %u: 0x%08x want 0x%08x", n, row, level, got, want);
             }
         }
         for (size_t j = words; j < words + 16u; j++) TU_CHECK(&t, tab[j] == 0xDEADBEEFu, "n=%u guard %zu", n, j);
         free(tab);
     }
+    tu_tally_done(&t);
+}
+
+/* Every table kernel, tuned and reference, LUT with and without its level
+ * table: a voxel of material m at code c shades to material m's word at the
+ * level of the shader's own N.L of c, vsh_material_shade_level computed
+ * independently of the table - so a row offset other than m * STRIDE fails. */
+static void test_kernels_read_row_at_stride(void **state)
+{
+    (void)state;
+    typedef void (*kfn)(const vsh_shader *, const uint32_t *, uint32_t *, size_t);
+    static const struct { vsh_kernel kernel; vsh_layout layout; kfn tuned, ref; int levels; } ks[] = {
+        {VSH_KERNEL_PAPER768, VSH_LAYOUT_PAPER768, vsh_kernel_paper768, vsh_kernel_paper768_ref, 0},
+        {VSH_KERNEL_PAPER128, VSH_LAYOUT_PAPER128, vsh_kernel_paper128, vsh_kernel_paper128_ref, 0},
+        {VSH_KERNEL_QUARTER, VSH_LAYOUT_QUARTER, vsh_kernel_quarter, vsh_kernel_quarter_ref, 0},
+        {VSH_KERNEL_LUT, VSH_LAYOUT_QUARTER, vsh_kernel_lut, vsh_kernel_lut_ref, 0},
+        {VSH_KERNEL_LUT, VSH_LAYOUT_QUARTER, vsh_kernel_lut, vsh_kernel_lut_ref, 1},
+    };
+    enum { NV = 2048 };
+    const uint32_t nm = 6u, rows = 8u;
+    size_t mb;
+    uint32_t *mt = fx_material_table(fixed_materials, nm, &mb);
+    vsh_q14 *lut = tu_alloc(VSH_LUT_BYTES);
+    uint16_t *levels = tu_alloc(VSH_LUT_LEVELS_BYTES);
+    uint32_t *in = tu_alloc(NV * 4u), *out = tu_alloc(NV * 4u);
+    tu_tally t;
+    tu_tally_init(&t, "kernels read material m's row at m * stride");
+    assert_int_equal(mb, (size_t)rows * STRIDE * 4u);
+    assert_int_equal(VSH_MATERIAL_ROW_WORDS, STRIDE);
+    for (uint32_t i = 0; i < NV; ++i) /* every material byte, codes spread over the sphere, never code 0 */
+        in[i] = (i & 255u) << 24 | (1u + i % 200u) << 16 | (((i * 40503u) & 0xFFFFu) | 1u);
+    for (size_t k = 0; k < sizeof ks / sizeof ks[0]; ++k) {
+        size_t tb;
+        vsh_q14 *tables = fx_tables(ks[k].layout, &tb);
+        for (int sd = 0; sd < 2; ++sd) {
+            vsh_shader sh;
+            fx_shader(&sh, ks[k].kernel, ks[k].layout, tables, tb, ks[k].kernel == VSH_KERNEL_LUT ? lut : NULL, mt, mb, nm,
+                      sd ? VSH_TWO_SIDED : VSH_ONE_SIDED);
+            if (ks[k].levels)
+                assert_int_equal(vsh_shader_attach_lut_levels(&sh, levels, VSH_LUT_LEVELS_BYTES), VSH_OK);
+            assert_int_equal(vsh_shader_set_light(&sh, fx_light(60, 200)), VSH_OK);
+            for (int which = 0; which < 2; ++which) {
+                (which ? ks[k].ref : ks[k].tuned)(&sh, in, out, NV);
+                for (uint32_t i = 0; i < NV; ++i) {
+                    int32_t nl = vsh_shader_code_nl(&sh, in[i] & 0xFFFFu);
+                    uint32_t row = (in[i] >> 24) & (rows - 1u), level, want;
+                    nl = sd ? (nl < 0 ? -nl : nl) : (nl < 0 ? 0 : nl);
+                    level = ((uint32_t)nl + (1u << (13 - NLB))) >> (14 - NLB);
+                    want = row < nm ? vsh_material_shade_level(&fixed_materials[row], level) : 0u;
+                    TU_CHECK(&t, out[i] == want, "kernel %zu%s %s-sided voxel 0x%08x: 0x%08x want 0x%08x", k,
+                             which ? " ref" : "", sd ? "two" : "one", in[i], out[i], want);
+                }
+            }
+        }
+        free(tables);
+    }
+    free(mt);
     tu_tally_done(&t);
 }
 
@@ -156,6 +216,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_shade_level_exact),
         cmocka_unit_test(test_table_rows_and_padding),
+        cmocka_unit_test(test_kernels_read_row_at_stride),
         cmocka_unit_test(test_table_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -97,7 +97,7 @@ static void replay_table_kernel(vsh_kernel kernel, vsh_layout layout, void (*tra
         if (sum < 0 || vsh_voxel_magnitude(w) == 0)
             sum = 0;
         level = ((uint32_t)sum + (1u << (13 - VSH_OPT_NL_BITS))) >> (14 - VSH_OPT_NL_BITS);
-        expect = (vsh_voxel_material(w) & sh.material_mask) * VSH_NL_LEVELS + level;
+        expect = (vsh_voxel_material(w) & sh.material_mask) * VSH_MATERIAL_ROW_WORDS + level;
         TU_CHECK(&t, a[1 + entries].address == (const char *)&mt[expect], "%s voxel %zu: material read at word %td, replay says %u",
                  name, i, (const uint32_t *)(const void *)a[1 + entries].address - mt, expect);
         TU_CHECK(&t, out[i] == mt[expect] && out[i] == plain[i], "%s voxel %zu: stored %08x, replay %08x, plain kernel %08x", name,

@@ -10,9 +10,11 @@
  * computed exactly in integers (uint32, no overflow for VSH_OPT_NL_BITS <= 9).
  * A kernel rounds its clamped Q1.14 N.L to the nearest level.
  *
- * The table has R rows of VSH_NL_LEVELS uint32 words, R the smallest power of
- * two >= the number of materials, so a kernel masks the voxel's material
- * index instead of checking it: rows past the last material are 0 (transparent
+ * The table has R rows of VSH_MATERIAL_ROW_WORDS uint32 words (the
+ * VSH_NL_LEVELS levels, then with VSH_OPT_MATERIAL_STRIDE_POW2 = 1 padding
+ * words of 0 up to 2^(VSH_OPT_NL_BITS + 1)), R the smallest power of two >=
+ * the number of materials, so a kernel masks the voxel's material index
+ * instead of checking it: rows past the last material are 0 (transparent
  * black), never a read outside the table.
  */
 #ifndef VSH_MATERIAL_H
@@ -26,6 +28,13 @@ extern "C" {
 #endif
 
 #define VSH_NL_LEVELS ((1u << VSH_OPT_NL_BITS) + 1u)
+/* Words per material-table row (the stride): VSH_NL_LEVELS, or 2^(bits + 1)
+ * with VSH_OPT_MATERIAL_STRIDE_POW2 = 1. */
+#if VSH_OPT_MATERIAL_STRIDE_POW2
+#define VSH_MATERIAL_ROW_WORDS (2u << VSH_OPT_NL_BITS)
+#else
+#define VSH_MATERIAL_ROW_WORDS VSH_NL_LEVELS
+#endif
 #define VSH_MAX_MATERIALS 256u
 
 typedef struct vsh_material {

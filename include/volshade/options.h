@@ -125,13 +125,31 @@
  * (N.L changes by at most 1.5e-4); lights and views keep the whole grid
  * (vsh_light_from_vector still gives code 0 for +z).  A volume encoded under 0
  * shades as before under 1 except through a level table, which shades its
- * code-0 gradients (+z normals) as zero gradients.  No size changes.  ABI: no.
- * 0 leaves code 0 to +z and masks. */
+ * code-0 gradients (+z normals) as zero gradients: encode them again.  No
+ * size changes.  ABI: no.  0 leaves code 0 to +z and masks. */
 #ifndef VSH_OPT_ZERO_CODE
 #define VSH_OPT_ZERO_CODE 0
 #endif
 #if VSH_OPT_ZERO_CODE != 0 && VSH_OPT_ZERO_CODE != 1
 #error "VSH_OPT_ZERO_CODE must be 0 or 1: set it in your VSH_CONFIG_FILE or with -D"
+#endif
+
+/* VSH_OPT_MATERIAL_STRIDE_POW2: 1 pads each material-table row from
+ * 2^VSH_OPT_NL_BITS + 1 words to 2^(VSH_OPT_NL_BITS + 1) (257 -> 512 words,
+ * 1,028 -> 2,048 bytes a row at 8 bits; the words past the top level are 0
+ * and never read), so a kernel's row offset is one shift and a mask of the
+ * voxel word instead of x 257 as shift and add (2 MIPS I instructions a voxel
+ * fewer in the tuned LUT loops).  The shaded bits are the same; the table's
+ * size is not: VSH_MATERIAL_ROW_WORDS (material.h) is the row's words and
+ * vsh_material_table_size follows it, so a caller that sizes a table as
+ * rows * VSH_NL_LEVELS words must use VSH_MATERIAL_ROW_WORDS instead.  The
+ * table takes twice the data cache (docs/per-voxel-limits.md section 3).
+ * ABI: yes (the material table's size and layout).  Default 0. */
+#ifndef VSH_OPT_MATERIAL_STRIDE_POW2
+#define VSH_OPT_MATERIAL_STRIDE_POW2 0
+#endif
+#if VSH_OPT_MATERIAL_STRIDE_POW2 != 0 && VSH_OPT_MATERIAL_STRIDE_POW2 != 1
+#error "VSH_OPT_MATERIAL_STRIDE_POW2 must be 0 or 1: set it in your VSH_CONFIG_FILE or with -D"
 #endif
 
 /* VSH_OPT_BUDGET_MATERIALS: how many materials' tables the compile-time cache

@@ -223,7 +223,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         check_guard(&rgba[voxels], "vsh_shade wrote past its output");
         for (i = 0; i < voxels; ++i) {
             const uint32_t row = vsh_voxel_material(words[i]) & shader.material_mask;
-            const uint32_t *entries = mtable + (size_t)row * VSH_NL_LEVELS;
+            const uint32_t *entries = mtable + (size_t)row * VSH_MATERIAL_ROW_WORDS;
             for (v = 0; v < VSH_NL_LEVELS && entries[v] != rgba[i]; ++v) {
             }
             if (v == VSH_NL_LEVELS)
@@ -286,7 +286,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     vsh_rle_stats rs;
                     for (m = 0; m < 256u; ++m)
                         for (g = 0; g < 256u; ++g)
-                            opacity[m * 256u + g] = (uint8_t)(mtable[(size_t)(m & shader.material_mask) * VSH_NL_LEVELS] >> 24);
+                            opacity[m * 256u + g] = (uint8_t)(mtable[(size_t)(m & shader.material_mask) * VSH_MATERIAL_ROW_WORDS] >> 24);
                     if (vsh_rle_measure(words, voxels, vol.nx, vol.ny, vol.nz, opacity, 256, VSH_RLE_BOTH, &rb) != VSH_OK)
                         violated("vsh_rle_measure refused a valid volume");
                     if (vsh_render_rle_workspace_size(&view, &rws) != VSH_OK)

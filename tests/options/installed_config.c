@@ -10,7 +10,7 @@ int main(void)
 {
     const vsh_material m = {VSH_UQ15_ONE / 4u, VSH_UQ15_ONE - VSH_UQ15_ONE / 4u, 255, 255, 255, 255};
     size_t library_bytes = 0;
-    const size_t header_bytes = (size_t)vsh_material_table_rows(1) * VSH_NL_LEVELS * sizeof(uint32_t);
+    const size_t header_bytes = (size_t)vsh_material_table_rows(1) * VSH_MATERIAL_ROW_WORDS * sizeof(uint32_t);
     /* The last level is full intensity: white; one level below is not. */
     const uint32_t top = vsh_material_shade_level(&m, VSH_NL_LEVELS - 1u);
     const uint32_t below = vsh_material_shade_level(&m, VSH_NL_LEVELS - 2u);

@@ -9,16 +9,19 @@
 #
 # VSH_OPT_ROM_TABLES=0 is the RAM-table firmware image of make baremetal-check; the defaults are
 # every other build's.
-OPTION_SETS := nl6 ref
+OPTION_SETS := nl6 ref fmt
 OPTION_DEFS_nl6 := -DVSH_OPT_NL_BITS=6 -DVSH_OPT_SPEC_BITS=8 -DVSH_OPT_ASSERT=1 \
-                   -DVSH_OPT_PAPER768_UNROLL=1 -DVSH_OPT_PAPER128_UNROLL=1 -DVSH_OPT_QUARTER_UNROLL=1 -DVSH_OPT_LUT_UNROLL=1
+                   -DVSH_OPT_PAPER768_UNROLL=1 -DVSH_OPT_PAPER128_UNROLL=1 -DVSH_OPT_QUARTER_UNROLL=1 -DVSH_OPT_LUT_UNROLL=1 \
+                   -DVSH_OPT_ZERO_CODE=0
 OPTION_DEFS_ref := -DVSH_OPT_TUNED=0 -DVSH_OPT_PLAN_LAYOUTS=0x8u -DVSH_OPT_BUDGET_MATERIALS=8u
+# the padded material rows with the tuned loops at their default blocks (and VSH_OPT_ZERO_CODE's default, 1)
+OPTION_DEFS_fmt := -DVSH_OPT_MATERIAL_STRIDE_POW2=1
 INSTALL_CHECK := $(BUILD)/install-check
 
 .PHONY: option-matrix install-check
 option-matrix:
 	@for s in $(OPTION_SETS); do \
-	    case $$s in nl6) defs="$(OPTION_DEFS_nl6)" ;; ref) defs="$(OPTION_DEFS_ref)" ;; esac; \
+	    case $$s in nl6) defs="$(OPTION_DEFS_nl6)" ;; ref) defs="$(OPTION_DEFS_ref)" ;; fmt) defs="$(OPTION_DEFS_fmt)" ;; esac; \
 	    echo "== option set $$s: $$defs"; \
 	    $(MAKE) --no-print-directory BUILD=$(BUILD)/opt-$$s VSH_DEFS="$$defs" c-test > $(BUILD)/opt-$$s.log 2>&1 \
 	        || { tail -40 $(BUILD)/opt-$$s.log; echo "option-matrix: FAILED under $$defs (log: $(BUILD)/opt-$$s.log)"; exit 1; }; \

@@ -51,7 +51,7 @@ static uint32_t table_fnv[VSH_LAYOUT_LAST + 1];
 
 static vsh_q14 *tables[VSH_LAYOUT_LAST + 1];
 static vsh_q14 lut[VSH_LUT_ENTRIES];
-static uint32_t mtab[8 * VSH_NL_LEVELS];
+static uint32_t mtab[8 * VSH_MATERIAL_ROW_WORDS];
 static vsh_trad_material ttab[8];
 
 static void die(const char *what, vsh_status st)
@@ -278,7 +278,7 @@ static const vsh_material hard_materials[GOLDEN_HARD_MATERIALS] = {
     { 6554, 19661, 200, 100, 50, 77 },    /* Ka 0.2, Kd 0.6 */
 };
 
-static uint32_t hard_mtab[GOLDEN_HARD_MATERIALS * VSH_NL_LEVELS];
+static uint32_t hard_mtab[GOLDEN_HARD_MATERIALS * VSH_MATERIAL_ROW_WORDS];
 static vsh_trad_material hard_ttab[GOLDEN_HARD_MATERIALS];
 static uint32_t hard_material_fnv;
 static golden_light hard_lights[GOLDEN_HARD_LIGHTS];
@@ -309,7 +309,7 @@ static void hard_setup(void)
         die("hard material table", st);
     if ((st = vsh_trad_materials_build(hard_materials, GOLDEN_HARD_MATERIALS, hard_ttab, sizeof hard_ttab)) != VSH_OK)
         die("hard trad materials", st);
-    hard_material_fnv = vsh_fnv1a_words(VSH_FNV_OFFSET, hard_mtab, GOLDEN_HARD_MATERIALS * VSH_NL_LEVELS);
+    hard_material_fnv = vsh_fnv1a_words(VSH_FNV_OFFSET, hard_mtab, GOLDEN_HARD_MATERIALS * VSH_MATERIAL_ROW_WORDS);
     for (i = 0; i < GOLDEN_HARD_LIGHTS; ++i) {
         hard_lights[i].phi = lp[i / 5];
         hard_lights[i].theta = lt[i % 5];
@@ -686,7 +686,7 @@ static uint8_t render_rgb[GOLDEN_RENDER_VIEWS][GOLDEN_RENDER_IMAGE_BYTES];
 static void render_cases(void)
 {
     static uint8_t cls[256];
-    static uint32_t rtab[4 * VSH_NL_LEVELS];
+    static uint32_t rtab[4 * VSH_MATERIAL_ROW_WORDS];
     static uint32_t ws[GOLDEN_RENDER_WORKSPACE / 4], plan_ws[GOLDEN_PLAN_WORKSPACE / 4];
     vsh_material m[GOLDEN_RENDER_MATERIALS];
     vsh_volume vol;

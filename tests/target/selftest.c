@@ -36,7 +36,7 @@ static void check(int ok, const char *what, uint32_t index, uint32_t got, uint32
 
 static vsh_q14 t768[VSH_PAPER768_ENTRIES], t128[VSH_PAPER128_ENTRIES], tq[VSH_QUARTER_ENTRIES];
 static vsh_q14 lut[VSH_LUT_ENTRIES];
-static uint32_t mtab[8 * VSH_NL_LEVELS];
+static uint32_t mtab[8 * VSH_MATERIAL_ROW_WORDS];
 static vsh_trad_material ttab[8];
 static uint32_t rgba[GOLDEN_VOXELS_PER_LIGHT];
 static int16_t nl[GOLDEN_VOXELS_PER_LIGHT];
@@ -174,7 +174,7 @@ static void check_lights(void)
 /* ---- the hard-case set (golden.h) ------------------------------------------ */
 
 static vsh_q14 s768[VSH_PAPER768_ENTRIES], s128[VSH_PAPER128_ENTRIES], sq[VSH_QUARTER_ENTRIES];
-static uint32_t hard_mtab[GOLDEN_HARD_MATERIALS * VSH_NL_LEVELS];
+static uint32_t hard_mtab[GOLDEN_HARD_MATERIALS * VSH_MATERIAL_ROW_WORDS];
 static vsh_trad_material hard_ttab[GOLDEN_HARD_MATERIALS];
 static uint32_t hard_rgba[GOLDEN_HARD_VOXELS];
 static int16_t hard_nl[GOLDEN_HARD_VOXELS];
@@ -222,7 +222,7 @@ static void check_hard_tables(void)
           "hard materials", 0, 0, 0);
     check(vsh_trad_materials_build(golden_hard_materials, GOLDEN_HARD_MATERIALS, hard_ttab, sizeof hard_ttab) == VSH_OK,
           "hard trad materials", 0, 0, 0);
-    h = vsh_fnv1a_words(VSH_FNV_OFFSET, hard_mtab, GOLDEN_HARD_MATERIALS * VSH_NL_LEVELS);
+    h = vsh_fnv1a_words(VSH_FNV_OFFSET, hard_mtab, GOLDEN_HARD_MATERIALS * VSH_MATERIAL_ROW_WORDS);
     check(h == golden_hard_material_fnv, "hard material table checksum", 0, h, golden_hard_material_fnv);
     for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l)
         golden_sign_tables((vsh_layout)l, sign_tables(l));
@@ -413,7 +413,7 @@ static void check_hard_cases(void)
 
 static uint8_t render_vol[GOLDEN_RENDER_VOXELS];
 static uint32_t render_words[GOLDEN_RENDER_VOXELS];
-static uint32_t render_mtab[4 * VSH_NL_LEVELS];
+static uint32_t render_mtab[4 * VSH_MATERIAL_ROW_WORDS];
 static uint32_t render_ws[GOLDEN_RENDER_WORKSPACE / 4], render_plan_ws[GOLDEN_PLAN_WORKSPACE / 4];
 static uint8_t render_img[GOLDEN_RENDER_IMAGE_BYTES];
 static uint8_t render_cls[256];

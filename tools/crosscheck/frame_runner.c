@@ -34,7 +34,7 @@ static uint32_t rle_memory[RLE_CAP / 4u];
 static uint32_t workspace[WORKSPACE_CAP / 4u];
 static uint8_t image[IMAGE_BYTES];
 static uint8_t opacity[XC_FRAME_MATERIALS * 256u];
-static uint32_t material_table[XC_FRAME_MATERIALS * VSH_NL_LEVELS];
+static uint32_t material_table[XC_FRAME_MATERIALS * VSH_MATERIAL_ROW_WORDS];
 
 static void require(vsh_status st, const char *call)
 {

@@ -35,7 +35,7 @@ static uint32_t words[XC_MAX_VOXELS];
 static uint32_t rgba[XC_MAX_VOXELS];
 static vsh_trad_voxel trad_voxels[XC_MAX_VOXELS];
 static vsh_material materials[256];
-static uint32_t material_table[256u * VSH_NL_LEVELS];
+static uint32_t material_table[256u * VSH_MATERIAL_ROW_WORDS];
 static vsh_trad_material trad_materials[256];
 static vsh_q14 lut[VSH_LUT_ENTRIES];
 static uint16_t lut_levels[VSH_LUT_ENTRIES]; /* the tuned LUT kernel's level table (shade.h) */

@@ -45,7 +45,7 @@ static uint8_t file_buf[FILE_CAP];
 static uint32_t words[XC_MAX_VOXELS];
 static uint32_t rgba[XC_MAX_VOXELS];
 static vsh_material materials[256];
-static uint32_t material_table[256u * VSH_NL_LEVELS];
+static uint32_t material_table[256u * VSH_MATERIAL_ROW_WORDS];
 static int16_t table_buf[TABLE_CAP / 2u];
 static int16_t lut_buf[LUT_CAP / 2u];
 static vsh_q14 quarter_tables[VSH_QUARTER_ENTRIES];

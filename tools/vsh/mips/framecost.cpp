@@ -202,7 +202,7 @@ FrameReference render_frame_reference()
 
     vsh_material m[XC_FRAME_MATERIALS];
     xc_frame_materials(m);
-    std::vector<uint32_t> material_table(XC_FRAME_MATERIALS * VSH_NL_LEVELS);
+    std::vector<uint32_t> material_table(XC_FRAME_MATERIALS * VSH_MATERIAL_ROW_WORDS);
     check(vsh_material_table_build(m, XC_FRAME_MATERIALS, material_table.data(), material_table.size() * 4),
           "vsh_material_table_build");
     vsh_shader_config c{};
