@@ -126,9 +126,11 @@
  * (vsh_light_from_vector still gives code 0 for +z).  A volume encoded under 0
  * shades as before under 1 except through a level table, which shades its
  * code-0 gradients (+z normals) as zero gradients: encode them again.  No
- * size changes.  ABI: no.  0 leaves code 0 to +z and masks. */
+ * size changes.  ABI: no.  0 leaves code 0 to +z and masks.  Default 1: the
+ * CT head's images are the same bits under both (docs/per-voxel-limits.md
+ * section 3). */
 #ifndef VSH_OPT_ZERO_CODE
-#define VSH_OPT_ZERO_CODE 0
+#define VSH_OPT_ZERO_CODE 1
 #endif
 #if VSH_OPT_ZERO_CODE != 0 && VSH_OPT_ZERO_CODE != 1
 #error "VSH_OPT_ZERO_CODE must be 0 or 1: set it in your VSH_CONFIG_FILE or with -D"
