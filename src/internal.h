@@ -92,6 +92,12 @@ static inline int vshi_bytes_overlap(const void *a, size_t a_bytes, const void *
 vsh_status vshi_check_materials(const vsh_material *materials, uint32_t n_materials, const void *out,
                                 uint32_t *rows);
 
+/* vsh_encode_gradient's arithmetic; reserve_zero 1 keeps normal code 0 for the
+ * zero gradient (VSH_OPT_ZERO_CODE, encode.c), 0 codes every direction to its
+ * nearest code (lights and views, light.c). */
+vsh_status vshi_encode_direction(const int32_t g[3], uint32_t mag_shift, uint32_t *magnitude, uint32_t *phi,
+                                 uint32_t *theta, int reserve_zero);
+
 /* The size query of a per-material table of row_bytes a row (rows as in
  * material.h): NULL, RANGE (n 0 or above 256); *bytes written on success. */
 vsh_status vshi_rows_size(uint32_t n_materials, size_t row_bytes, size_t *bytes);
@@ -99,7 +105,19 @@ vsh_status vshi_rows_size(uint32_t n_materials, size_t row_bytes, size_t *bytes)
 /* Bytes of a material table of `rows` rows (rows already checked). */
 static inline size_t vshi_material_table_bytes(uint32_t rows)
 {
-    return (size_t)rows * VSH_NL_LEVELS * sizeof(uint32_t);
+    return (size_t)rows * VSH_MATERIAL_ROW_WORDS * sizeof(uint32_t);
+}
+
+/* The word offset of material row `row`: row * VSH_MATERIAL_ROW_WORDS with no
+ * multiplication, (row << B) + row, or row << (B + 1) with
+ * VSH_OPT_MATERIAL_STRIDE_POW2 = 1. */
+static inline uint32_t vshi_material_row_offset(uint32_t row)
+{
+#if VSH_OPT_MATERIAL_STRIDE_POW2
+    return row << (VSH_OPT_NL_BITS + 1);
+#else
+    return (row << VSH_OPT_NL_BITS) + row;
+#endif
 }
 
 #endif /* VSH_INTERNAL_H */
