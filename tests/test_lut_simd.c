@@ -60,6 +60,20 @@ static void *guarded(size_t bytes, unsigned char **map, size_t *map_bytes)
     return m + page;
 }
 
+/* The words the encoder can write.  Under VSH_OPT_ZERO_CODE (options.h) normal
+ * code 0 and magnitude 0 come together, as the zero gradient, and the level
+ * table's entry 0 is level 0; a word with only one of the two is outside the
+ * format, and the reference loop (which reads the LUT) and the level table
+ * may shade it differently.  Without the option every word is in it. */
+static uint32_t encodable(uint32_t w)
+{
+#if VSH_OPT_ZERO_CODE
+    if (vsh_voxel_magnitude(w) == 0u || (w & 0xFFFFu) == 0u)
+        return w & 0xFF000000u;
+#endif
+    return w;
+}
+
 static int setup(void **state)
 {
     static const vsh_material five[] = {
@@ -105,7 +119,7 @@ static int setup(void **state)
     g.in[SET_CODES] = tu_alloc(NV * 4u);
     for (i = 0; i < NV; ++i) {
         const uint32_t magnitude = i % 5u == 0u ? 0u : 1u + (i * 37u) % 255u;
-        g.in[SET_CODES][i] = ((i * 7u + (i >> 8)) & 255u) << 24 | magnitude << 16 | i;
+        g.in[SET_CODES][i] = encodable(((i * 7u + (i >> 8)) & 255u) << 24 | magnitude << 16 | i);
     }
     /* B: every material byte x the edge codes x the edge magnitudes */
     g.n[SET_MATERIALS] = 256u * (sizeof edge_codes / sizeof edge_codes[0]) * 4u;
@@ -114,12 +128,13 @@ static int setup(void **state)
     for (m = 0; m < 256u; ++m)
         for (c = 0; c < sizeof edge_codes / sizeof edge_codes[0]; ++c)
             for (k = 0; k < 4u; ++k)
-                g.in[SET_MATERIALS][i++] = vsh_voxel_pack(m, edge_magnitudes[k], edge_codes[c] >> 8, edge_codes[c] & 255u);
+                g.in[SET_MATERIALS][i++] =
+                    encodable(vsh_voxel_pack(m, edge_magnitudes[k], edge_codes[c] >> 8, edge_codes[c] & 255u));
     /* C: random 32-bit words (every field at random, magnitude 0 about once in 256) */
     g.n[SET_RANDOM] = NV;
     g.in[SET_RANDOM] = tu_alloc(NV * 4u);
     for (i = 0; i < NV; ++i)
-        g.in[SET_RANDOM][i] = (uint32_t)tu_next(&r);
+        g.in[SET_RANDOM][i] = encodable((uint32_t)tu_next(&r));
 
     g.ref = tu_alloc((NV + 2u) * 4u);
     g.out = tu_alloc((NV + 2u) * 4u);
@@ -159,7 +174,7 @@ static void oracle(const vsh_shader *sh, const uint32_t *in, uint32_t *out, size
         if (vsh_voxel_magnitude(w) != 0u)
             level = sh->lut_levels != NULL ? sh->lut_levels[code] / 4u
                                            : fx_level(fx_sided(fx_clamp_q14(sh->lut[code]), sh->sides));
-        out[i] = sh->materials[row * VSH_NL_LEVELS + level];
+        out[i] = sh->materials[row * VSH_MATERIAL_ROW_WORDS + level];
     }
 }
 

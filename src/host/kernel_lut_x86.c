@@ -7,14 +7,15 @@
  * Per voxel, as tuned_kernel.h (kernel_lut.c) does it:
  *   level table attached (lut_levels): in uint16 byte offset 4 * level,
  *     0 .. 4 * 2^B, at levels[w & 0xFFFF]; masked to 0 for magnitude 0;
- *     out = the 32-bit word at byte (4 row << B) + 4 row + offset of the
- *     material table, row = (w >> 24) & mask;
+ *     out = the 32-bit word at byte 4 row VSH_MATERIAL_ROW_WORDS + offset
+ *     of the material table, row = (w >> 24) & mask;
  *   LUT only (lut): in int16 Q1.14 N.L clamped to [-2^14, 2^14] at
  *     lut[w & 0xFFFF], widened to int32 lanes; one-sided x = raw + 2^(13-B),
  *     0 where x < 0; two-sided x = |raw| + 2^(13-B); x clamped to
  *     2^14 + 2^(13-B) (never taken for LUT entries); 0 for magnitude 0;
- *     level = x >> (14-B), 0 .. 2^B; out = materials[row * (2^B + 1) + level].
- * Lanes are int32: |x| <= 2^14 + 2^13, offsets < 256 * 257 * 4 < 2^19, so
+ *     level = x >> (14-B), 0 .. 2^B; out = materials[row * VSH_MATERIAL_ROW_WORDS
+ *     + level] (material.h: 2^B + 1 words, or 2^(B + 1) padded).
+ * Lanes are int32: |x| <= 2^14 + 2^13, offsets < 256 * 1024 * 4 < 2^21, so
  * nothing can overflow.
  *
  * The 16-bit tables are read by 32-bit gathers at byte 2 * code (scale 2);
@@ -92,6 +93,18 @@ static inline void sse2_store_words(uint32_t *out, const unsigned char *base, __
     out[3] = *(const uint32_t *)(const void *)(base + o3);
 }
 
+/* A material row's first word, row * VSH_MATERIAL_ROW_WORDS (material.h), per
+ * lane: 2^B + 1 words by a shift and an add, or 2^(B + 1) by one shift under
+ * VSH_OPT_MATERIAL_STRIDE_POW2.  Also right for a row already scaled to bytes. */
+static inline __m128i sse2_row_words(__m128i row)
+{
+#if VSH_OPT_MATERIAL_STRIDE_POW2
+    return _mm_slli_epi32(row, VSH_OPT_NL_BITS + 1);
+#else
+    return _mm_add_epi32(_mm_slli_epi32(row, VSH_OPT_NL_BITS), row);
+#endif
+}
+
 static void levels_sse2(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
 {
     const uint16_t *levels = s->lut_levels; /* local: the stores to out cannot reload it */
@@ -104,7 +117,7 @@ static void levels_sse2(const vsh_shader *s, const uint32_t *in, uint32_t *out, 
         const __m128i keep = _mm_andnot_si128(sse2_flat(w), code_mask);
         const __m128i row4 = _mm_and_si128(_mm_srli_epi32(w, VSH_VOXEL_MATERIAL_SHIFT - 2), row_mask);
         const __m128i level = _mm_and_si128(sse2_entries(levels, w), keep);
-        sse2_store_words(out + i, base, _mm_add_epi32(_mm_add_epi32(_mm_slli_epi32(row4, VSH_OPT_NL_BITS), row4), level));
+        sse2_store_words(out + i, base, _mm_add_epi32(sse2_row_words(row4), level));
     }
     levels_tail(s, in + i, out + i, n - i);
 }
@@ -134,7 +147,7 @@ static VSH_ALWAYS_INLINE void lut_sse2(const vsh_shader *s, const uint32_t *in, 
         row = _mm_and_si128(_mm_srli_epi32(w, VSH_VOXEL_MATERIAL_SHIFT), row_mask);
         /* word index row * (2^B + 1) + level, as a byte offset */
         sse2_store_words(out + i, base,
-                         _mm_slli_epi32(_mm_add_epi32(_mm_add_epi32(_mm_slli_epi32(row, VSH_OPT_NL_BITS), row), x), 2));
+                         _mm_slli_epi32(_mm_add_epi32(sse2_row_words(row), x), 2));
     }
     lut_tail(s, in + i, out + i, n - i, two_sided);
 }
@@ -175,6 +188,15 @@ static VSHI_AVX2 VSH_ALWAYS_INLINE __m256i avx2_flat(__m256i w)
                               _mm256_setzero_si256());
 }
 
+static VSHI_AVX2 VSH_ALWAYS_INLINE __m256i avx2_row_words(__m256i row)
+{
+#if VSH_OPT_MATERIAL_STRIDE_POW2
+    return _mm256_slli_epi32(row, VSH_OPT_NL_BITS + 1);
+#else
+    return _mm256_add_epi32(_mm256_slli_epi32(row, VSH_OPT_NL_BITS), row);
+#endif
+}
+
 static VSHI_AVX2 void levels_avx2(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
 {
     const uint16_t *levels = s->lut_levels;
@@ -190,7 +212,7 @@ static VSHI_AVX2 void levels_avx2(const vsh_shader *s, const uint32_t *in, uint3
         const __m256i keep = _mm256_andnot_si256(avx2_flat(w), code_mask);
         const __m256i level = _mm256_and_si256(_mm256_srlv_epi32(pairs, _mm256_and_si256(last, sixteen)), keep);
         const __m256i row4 = _mm256_and_si256(_mm256_srli_epi32(w, VSH_VOXEL_MATERIAL_SHIFT - 2), row_mask);
-        const __m256i off = _mm256_add_epi32(_mm256_add_epi32(_mm256_slli_epi32(row4, VSH_OPT_NL_BITS), row4), level);
+        const __m256i off = _mm256_add_epi32(avx2_row_words(row4), level);
         _mm256_storeu_si256((__m256i *)(void *)(out + i), _mm256_i32gather_epi32(base, off, 1));
     }
     _mm256_zeroupper(); /* see avx2_clean */
@@ -221,7 +243,7 @@ static VSHI_AVX2 VSH_ALWAYS_INLINE void lut_avx2(const vsh_shader *s, const uint
         }
         x = _mm256_srli_epi32(_mm256_andnot_si256(drop, _mm256_min_epi32(x, top)), VSHI_TUNED_LEVEL_SHIFT);
         row = _mm256_and_si256(_mm256_srli_epi32(w, VSH_VOXEL_MATERIAL_SHIFT), row_mask);
-        x = _mm256_add_epi32(_mm256_add_epi32(_mm256_slli_epi32(row, VSH_OPT_NL_BITS), row), x);
+        x = _mm256_add_epi32(avx2_row_words(row), x);
         _mm256_storeu_si256((__m256i *)(void *)(out + i), _mm256_i32gather_epi32(base, x, 4));
     }
     _mm256_zeroupper(); /* see avx2_clean */
