@@ -22,6 +22,7 @@ def xc_kernel(name, vol, cycles, rmse=0.0025, mults=0):
     return {"name": name, "volume": vol, "mults_counted": mults, "mults_static": mults, "mults_dynamic": mults,
             "counts_agree": True, "rmse_nl": rmse, "floor_ratio_rmse_nl": 1.004,
             "r3000_cycles_per_voxel_sim_naive": cycles, "r3000_cycles_per_voxel_sim_aligned": cycles - 1,
+            "r3000_cycles_per_voxel_sim_shipped": cycles - 0.5,  # the README's: apart from naive and aligned
             "r3000_cycles_per_voxel_sim16_naive": cycles - 2, "r3000_cycles_per_voxel_sim16_aligned": cycles - 3}
 
 
@@ -79,8 +80,8 @@ with tempfile.TemporaryDirectory() as d:
     check(p.returncode == 0, f"complete inputs: exit 0 ({p.stderr.strip()})")
     check("| old |" not in text and text.startswith("# x\n\nintro\n\n<!-- results:begin -->\n| | figure | command, page |\n|---|---|---|\n")
           and text.endswith("<!-- results:end -->\n\nkept text\n"), "only the table between the markers is replaced, header and all")
-    for want, what in [("`trad_fixed` 140.0, `paper768` 35.0, `lut_levels` 20.0 (sphere)", "R3000 cycles from crosscheck"),
-                       ("4.00 sphere, 3.62 CT head; 7.00 / 5.80 with `lut_levels`", "the paper's ratio, computed"),
+    for want, what in [("`trad_fixed` 139.5, `paper768` 34.5, `lut_levels` 19.5 (sphere)", "R3000 cycles from crosscheck, shipped placement"),
+                       ("4.04 sphere, 3.66 CT head; 7.15 / 5.90 with `lut_levels`", "the paper's ratio, computed"),
                        ("0, counted, static and executed alike (`trad_fixed`: 6)", "multiplication counts"),
                        ("0.0025 / 0.0025, 1.00× the floor", "RMSE and its floor ratio"),
                        ("0.25× / 0.50× (`lut_levels`), 4.0–4.0× more accurate; 25–50 % of the lookup floor", "bench ratios"),

@@ -195,7 +195,8 @@ def readme_rows(bench, xc, fc, cp):
     mults = "0" if table_mults == {0} else "up to " + str(max(table_mults))
     alike = all(xk(n, v, "counts_agree") for n in TABLE_KERNELS + ["trad_fixed"] for v in ("sphere", "cthead"))
     trad_m = xk("trad_fixed", "sphere", "mults_counted")
-    cyc = {(n, v): xk(n, v, "r3000_cycles_per_voxel_sim_naive")
+    # the placement the R3000 firmware ships (port/vsh_placement.h, docs/per-voxel-limits.md section 2)
+    cyc = {(n, v): xk(n, v, "r3000_cycles_per_voxel_sim_shipped")
            for n in ("trad_fixed", "paper768", "lut_levels") for v in ("sphere", "cthead")}
 
     kb = need(bench, "kernels", "results.json (make bench)")
@@ -228,7 +229,7 @@ def readme_rows(bench, xc, fc, cp):
         f"| RMSE of N·L against float | {xk('paper768', 'sphere', 'rmse_nl'):.4f} / "
         f"{xk('paper768', 'cthead', 'rmse_nl'):.4f}, {xk('paper768', 'sphere', 'floor_ratio_rmse_nl'):.2f}× "
         f"the floor of the 8+8-bit codes | `make crosscheck` |",
-        f"| modelled R3000 cycles per voxel | `trad_fixed` {fmt(cyc[('trad_fixed', 'sphere')])}, `paper768` "
+        f"| modelled R3000 cycles per voxel, shipped placement | `trad_fixed` {fmt(cyc[('trad_fixed', 'sphere')])}, `paper768` "
         f"{fmt(cyc[('paper768', 'sphere')])}, `lut_levels` {fmt(cyc[('lut_levels', 'sphere')])} (sphere) | "
         f"`make crosscheck`, [tuned-kernels.md](docs/tuned-kernels.md) |",
         f"| the paper's 6× (`trad_fixed` / `paper768`, R3000) | "
