@@ -233,13 +233,17 @@ CHECK_ONE  = $(CHECK_MAKE) FW_TARGETS=$(CHECK_FW_TARGET) FWD_TARGETS=$(CHECK_FW_
 CHECK_STAMP  := $(BUILD)/check-passed
 CHECK_CONFIG  = $(CC) | $(CXX) | $(OPT) | $(VSH_DEFS)
 # The shell functions of both recipes ($(1): the target's name): step runs one command,
-# prints its time, and on failure names it and the time so far.
+# prints its wall time and CPU time (user + sys of everything it ran, from the shell's
+# `times`, which must write to a file: a subshell would see none of the children), and on
+# failure names it and the time so far.
 define CHECK_SHELL
-start=$$(date +%s); \
-elapsed() { echo "$$(( $$(date +%s) - start )) s"; }; \
-step() { echo "== make $(1): $$*"; t0=$$(date +%s); \
-    "$$@" || { echo "make $(1): FAILED at '$$*' after $$(elapsed)"; exit 1; }; \
-    echo "== make $(1): $$* passed in $$(( $$(date +%s) - t0 )) s"; }
+start=$$(date +%s); mkdir -p $(BUILD); cpuf=$(BUILD)/.times-$(1); \
+cpu() { awk 'NR == 2 { split($$1, u, /[ms]/); split($$2, s, /[ms]/); \
+    printf "%d", u[1] * 60 + u[2] + s[1] * 60 + s[2] + 0.5 }' $$cpuf; }; \
+elapsed() { echo "$$(( $$(date +%s) - start )) s (CPU $$(cpu) s)"; }; \
+step() { echo "== make $(1): $$*"; t0=$$(date +%s); times > $$cpuf; c0=$$(cpu); \
+    "$$@" || { times > $$cpuf; echo "make $(1): FAILED at '$$*' after $$(elapsed)"; exit 1; }; \
+    times > $$cpuf; echo "== make $(1): $$* passed in $$(( $$(date +%s) - t0 )) s (CPU $$(( $$(cpu) - c0 )) s)"; }
 endef
 
 check: deps
@@ -257,7 +261,7 @@ check: deps
 	step $(CHECK_ONE) plan-proof; \
 	for s in $(CHECK_STEPS); do step $(CHECK_ONE) $$s; done; \
 	mkdir -p $(BUILD); echo "$$id" > $(CHECK_STAMP); \
-	echo "make check: every step passed in $$(elapsed) (JOBS=$(JOBS))"
+	times > $$cpuf; echo "make check: every step passed in $$(elapsed) (JOBS=$(JOBS))"
 
 check-full: deps
 	@$(call CHECK_SHELL,check-full); \
@@ -269,7 +273,7 @@ check-full: deps
 	step $(CHECK_MAKE) FW_TARGETS="$(CHECK_FULL_FW_TARGETS)" target-test; \
 	step $(CHECK_MAKE) FWD_TARGETS="$(CHECK_FULL_BOOT_TARGETS)" baremetal-check; \
 	for s in $(CHECK_FULL_STEPS); do step $(CHECK_MAKE) $$s; done; \
-	echo "make check-full: every step passed in $$(elapsed) (JOBS=$(JOBS))"
+	times > $$cpuf; echo "make check-full: every step passed in $$(elapsed) (JOBS=$(JOBS))"
 
 # The host tool's includes point only down its layers (tools/vsh/LAYERS), and the checker works.
 layer-check:
