@@ -201,21 +201,21 @@ $(HOST)/tests/%: tests/%.cpp $(TOOL_ARCHIVE) $(HOST_LIB) $(wildcard tests/suppor
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_TOOL) $(DEPFLAGS) -MF $@.d -MT $@ $(OIIO_CFLAGS) -Itests $< $(TOOL_LINK) -lcmocka -o $@
 
+# The test programs run TEST_JOBS at a time (default: JOBS, every CPU; TEST_JOBS=1 runs them
+# one after another), each one's output in $(HOST)/tests/logs/ and printed whole if it fails
+# (tests/run_tests.sh).
+TEST_JOBS ?= $(JOBS)
+TEST_LOGS := $(HOST)/tests/logs
+
 # The library's own C tests alone (the option matrix runs these under other options).
 c-test: $(TEST_BIN)
-	@failed=0; for t in $(TEST_BIN); do \
-	    echo "== $$t"; $$t || failed=1; \
-	done; \
-	if [ $$failed -ne 0 ]; then echo "c-test: FAILED ($(VSH_DEFS))"; exit 1; fi
+	@sh tests/run_tests.sh $(TEST_JOBS) $(TEST_LOGS) "c-test ($(VSH_DEFS))" $(TEST_BIN)
 
 test: $(TEST_BIN) $(TEST_CXX_BIN) $(EXAMPLE)
 	@sh tools/check-readme-example.sh
 	@$(EXAMPLE)
-	@failed=0; for t in $(TEST_BIN) $(TEST_CXX_BIN); do \
-	    echo "== $$t"; \
-	    VSH_SHARED_DIR=$(CURDIR)/../shared $$t || failed=1; \
-	done; \
-	if [ $$failed -ne 0 ]; then echo "make check: FAILED"; exit 1; fi
+	@VSH_SHARED_DIR=$(CURDIR)/../shared sh tests/run_tests.sh $(TEST_JOBS) $(TEST_LOGS) "make test$(if $(SAN), (SAN=1))" \
+	    $(TEST_BIN) $(TEST_CXX_BIN)
 
 # make check: every kind of test that proves correctness, once, in one configuration (the
 # MIPS self-test, integer-only proof and boot on CHECK_FW_TARGET alone).  make check-full:
