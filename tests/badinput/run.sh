@@ -1,7 +1,9 @@
 #!/bin/sh
 # run.sh - runs every case of the bad-input corpus (cases.txt) with the vsh binary given, and checks how each one fails.
 #
-# Usage: tests/badinput/run.sh VSH [CASES]
+# Usage: [BADINPUT_JOBS=N] tests/badinput/run.sh VSH [CASES]
+# BADINPUT_JOBS (default 1): how many cases run at once; each case has its own output folder and
+# output files, and the report lists the cases in corpus order whatever N is.
 # A case passes when vsh exits with a non-zero status (not a signal), its stderr holds exactly
 # one error line "vsh: SUBJECT: REASON" containing the case's subject and reason (other stderr
 # lines may only be "[vsh] " progress lines), there is no sanitizer report, and the fresh
@@ -25,19 +27,20 @@ export VSH_SHARED_DIR=/nonexistent
 
 trim() { printf '%s' "$1" | sed 's/^[[:space:]]*//; s/[[:space:]]*$//'; }
 
-total=0 failed=0 skipped=0 succeeded=0
+jobs=${BADINPUT_JOBS:-1}
+case "$jobs" in ''|*[!0-9]*|0) echo "run.sh: BADINPUT_JOBS must be a whole number above 0, not '$jobs'"; exit 2 ;; esac
 sanitized=0
 if readelf -d "$vsh" 2>/dev/null | grep -q 'NEEDED.*lib[a-z]*san\.so'; then
     sanitized=1
 fi
 work=$(mktemp -d /tmp/vsh_badinput_XXXXXX)
 trap 'rm -rf "$work"' EXIT
-while IFS='|' read -r id subject reason command; do
-    id=$(trim "$id")
-    case "$id" in ''|'#'*) continue ;; esac
-    subject=$(trim "$subject")
-    reason=$(trim "$reason")
-    total=$((total + 1))
+
+# One case: its id, subject, reason and command (the fields of its line).  Prints its report
+# lines; returns 0 when it passed, 1 when it failed, 2 when it was skipped, 3 when it is a
+# low-memory case that succeeded within its limit.
+run_case() {
+    id=$1 subject=$2 reason=$3 command=$4
     out="$work/$id"
     mkdir "$out"
     args=$(trim "$command" | sed "s|@F|$files|g; s|@OUT|$out|g")
@@ -56,9 +59,8 @@ while IFS='|' read -r id subject reason command; do
         shift
     done
     if [ -n "$limit" ] && [ "$sanitized" -eq 1 ]; then
-        skipped=$((skipped + 1))
         echo "skip $id: an address-space limit cannot be applied to a sanitizer build"
-        continue
+        return 2
     fi
     # shellcheck disable=SC2086
     if [ -n "$limit" ]; then
@@ -71,9 +73,8 @@ while IFS='|' read -r id subject reason command; do
     errors=$(grep -v '^\[vsh\] ' "$work/$id.stderr")
     lines=$(printf '%s' "$errors" | grep -c '')
     if [ "$status" -eq 0 ] && [ "$may_succeed" -eq 1 ] && [ "$lines" -eq 0 ]; then
-        succeeded=$((succeeded + 1))
         echo "ok   $id: succeeded within the limit"
-        continue
+        return 3
     elif [ "$status" -eq 0 ]; then
         problem="exit status 0"
     elif [ "$status" -ge 128 ]; then
@@ -92,13 +93,51 @@ while IFS='|' read -r id subject reason command; do
         problem="output left behind: $(ls -A "$out" | tr '\n' ' ')"
     fi
     if [ -n "$problem" ]; then
-        failed=$((failed + 1))
         echo "FAIL $id: $problem"
         echo "     vsh $(printf '%s' "$args" | sed "s|$files/||g")"
         sed 's/^/     stderr: /' "$work/$id.stderr" | head -n 8
-    else
-        echo "ok   $id: $(printf '%s' "$errors" | sed "s|$files/||g")"
+        return 1
     fi
+    echo "ok   $id: $(printf '%s' "$errors" | sed "s|$files/||g")"
+    return 0
+}
+
+# One shard: every case whose number (counting case lines only, from 0) is $1 modulo $jobs;
+# case number N leaves its report in $work/report.N and run_case's result in $work/result.N.
+run_shard() {
+    shard=$1 n=-1
+    while IFS='|' read -r id subject reason command; do
+        id=$(trim "$id")
+        case "$id" in ''|'#'*) continue ;; esac
+        n=$((n + 1))
+        [ $((n % jobs)) -eq "$shard" ] || continue
+        run_case "$id" "$(trim "$subject")" "$(trim "$reason")" "$command" > "$work/report.$n" 2>&1
+        echo $? > "$work/result.$n"
+    done <"$cases"
+}
+
+shard=0
+while [ "$shard" -lt "$jobs" ]; do
+    run_shard "$shard" &
+    shard=$((shard + 1))
+done
+wait
+
+# The reports in corpus order, and the counts; a case with no result (its shard died) fails.
+total=0 failed=0 skipped=0 succeeded=0
+while IFS='|' read -r id rest; do
+    id=$(trim "$id")
+    case "$id" in ''|'#'*) continue ;; esac
+    cat "$work/report.$total" 2>/dev/null
+    result=$(cat "$work/result.$total" 2>/dev/null || echo none)
+    total=$((total + 1))
+    case "$result" in
+    0) ;;
+    2) skipped=$((skipped + 1)) ;;
+    3) succeeded=$((succeeded + 1)) ;;
+    1) failed=$((failed + 1)) ;;
+    *) failed=$((failed + 1)); echo "FAIL $id: no result (its shard of the run did not finish)" ;;
+    esac
 done <"$cases"
 
 if [ "$total" -eq 0 ]; then
@@ -112,4 +151,4 @@ fi
 extra=""
 [ "$succeeded" -ne 0 ] && extra="$extra, $succeeded of them low-memory cases that succeeded within their limit"
 [ "$skipped" -ne 0 ] && extra="$extra, $skipped skipped"
-echo "badinput: all $((total - skipped)) cases run fail cleanly or, where allowed, succeed$extra ($vsh)"
+echo "badinput: all $((total - skipped)) cases run fail cleanly or, where allowed, succeed$extra${jobs:+ ($jobs at a time)} ($vsh)"
