@@ -113,10 +113,17 @@ fuzz: $(FUZZ_BINS)
 	$(foreach t,$(FUZZ_TARGETS),$(MAKE) --no-print-directory fuzz-one FUZZ_ONE=$(t) FUZZ_ONE_SECONDS=$(FUZZ_SECONDS) || exit 1;) \
 	echo "make fuzz: $$(( $$(date +%s) - start )) s in all"
 
+# The targets' smoke runs are independent (each its own corpus, artifact and log folders): the
+# sub-make runs as many at once as make's -j allows, each one's lines printed together when it ends.
+FUZZ_SMOKE_ONE := $(addprefix fuzz-smoke-,$(FUZZ_TARGETS))
+.PHONY: $(FUZZ_SMOKE_ONE)
 fuzz-smoke: $(FUZZ_BINS)
 	@start=$$(date +%s); \
-	$(foreach t,$(FUZZ_TARGETS),$(MAKE) --no-print-directory fuzz-one FUZZ_ONE=$(t) FUZZ_ONE_SECONDS=$(FUZZ_SMOKE_SECONDS) FUZZ_ONE_EXTRA='-seed=$(FUZZ_SMOKE_SEED) -runs=$(FUZZ_SMOKE_RUNS_$(t))' || exit 1;) \
+	$(MAKE) --no-print-directory --output-sync=target $(FUZZ_SMOKE_ONE) || exit 1; \
 	echo "fuzz-smoke: every target and regression input clean, $$(( $$(date +%s) - start )) s"
+
+$(FUZZ_SMOKE_ONE): fuzz-smoke-%: $(FUZZ_OUT)/fuzz_%
+	@$(MAKE) --no-print-directory fuzz-one FUZZ_ONE=$* FUZZ_ONE_SECONDS=$(FUZZ_SMOKE_SECONDS) FUZZ_ONE_EXTRA='-seed=$(FUZZ_SMOKE_SEED) -runs=$(FUZZ_SMOKE_RUNS_$*)'
 
 .PHONY: fuzz-one
 fuzz-one:
