@@ -24,10 +24,12 @@ BUILD   ?= build
 # SAN=1: the host library and tests again, under AddressSanitizer and
 # UndefinedBehaviorSanitizer with no recovery (a signed overflow, a shift out
 # of range, a float-to-int conversion out of range or a read outside a table
-# is a failure), into build/host-san/.
+# is a failure), into build/host-san/.  At -O1 (OPT below; ASan's advised level)
+# and -g1 (line tables: a report still names function, file and line): the same
+# checks, at about half the compile time of -O2 -g (docs/testing.md).
 SAN     ?=
 HOST    := $(BUILD)/host$(if $(SAN),-san)
-SANITIZERS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+SANITIZERS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g1
 SAN_FLAGS := $(if $(SAN),$(SANITIZERS))
 
 CC  ?= gcc
@@ -41,7 +43,7 @@ CXX := g++
 endif
 
 WARN    := -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
-OPT     ?= -O2
+OPT     ?= $(if $(SAN),-O1,-O2)
 VSH_DEFS ?=
 # Every object also writes its header dependencies (NAME.d, included below).
 DEPFLAGS := -MMD -MP
