@@ -20,9 +20,17 @@ cases=${2:-$here/cases.txt}
 files=$here/files
 [ -x "$vsh" ] || { echo "run.sh: $vsh: not an executable"; exit 2; }
 # OpenImageIO 2.4's PNG reader leaks one string on a truncated PNG (a library leak, see
-# tests/test_volume_io.cpp); a sanitizer build of vsh must not fail a case for it.
-export LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0"
-export ASAN_OPTIONS="fast_unwind_on_malloc=0:${ASAN_OPTIONS:-}"
+# tests/test_volume_io.cpp); a sanitizer build of vsh must not fail a case for it.  The
+# suppressions (lsan.supp) match frames inside libraries built without frame pointers, which
+# only the slow unwinder on every malloc (fast_unwind_on_malloc=0) records; that unwinder also
+# doubles a sanitizer vsh's start (0.7 to 1.4 CPU s here, before the case does anything).  So a
+# sanitizer case runs first with the fast unwinder and its suppressions listed; a case whose
+# stderr then shows LeakSanitizer at work (a leak report, or a suppression used) runs again the
+# slow way, and that run decides it, exactly as if every case ran the slow way.
+asan_user=${ASAN_OPTIONS:-}
+LSAN_FIRST="suppressions=$here/lsan.supp:print_suppressions=1"
+LSAN_FULL="suppressions=$here/lsan.supp:print_suppressions=0"
+ASAN_FULL="fast_unwind_on_malloc=0:$asan_user"
 export VSH_SHARED_DIR=/nonexistent
 
 trim() { printf '%s' "$1" | sed 's/^[[:space:]]*//; s/[[:space:]]*$//'; }
@@ -35,6 +43,20 @@ if readelf -d "$vsh" 2>/dev/null | grep -q 'NEEDED.*lib[a-z]*san\.so'; then
 fi
 work=$(mktemp -d /tmp/vsh_badinput_XXXXXX)
 trap 'rm -rf "$work"' EXIT
+
+# One run of vsh for the case being run ($id, $limit, $envs set): LSAN_OPTIONS $1, ASAN_OPTIONS
+# $2, then vsh's arguments; its stdout and stderr into $work/$id.stdout and .stderr.
+run_vsh() {
+    lsan=$1 asan=$2
+    shift 2
+    # shellcheck disable=SC2086
+    if [ -n "$limit" ]; then
+        (ulimit -v "$limit" && exec env LSAN_OPTIONS="$lsan" ASAN_OPTIONS="$asan" $envs "$vsh" "$@") \
+            >"$work/$id.stdout" 2>"$work/$id.stderr" </dev/null
+    else
+        env LSAN_OPTIONS="$lsan" ASAN_OPTIONS="$asan" $envs "$vsh" "$@" >"$work/$id.stdout" 2>"$work/$id.stderr" </dev/null
+    fi
+}
 
 # One case: its id, subject, reason and command (the fields of its line).  Prints its report
 # lines; returns 0 when it passed, 1 when it failed, 2 when it was skipped, 3 when it is a
@@ -62,18 +84,20 @@ run_case() {
         echo "skip $id: an address-space limit cannot be applied to a sanitizer build"
         return 2
     fi
-    # shellcheck disable=SC2086
-    if [ -n "$limit" ]; then
-        (ulimit -v "$limit" && exec env $envs "$vsh" "$@") >"$work/$id.stdout" 2>"$work/$id.stderr" </dev/null
-    else
-        env $envs "$vsh" "$@" >"$work/$id.stdout" 2>"$work/$id.stderr" </dev/null
-    fi
+    note=""
+    run_vsh "$LSAN_FIRST" "$asan_user" "$@"
     status=$?
+    if [ "$sanitized" -eq 1 ] && grep -q -E 'LeakSanitizer|Suppressions used' "$work/$id.stderr"; then
+        note="     (LeakSanitizer at work: judged on a second run with whole stacks)"
+        run_vsh "$LSAN_FULL" "$ASAN_FULL" "$@"
+        status=$?
+    fi
     problem=""
     errors=$(grep -v '^\[vsh\] ' "$work/$id.stderr")
     lines=$(printf '%s' "$errors" | grep -c '')
     if [ "$status" -eq 0 ] && [ "$may_succeed" -eq 1 ] && [ "$lines" -eq 0 ]; then
         echo "ok   $id: succeeded within the limit"
+        [ -z "$note" ] || echo "$note"
         return 3
     elif [ "$status" -eq 0 ]; then
         problem="exit status 0"
@@ -96,9 +120,11 @@ run_case() {
         echo "FAIL $id: $problem"
         echo "     vsh $(printf '%s' "$args" | sed "s|$files/||g")"
         sed 's/^/     stderr: /' "$work/$id.stderr" | head -n 8
+        [ -z "$note" ] || echo "$note"
         return 1
     fi
     echo "ok   $id: $(printf '%s' "$errors" | sed "s|$files/||g")"
+    [ -z "$note" ] || echo "$note"
     return 0
 }
 
@@ -151,4 +177,6 @@ fi
 extra=""
 [ "$succeeded" -ne 0 ] && extra="$extra, $succeeded of them low-memory cases that succeeded within their limit"
 [ "$skipped" -ne 0 ] && extra="$extra, $skipped skipped"
+reruns=$(cat "$work"/report.* 2>/dev/null | grep -c 'LeakSanitizer at work')
+[ "$reruns" -ne 0 ] && extra="$extra, $reruns judged on a second run with whole stacks"
 echo "badinput: all $((total - skipped)) cases run fail cleanly or, where allowed, succeed$extra${jobs:+ ($jobs at a time)} ($vsh)"
