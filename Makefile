@@ -24,10 +24,12 @@ BUILD   ?= build
 # SAN=1: the host library and tests again, under AddressSanitizer and
 # UndefinedBehaviorSanitizer with no recovery (a signed overflow, a shift out
 # of range, a float-to-int conversion out of range or a read outside a table
-# is a failure), into build/host-san/.
+# is a failure), into build/host-san/.  At -O1 (OPT below; ASan's advised level)
+# and -g1 (line tables: a report still names function, file and line): the same
+# checks, at about half the compile time of -O2 -g (docs/testing.md).
 SAN     ?=
 HOST    := $(BUILD)/host$(if $(SAN),-san)
-SANITIZERS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g
+SANITIZERS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g1
 SAN_FLAGS := $(if $(SAN),$(SANITIZERS))
 
 CC  ?= gcc
@@ -41,7 +43,7 @@ CXX := g++
 endif
 
 WARN    := -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
-OPT     ?= -O2
+OPT     ?= $(if $(SAN),-O1,-O2)
 VSH_DEFS ?=
 # Every object also writes its header dependencies (NAME.d, included below).
 DEPFLAGS := -MMD -MP
@@ -201,21 +203,21 @@ $(HOST)/tests/%: tests/%.cpp $(TOOL_ARCHIVE) $(HOST_LIB) $(wildcard tests/suppor
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS_TOOL) $(DEPFLAGS) -MF $@.d -MT $@ $(OIIO_CFLAGS) -Itests $< $(TOOL_LINK) -lcmocka -o $@
 
+# The test programs run TEST_JOBS at a time (default: JOBS, every CPU; TEST_JOBS=1 runs them
+# one after another), each one's output in $(HOST)/tests/logs/ and printed whole if it fails
+# (tests/run_tests.sh).
+TEST_JOBS ?= $(JOBS)
+TEST_LOGS := $(HOST)/tests/logs
+
 # The library's own C tests alone (the option matrix runs these under other options).
 c-test: $(TEST_BIN)
-	@failed=0; for t in $(TEST_BIN); do \
-	    echo "== $$t"; $$t || failed=1; \
-	done; \
-	if [ $$failed -ne 0 ]; then echo "c-test: FAILED ($(VSH_DEFS))"; exit 1; fi
+	@sh tests/run_tests.sh $(TEST_JOBS) $(TEST_LOGS) "c-test ($(VSH_DEFS))" $(TEST_BIN)
 
 test: $(TEST_BIN) $(TEST_CXX_BIN) $(EXAMPLE)
 	@sh tools/check-readme-example.sh
 	@$(EXAMPLE)
-	@failed=0; for t in $(TEST_BIN) $(TEST_CXX_BIN); do \
-	    echo "== $$t"; \
-	    VSH_SHARED_DIR=$(CURDIR)/../shared $$t || failed=1; \
-	done; \
-	if [ $$failed -ne 0 ]; then echo "make check: FAILED"; exit 1; fi
+	@VSH_SHARED_DIR=$(CURDIR)/../shared sh tests/run_tests.sh $(TEST_JOBS) $(TEST_LOGS) "make test$(if $(SAN), (SAN=1))" \
+	    $(TEST_BIN) $(TEST_CXX_BIN)
 
 # make check: every kind of test that proves correctness, once, in one configuration (the
 # MIPS self-test, integer-only proof and boot on CHECK_FW_TARGET alone).  make check-full:
@@ -233,13 +235,17 @@ CHECK_ONE  = $(CHECK_MAKE) FW_TARGETS=$(CHECK_FW_TARGET) FWD_TARGETS=$(CHECK_FW_
 CHECK_STAMP  := $(BUILD)/check-passed
 CHECK_CONFIG  = $(CC) | $(CXX) | $(OPT) | $(VSH_DEFS)
 # The shell functions of both recipes ($(1): the target's name): step runs one command,
-# prints its time, and on failure names it and the time so far.
+# prints its wall time and CPU time (user + sys of everything it ran, from the shell's
+# `times`, which must write to a file: a subshell would see none of the children), and on
+# failure names it and the time so far.
 define CHECK_SHELL
-start=$$(date +%s); \
-elapsed() { echo "$$(( $$(date +%s) - start )) s"; }; \
-step() { echo "== make $(1): $$*"; t0=$$(date +%s); \
-    "$$@" || { echo "make $(1): FAILED at '$$*' after $$(elapsed)"; exit 1; }; \
-    echo "== make $(1): $$* passed in $$(( $$(date +%s) - t0 )) s"; }
+start=$$(date +%s); mkdir -p $(BUILD); cpuf=$(BUILD)/.times-$(1); \
+cpu() { awk 'NR == 2 { split($$1, u, /[ms]/); split($$2, s, /[ms]/); \
+    printf "%d", u[1] * 60 + u[2] + s[1] * 60 + s[2] + 0.5 }' $$cpuf; }; \
+elapsed() { echo "$$(( $$(date +%s) - start )) s (CPU $$(cpu) s)"; }; \
+step() { echo "== make $(1): $$*"; t0=$$(date +%s); times > $$cpuf; c0=$$(cpu); \
+    "$$@" || { times > $$cpuf; echo "make $(1): FAILED at '$$*' after $$(elapsed)"; exit 1; }; \
+    times > $$cpuf; echo "== make $(1): $$* passed in $$(( $$(date +%s) - t0 )) s (CPU $$(( $$(cpu) - c0 )) s)"; }
 endef
 
 check: deps
@@ -257,7 +263,7 @@ check: deps
 	step $(CHECK_ONE) plan-proof; \
 	for s in $(CHECK_STEPS); do step $(CHECK_ONE) $$s; done; \
 	mkdir -p $(BUILD); echo "$$id" > $(CHECK_STAMP); \
-	echo "make check: every step passed in $$(elapsed) (JOBS=$(JOBS))"
+	times > $$cpuf; echo "make check: every step passed in $$(elapsed) (JOBS=$(JOBS))"
 
 check-full: deps
 	@$(call CHECK_SHELL,check-full); \
@@ -269,7 +275,7 @@ check-full: deps
 	step $(CHECK_MAKE) FW_TARGETS="$(CHECK_FULL_FW_TARGETS)" target-test; \
 	step $(CHECK_MAKE) FWD_TARGETS="$(CHECK_FULL_BOOT_TARGETS)" baremetal-check; \
 	for s in $(CHECK_FULL_STEPS); do step $(CHECK_MAKE) $$s; done; \
-	echo "make check-full: every step passed in $$(elapsed) (JOBS=$(JOBS))"
+	times > $$cpuf; echo "make check-full: every step passed in $$(elapsed) (JOBS=$(JOBS))"
 
 # The host tool's includes point only down its layers (tools/vsh/LAYERS), and the checker works.
 layer-check:
