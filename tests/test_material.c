@@ -178,6 +178,10 @@ static void test_kernels_read_row_at_stride(void **state)
         }
         free(tables);
     }
+    free(in);
+    free(out);
+    free(levels);
+    free(lut);
     free(mt);
     tu_tally_done(&t);
 }

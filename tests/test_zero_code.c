@@ -159,6 +159,13 @@ static void test_level_table_zero_entry(void **state)
                              (unsigned)out[65535u + mat], (unsigned)want);
             }
         }
+    free(in);
+    free(ref);
+    free(out);
+    free(levels);
+    free(lut);
+    free(mt);
+    free(tables);
 }
 
 /* Gradients at and beside +z, encoded and shaded with a light at +z: lit (not
@@ -195,6 +202,10 @@ static void test_near_pole_gradients_are_lit(void **state)
         assert_true(vsh_rgba_r(out[i]) >= 228u);
         assert_true(out[i] != vsh_material_shade_level(&mats[1], 0u));
     }
+    free(levels);
+    free(lut);
+    free(mt);
+    free(tables);
 }
 
 int main(void)
