@@ -209,7 +209,9 @@ static void check_round_trip(const int32_t g[3], double *worst_phi, double *wors
     if (g[0] != 0 || g[1] != 0) {
         double theta = atan2((double)g[1], (double)g[0]);
         double d = remainder(theta - t * 2.0 * PI / N, 2.0 * PI);
-        double over = fabs(d) - PI / N;
+        /* under VSH_OPT_ZERO_CODE a phi-0 code may take theta one step over
+         * (code 0 is the zero gradient's), where theta moves a normal least */
+        double over = fabs(d) - PI / N - (VSH_OPT_ZERO_CODE && p == 0u ? 2.0 * PI / N : 0.0);
         *worst_theta = fmax(*worst_theta, fabs(d) / (PI / N));
         *bad += over > ANGLE_SLACK;
     }

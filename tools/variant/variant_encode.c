@@ -70,6 +70,8 @@ vsh_status VSHV_NAME(encode_gradient)(const int32_t g[3], uint32_t mag_shift, ui
         } else {
             *magnitude = magnitude_code(az, mag_shift + 1u);
             *phi = g[2] > 0 ? 0u : VSHV_N - 1u;
+            if (VSH_OPT_ZERO_CODE && g[2] > 0) /* code 0 is the zero gradient's (options.h), as in encode.c */
+                *theta = 1u;
         }
         return VSH_OK;
     }
@@ -95,6 +97,8 @@ vsh_status VSHV_NAME(encode_gradient)(const int32_t g[3], uint32_t mag_shift, ui
         *phi = VSHV_HALF;
     else if ((uint64_t)ax * ax + (uint64_t)ay * ay == (uint64_t)az * az)
         *phi = g[2] > 0 ? VSHV_N / 4u : 3u * VSHV_N / 4u;
+    if (VSH_OPT_ZERO_CODE && *phi == 0u && *theta == 0u) /* the nearer phi-0 neighbour by azimuth */
+        *theta = g[1] >= 0 ? 1u : VSHV_CODE_MASK;
     len = (uint32_t)(((int64_t)len_k2 * VSHI_CORDIC_INV_GAIN2_Q30 + ((int64_t)1 << 29)) >> 30); /* 2^s |g| */
     *magnitude = magnitude_code(len, (uint32_t)s + mag_shift + 1u);
     return VSH_OK;
