@@ -248,8 +248,10 @@ static void test_poles_and_seam(void **state)
 {
     (void)state;
     uint32_t m, p, t;
-    encode(0, 0, 5, &m, &p, &t);
-    assert_true(p == 0 && t == 0 && m == 3); /* round(5 / 2) */
+    encode(0, 0, 5, &m, &p, &t); /* theta 1 under VSH_OPT_ZERO_CODE: code 0 is the zero gradient's */
+    assert_true(p == 0 && t == (VSH_OPT_ZERO_CODE ? 1u : 0u) && m == 3); /* round(5 / 2) */
+    encode(0, 0, 0, &m, &p, &t);
+    assert_true(p == 0 && t == 0 && m == 0);
     encode(0, 0, -5, &m, &p, &t);
     assert_true(p == N - 1 && t == 0);
     encode(3, 4, 5, &m, &p, &t); /* phi = pi/4 exactly: the bin above the edge */
