@@ -140,12 +140,18 @@
  * 2^VSH_OPT_NL_BITS + 1 words to 2^(VSH_OPT_NL_BITS + 1) (257 -> 512 words,
  * 1,028 -> 2,048 bytes a row at 8 bits; the words past the top level are 0
  * and never read), so a kernel's row offset is one shift and a mask of the
- * voxel word instead of x 257 as shift and add (2 MIPS I instructions a voxel
- * fewer in the tuned LUT loops).  The shaded bits are the same; the table's
- * size is not: VSH_MATERIAL_ROW_WORDS (material.h) is the row's words and
- * vsh_material_table_size follows it, so a caller that sizes a table as
- * rows * VSH_NL_LEVELS words must use VSH_MATERIAL_ROW_WORDS instead.  The
- * table takes twice the data cache (docs/per-voxel-limits.md section 3).
+ * voxel word instead of x 257 as shift and add: 2 MIPS I instructions a voxel
+ * fewer in every tuned table loop (lut_levels 13.75 -> 11.75 instructions and
+ * 2 modelled R3000 cycles a voxel, docs/per-voxel-limits.md section 3).  The shaded bits are the same; the table's size is not:
+ * VSH_MATERIAL_ROW_WORDS (material.h) is the row's words and
+ * vsh_material_table_size follows it, so a caller sizes a table as
+ * rows * VSH_MATERIAL_ROW_WORDS words, not rows * VSH_NL_LEVELS.  The price:
+ * twice the table bytes (8 rows: 16,384 instead of 8,224) and twice the
+ * set space in a direct-mapped data cache (budget.c reserves it).  Default
+ * 0 by measurement: with it, the R3000 firmware demo's 8 padded rows and its
+ * quarter tables leave a 15,808-byte stream window in the 64 KiB way, less
+ * than the 20,284 bytes its frames' gather and colour buffers span, and its
+ * placement check fails (docs/per-voxel-limits.md section 3).
  * ABI: yes (the material table's size and layout).  Default 0. */
 #ifndef VSH_OPT_MATERIAL_STRIDE_POW2
 #define VSH_OPT_MATERIAL_STRIDE_POW2 0
@@ -156,7 +162,7 @@
 
 /* VSH_OPT_BUDGET_MATERIALS: how many materials' tables the compile-time cache
  * budget (budget.h) keeps room for beside the N.L tables: the budget is the
- * port's data-cache bytes less this many VSH_NL_LEVELS-word material rows,
+ * port's data-cache bytes less this many VSH_MATERIAL_ROW_WORDS-word material rows,
  * unless the port sets VSH_PORT_TABLE_BUDGET itself.  Range 1..64.  ABI: no
  * (it changes which layout vsh_budget_layout names). */
 #ifndef VSH_OPT_BUDGET_MATERIALS

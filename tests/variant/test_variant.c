@@ -33,7 +33,7 @@
 
 static const vshv_layout table_layouts[3] = {VSHV_LAYOUT_PAPER768, VSHV_LAYOUT_PAPER128, VSHV_LAYOUT_QUARTER};
 static void *tables[3];
-static uint32_t materials[VSH_NL_LEVELS * 2u];
+static uint32_t materials[VSH_MATERIAL_ROW_WORDS * 2u];
 static const vsh_material material_defs[2] = {{3277, 29491, 240, 230, 210, 255}, {0, 32768, 100, 200, 50, 128}};
 
 static double exact_entry(int32_t k, int32_t d)
@@ -304,7 +304,7 @@ static void test_zero_gradient(void **state)
         int32_t nl[2];
         shade_codes((vshv_layout)(i + 1), i < 3 ? tables[i] : lut, pl, tl, VSH_TWO_SIDED, voxels, out, nl, 2);
         assert_int_equal(nl[0], 0);
-        assert_int_equal(out[0], materials[VSH_NL_LEVELS]); /* material 1, level 0 */
+        assert_int_equal(out[0], materials[VSH_MATERIAL_ROW_WORDS]); /* material 1, level 0 */
         assert_true(nl[1] > VSHV_ONE * 99 / 100);
     }
     free(lut);

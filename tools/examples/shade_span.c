@@ -5,7 +5,7 @@
 #include <volshade.h>
 
 static vsh_q14 tables[VSH_QUARTER_ENTRIES];   /* 33,282 bytes, RAM or ROM */
-static uint32_t materials[VSH_NL_LEVELS];     /* one material row */
+static uint32_t materials[VSH_MATERIAL_ROW_WORDS]; /* one material row */
 
 /* Shades n normalized voxels into RGBA8 words, light towards (1, 2, 3). */
 int shade_span(const uint32_t *voxels, uint32_t *rgba, size_t n)

@@ -49,7 +49,7 @@ static uint32_t words[FW_DEMO_VOXELS];
 static uint8_t opacity[XC_FRAME_MATERIALS * 256u];
 static uint32_t rle_memory[FW_RLE_BYTES / 4u];
 static uint8_t image[FW_DEMO_IMAGE_BYTES];
-#define FW_MATERIAL_BYTES (XC_FRAME_MATERIALS * VSH_NL_LEVELS * 4u)
+#define FW_MATERIAL_BYTES (XC_FRAME_MATERIALS * VSH_MATERIAL_ROW_WORDS * 4u)
 #if FW_DEMO_PLACED
 /* Placed by place_buffers: the RAM tables at a way boundary (the RAM variant), the material table
  * just before the tables in set space, the workspace so that its shade streams fall in the sets

@@ -56,7 +56,7 @@ void require(vsh_status st, const char *call)
 HostDemo render_host_demo()
 {
     std::vector<uint8_t> samples(FW_DEMO_VOXELS), opacity(XC_FRAME_MATERIALS * 256u), image(FW_DEMO_IMAGE_BYTES);
-    std::vector<uint32_t> words(FW_DEMO_VOXELS), material_table(XC_FRAME_MATERIALS * VSH_NL_LEVELS);
+    std::vector<uint32_t> words(FW_DEMO_VOXELS), material_table(XC_FRAME_MATERIALS * VSH_MATERIAL_ROW_WORDS);
     std::vector<uint32_t> rle_memory;
     size_t rle_need = 0;
     require(vsh_rle_bound(FW_DEMO_N, FW_DEMO_N, FW_DEMO_N, VSH_RLE_BOTH, &rle_need), "vsh_rle_bound");

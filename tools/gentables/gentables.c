@@ -49,7 +49,7 @@ int main(int argc, char **argv)
         for (l = VSH_LAYOUT_FIRST; l <= VSH_LAYOUT_LAST; ++l)
             if (vsh_tables_size((vsh_layout)l, &bytes) == VSH_OK)
                 printf("%s %zu\n", vsh_layout_name((vsh_layout)l), bytes);
-        printf("lut %u\nmaterial_row %zu\n", VSH_LUT_BYTES, (size_t)VSH_NL_LEVELS * sizeof(uint32_t));
+        printf("lut %u\nmaterial_row %zu\n", VSH_LUT_BYTES, (size_t)VSH_MATERIAL_ROW_WORDS * sizeof(uint32_t));
         return 0;
     }
     if (argc != 3 || strcmp(argv[1], "-o") != 0) {

@@ -107,7 +107,11 @@ static inline uint32_t vshv_level(uint32_t nl)
 static inline uint32_t vshv_shade_word(uint32_t nl, uint32_t voxel, const uint32_t *materials, uint32_t mask)
 {
     uint32_t row = (voxel >> 24) & mask;
-    return VSHV_LD(&materials[(row << VSH_OPT_NL_BITS) + row + vshv_level(nl)]);
+#if VSH_OPT_MATERIAL_STRIDE_POW2
+    return VSHV_LD(&materials[(row << (VSH_OPT_NL_BITS + 1)) + vshv_level(nl)]); /* VSH_MATERIAL_ROW_WORDS = 2^(bits + 1) */
+#else
+    return VSHV_LD(&materials[(row << VSH_OPT_NL_BITS) + row + vshv_level(nl)]); /* VSH_MATERIAL_ROW_WORDS = 2^bits + 1 */
+#endif
 }
 
 #endif /* VSHV_VARIANT_INDEX_H */

@@ -19,7 +19,7 @@ vsh_status VSHV_NAME(shader_init)(vshv_shader *shader, vshv_layout layout, const
     rows = vsh_material_table_rows(n_materials);
     if (rows == 0u)
         return VSH_ERR_RANGE;
-    if (table_bytes < VSHV_NAME(table_bytes)(layout) || material_bytes < (size_t)rows * VSH_NL_LEVELS * sizeof(uint32_t))
+    if (table_bytes < VSHV_NAME(table_bytes)(layout) || material_bytes < (size_t)rows * VSH_MATERIAL_ROW_WORDS * sizeof(uint32_t))
         return VSH_ERR_SIZE;
     if (!VSHV_IS_ALIGNED(tables, sizeof(vshv_entry)) || !VSHV_IS_ALIGNED(materials, 4))
         return VSH_ERR_ALIGN;
