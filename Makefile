@@ -47,19 +47,22 @@ OPT     ?= $(if $(SAN),-O1,-O2)
 VSH_DEFS ?=
 # Every object also writes its header dependencies (NAME.d, included below).
 DEPFLAGS := -MMD -MP
+# The instrumented builds' headers (vsh_instrument/mulcount.h, tracemem.h): host tools, tests and
+# the bench only; not public API, not installed.
+INSTR_INC   := -Iinstrument
 CORE_CFLAGS := -std=c99 $(OPT) $(WARN) -ffreestanding -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
-HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
-TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(VSH_DEFS) $(SAN_FLAGS)
+HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix $(INSTR_INC) $(VSH_DEFS) $(SAN_FLAGS)
+TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(INSTR_INC) $(VSH_DEFS) $(SAN_FLAGS)
 # nifti2_io.h includes its siblings (znzlib.h) by bare name.
 NIFTI_CFLAGS := -isystem /usr/include/nifti
-CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh $(NIFTI_CFLAGS) $(VSH_DEFS) $(SAN_FLAGS)
+CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itools/vsh $(INSTR_INC) $(NIFTI_CFLAGS) $(VSH_DEFS) $(SAN_FLAGS)
 
 # The firmware core: freestanding, integer-only.
 CORE_SRC := $(wildcard src/*.c)
 # Host-only float paths (volshade/host.h) and the mult counter.
 HOSTONLY_SRC := $(wildcard src/host/*.c)
-# Kernel sources compiled again with VSH_COUNT_MULS (volshade/mulcount.h) and
-# with VSH_TRACE_MEM (volshade/tracemem.h).
+# Kernel sources compiled again with VSH_COUNT_MULS (instrument/vsh_instrument/mulcount.h) and
+# with VSH_TRACE_MEM (instrument/vsh_instrument/tracemem.h).
 COUNTED_SRC := src/kernel_paper768.c src/kernel_paper128.c src/kernel_quarter.c \
                src/kernel_lut.c src/kernel_trad_fixed.c src/host/kernel_trad_float.c src/plan_kernels.c
 
@@ -397,6 +400,11 @@ CHECK_FULL_STEPS :=
 -include tools/firmware/firmware.mk
 -include tests/view/view.mk
 -include tools/results/results.mk
+
+# The fragments' own copies of the library and tools: the instrumentation headers reach them too.
+FUZZ_LIB_CFLAGS += $(INSTR_INC)
+FUZZ_CXXFLAGS   += $(INSTR_INC)
+BENCH_CXXFLAGS  += $(INSTR_INC)
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)

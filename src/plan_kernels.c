@@ -180,8 +180,8 @@ static vsh_plan_fn variant_kernel(vsh_layout layout, uint32_t effects, int two_s
 }
 
 #if defined(VSH_COUNT_MULS) || defined(VSH_TRACE_MEM)
-#include "volshade/mulcount.h"
-#include "volshade/tracemem.h"
+#include "vsh_instrument/mulcount.h"
+#include "vsh_instrument/tracemem.h"
 
 /* vsh_plan_shade with this build's variant of every kernel (host only):
  * vsh_plan_shade_counted / vsh_plan_shade_traced. */

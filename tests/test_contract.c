@@ -16,9 +16,9 @@
 #include "support/fixture.h"
 #include "volshade.h"
 #include "volshade/host.h"
-#include "volshade/mulcount.h"
+#include "vsh_instrument/mulcount.h"
 #include "volshade/octa.h"
-#include "volshade/tracemem.h"
+#include "vsh_instrument/tracemem.h"
 
 #define CANARY 0xA5u
 

@@ -6,13 +6,11 @@
 #include <volshade.h>
 #include <volshade/budget.h>
 #include <volshade/host.h>
-#include <volshade/mulcount.h>
 #include <volshade/nvol.h>
 #include <volshade/octa.h>
 #include <volshade/plan.h>
 #include <volshade/render.h>
 #include <volshade/rle.h>
-#include <volshade/tracemem.h>
 #include <volshade/transfer.h>
 
 // cmocka.h (unlike volshade's headers) declares its functions without C linkage for C++.

@@ -8,7 +8,7 @@
 #include "support/fixture.h"
 #include "volshade.h"
 #include "volshade/host.h"
-#include "volshade/mulcount.h"
+#include "vsh_instrument/mulcount.h"
 #include "volshade/rom.h"
 
 static void test_status_names(void **state)

@@ -10,7 +10,7 @@
 #include "support/oracle.h"
 #include "volshade.h"
 #include "volshade/host.h"
-#include "volshade/mulcount.h"
+#include "vsh_instrument/mulcount.h"
 
 #define NLB VSH_OPT_NL_BITS
 /* A level differing by one from the exact nearest moves a channel by at most 255 / 2^NLB, rounded:

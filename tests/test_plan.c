@@ -20,7 +20,7 @@
 #include "support/fixture.h"
 #include "support/oracle.h"
 #include "volshade.h"
-#include "volshade/mulcount.h"
+#include "vsh_instrument/mulcount.h"
 #include "volshade/plan.h"
 
 #define NV 65536u

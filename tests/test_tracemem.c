@@ -8,7 +8,7 @@
 #include "support/fixture.h"
 #include "volshade.h"
 #include "volshade/host.h"
-#include "volshade/tracemem.h"
+#include "vsh_instrument/tracemem.h"
 
 typedef struct access {
     const char *address;

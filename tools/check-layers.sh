@@ -6,7 +6,8 @@
 # Every folder of ROOT is a layer named in LAYERS, and every layer a folder.  A file in layer L
 # may include "M/name.hpp" only when M is L or a layer listed before L, and the header must exist;
 # a bare "name.hpp" (no layer) and a "../" path back into ROOT are refused.  Library headers
-# (volshade.h, volshade/..., vsh_port.h) and "../" paths leaving ROOT are allowed.  Prints each
+# (volshade.h, volshade/..., vsh_port.h), the instrumented builds' headers (vsh_instrument/...,
+# instrument/ at the top of the tree) and "../" paths leaving ROOT are allowed.  Prints each
 # violation as FILE:LINE: what is wrong, and exits 1 if there is any.
 set -eu
 root=${1:-tools/vsh}
@@ -58,7 +59,7 @@ if ! printf '%s\n' $files | awk -v root="$root" -v layers="$layers" '
             if (text !~ /^[ \t]*#[ \t]*include[ \t]*"/) continue
             inc = text; sub(/^[^"]*"/, "", inc); sub(/".*$/, "", inc)
             incs++
-            if (inc ~ /^volshade(\.h|\/)/ || inc == "vsh_port.h") continue
+            if (inc ~ /^volshade(\.h|\/)/ || inc ~ /^vsh_instrument\// || inc == "vsh_port.h") continue
             if (inc ~ /^\.\.\//) {
                 dir = file; sub(/\/[^\/]*$/, "", dir)
                 path = normal(dir "/" inc)

@@ -4,7 +4,7 @@
 extern "C" {
 #include "volshade.h"
 #include "volshade/host.h"
-#include "volshade/mulcount.h"
+#include "vsh_instrument/mulcount.h"
 }
 
 #include <cstddef>

@@ -10,7 +10,7 @@
 
 extern "C" {
 #include "../../../port/vsh_placement.h"
-#include "volshade/tracemem.h"
+#include "vsh_instrument/tracemem.h"
 }
 
 namespace vsh {

@@ -2,7 +2,7 @@
 #include "cachesim/cacheprof_trace.hpp"
 
 extern "C" {
-#include "volshade/tracemem.h"
+#include "vsh_instrument/tracemem.h"
 }
 
 namespace vsh {

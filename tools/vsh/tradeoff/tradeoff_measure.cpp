@@ -27,7 +27,7 @@
 
 extern "C" {
 #include "volshade/octa.h"
-#include "volshade/tracemem.h"
+#include "vsh_instrument/tracemem.h"
 }
 
 namespace vsh {

@@ -1,4 +1,4 @@
-/* mulcount.h - counted builds of the kernels (host library only).
+/* mulcount.h - counted builds of the kernels (host tools and tests only; not public API, not installed).
  *
  * Each kernel source is compiled a second time with VSH_COUNT_MULS defined:
  * every multiplication in it goes through the VSH_MUL macro, which then also

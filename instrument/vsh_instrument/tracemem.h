@@ -1,4 +1,4 @@
-/* tracemem.h - address-traced builds of the kernels (host library only).
+/* tracemem.h - address-traced builds of the kernels (host tools and tests only; not public API, not installed).
  *
  * Each kernel source is compiled once more with VSH_TRACE_MEM: every load and
  * store the kernel makes (packed voxels or trad voxels, table entries, LUT
