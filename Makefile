@@ -47,11 +47,15 @@ OPT     ?= $(if $(SAN),-O1,-O2)
 VSH_DEFS ?=
 # Every object also writes its header dependencies (NAME.d, included below).
 DEPFLAGS := -MMD -MP
+# Generated at build time (tools/gentables): the ROM tables, and the tuned quarter loop's fold
+# table, a header src/kernel_quarter.c includes from here (every build that compiles it: -I$(GEN)).
+GEN         := $(HOST)/gen
+QFOLD_H     := $(GEN)/vsh_quarter_folds.h
 # The instrumented builds' headers (vsh_instrument/mulcount.h, tracemem.h): host tools, tests and
 # the bench only; not public API, not installed.
 INSTR_INC   := -Iinstrument
-CORE_CFLAGS := -std=c99 $(OPT) $(WARN) -ffreestanding -Iinclude -Iport -Iport/posix $(VSH_DEFS) $(SAN_FLAGS)
-HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix $(INSTR_INC) $(VSH_DEFS) $(SAN_FLAGS)
+CORE_CFLAGS := -std=c99 $(OPT) $(WARN) -ffreestanding -Iinclude -Iport -Iport/posix -I$(GEN) $(VSH_DEFS) $(SAN_FLAGS)
+HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix -I$(GEN) $(INSTR_INC) $(VSH_DEFS) $(SAN_FLAGS)
 TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(INSTR_INC) $(VSH_DEFS) $(SAN_FLAGS)
 # nifti2_io.h includes its siblings (znzlib.h) by bare name.
 NIFTI_CFLAGS := -isystem /usr/include/nifti
@@ -62,7 +66,7 @@ CORE_SRC := $(wildcard src/*.c)
 # Host-only float paths (volshade/host.h) and the mult counter.
 HOSTONLY_SRC := $(wildcard src/host/*.c)
 # Kernel sources compiled again with VSH_COUNT_MULS (instrument/vsh_instrument/mulcount.h) and
-# with VSH_TRACE_MEM (instrument/vsh_instrument/tracemem.h).
+# with VSH_TRACE_MEM (instrument/vsh_instrument/tracemem.h): the shipped loops, instrumented.
 COUNTED_SRC := src/kernel_paper768.c src/kernel_paper128.c src/kernel_quarter.c \
                src/kernel_lut.c src/kernel_trad_fixed.c src/host/kernel_trad_float.c src/plan_kernels.c
 
@@ -74,7 +78,7 @@ ROM_C        := $(HOST)/gen/vsh_rom_tables.c
 ROM_OBJ      := $(HOST)/obj/gen/vsh_rom_tables.o
 HOST_LIB     := $(HOST)/libvolshade.a
 
-# The build-time table generator runs the library's own integer builder.
+# The build-time table generator runs the library's own integer builder (and tuned_index.h's folds).
 GENTABLES_SRC := tools/gentables/gentables.c src/tables.c src/trig.c src/status.c
 GENTABLES     := $(HOST)/gentables
 
@@ -140,11 +144,18 @@ $(HOST)/obj-traced/%.o: src/%.c
 
 $(GENTABLES): $(GENTABLES_SRC) $(wildcard include/volshade/*.h) $(wildcard src/*.h)
 	@mkdir -p $(@D)
-	$(CC) $(HOST_CFLAGS) -DVSH_OPT_ROM_TABLES=0 $(GENTABLES_SRC) -o $@
+	$(CC) $(HOST_CFLAGS) -Isrc -DVSH_OPT_ROM_TABLES=0 $(GENTABLES_SRC) -o $@
 
 $(ROM_C): $(GENTABLES)
 	@mkdir -p $(@D)
 	$(GENTABLES) -o $@
+
+$(QFOLD_H): $(GENTABLES)
+	@mkdir -p $(@D)
+	$(GENTABLES) --quarter-folds -o $@
+
+# Every object of kernel_quarter.c includes the generated fold table: it is made first.
+$(HOST)/obj/kernel_quarter.o $(HOST)/obj-counted/kernel_quarter.o $(HOST)/obj-traced/kernel_quarter.o: $(QFOLD_H)
 
 $(ROM_OBJ): $(ROM_C)
 	@mkdir -p $(@D)
@@ -299,7 +310,7 @@ endif
 FW_TARGETS ?= r3000-be r3000-le mips32-le
 FW        := $(BUILD)/$(TARGET)
 FW_CC     := $(CROSS_COMPILE)gcc
-FW_CFLAGS := -std=c99 $(OPT) $(WARN) $(FW_ARCH) -Iinclude -Iport -Iport/$(FW_PORT) -DVSH_OPT_ROM_TABLES=1 $(VSH_DEFS)
+FW_CFLAGS := -std=c99 $(OPT) $(WARN) $(FW_ARCH) -Iinclude -Iport -Iport/$(FW_PORT) -I$(GEN) -DVSH_OPT_ROM_TABLES=1 $(VSH_DEFS)
 FW_OBJ    := $(patsubst src/%.c,$(FW)/obj/%.o,$(CORE_SRC)) $(FW)/obj/gen/vsh_rom_tables.o
 FW_LIB    := $(FW)/libvolshade.a
 ifneq ($(TARGET),host)
@@ -326,6 +337,8 @@ firmware: $(FW_LIB)
 $(FW)/obj/%.o: src/%.c $(wildcard include/volshade/*.h src/*.h port/*.h port/$(FW_PORT)/*.h) $(FW)/.flags
 	@mkdir -p $(@D)
 	$(FW_CC) $(FW_CFLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(FW)/obj/kernel_quarter.o: $(QFOLD_H)
 
 $(FW)/obj/gen/vsh_rom_tables.o: $(ROM_C) $(FW)/.flags
 	@mkdir -p $(@D)
@@ -401,10 +414,17 @@ CHECK_FULL_STEPS :=
 -include tests/view/view.mk
 -include tools/results/results.mk
 
-# The fragments' own copies of the library and tools: the instrumentation headers reach them too.
-FUZZ_LIB_CFLAGS += $(INSTR_INC)
+# The fragments' own copies of the library and tools: the generated fold table and the
+# instrumentation headers reach them too.
+FUZZ_LIB_CFLAGS += -I$(GEN) $(INSTR_INC)
 FUZZ_CXXFLAGS   += $(INSTR_INC)
 BENCH_CXXFLAGS  += $(INSTR_INC)
+ifneq ($(FUZZ_OUT),)
+$(FUZZ_OUT)/obj/lib/kernel_quarter.o $(FUZZ_OUT)/obj/counted/kernel_quarter.o $(FUZZ_OUT)/obj/traced/kernel_quarter.o: $(QFOLD_H)
+endif
+ifneq ($(FWD),)
+$(FWD)/lib/kernel_quarter.o: $(QFOLD_H)
+endif
 
 # ---- install ------------------------------------------------------------
 install: $(HOST_LIB)

@@ -50,7 +50,7 @@ void VSH_VARIANT(vsh_kernel_lut_ref)(const vsh_shader *s, const uint32_t *in, ui
 #if VSH_OPT_LUT_UNROLL != 1 && VSH_OPT_LUT_UNROLL != 4
 #error "VSH_OPT_LUT_UNROLL must be 4 (the default) or 1"
 #endif
-#define LUT_STEP VSHI_TUNED_UNROLL(VSH_OPT_LUT_UNROLL) /* 1 in the traced build */
+#define LUT_STEP VSH_OPT_LUT_UNROLL /* every build, the counted and traced ones too */
 
 /* One voxel from the LUT: its RGBA8 word.  LUT entries are clamped to
  * [-2^14, 2^14] (set_light), inside the tuned tail's range. */

@@ -45,7 +45,7 @@ void VSH_VARIANT(vsh_kernel_paper128_ref)(const vsh_shader *s, const uint32_t *i
 #if VSH_OPT_PAPER128_UNROLL != 1 && VSH_OPT_PAPER128_UNROLL != 2
 #error "VSH_OPT_PAPER128_UNROLL must be 2 (the default) or 1"
 #endif
-#define PAPER128_STEP VSHI_TUNED_UNROLL(VSH_OPT_PAPER128_UNROLL) /* 1 in the traced build */
+#define PAPER128_STEP VSH_OPT_PAPER128_UNROLL /* every build, the counted and traced ones too */
 
 /* One voxel of the tuned loop: its RGBA8 word. */
 static VSH_ALWAYS_INLINE uint32_t paper128_voxel(const vshi_tuned_bases *b, const uint32_t *materials, uint32_t mask,

@@ -44,7 +44,7 @@ void VSH_VARIANT(vsh_kernel_paper768_ref)(const vsh_shader *s, const uint32_t *i
 #if VSH_OPT_PAPER768_UNROLL != 1 && VSH_OPT_PAPER768_UNROLL != 2
 #error "VSH_OPT_PAPER768_UNROLL must be 2 (the default) or 1"
 #endif
-#define PAPER768_STEP VSHI_TUNED_UNROLL(VSH_OPT_PAPER768_UNROLL) /* 1 in the traced build */
+#define PAPER768_STEP VSH_OPT_PAPER768_UNROLL /* every build, the counted and traced ones too */
 
 /* One voxel of the tuned loop: its RGBA8 word. */
 static VSH_ALWAYS_INLINE uint32_t paper768_voxel(const vshi_tuned_bases *b, const uint32_t *materials, uint32_t mask,

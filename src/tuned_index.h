@@ -6,7 +6,7 @@
  * delta-theta wrap is one mask of (2 tl - w1), and the light's part of every
  * row offset is folded into per-call base pointers (vshi_tuned_bases).
  * Output: F + G as int32, Q1.14, bit for bit table_index.h's; no
- * multiplication; table reads through VSH_LD.
+ * multiplication; every table read (quarter's fold words too) through VSH_LD.
  */
 #ifndef VSH_TUNED_INDEX_H
 #define VSH_TUNED_INDEX_H
@@ -64,7 +64,9 @@ static inline int32_t vshi_tuned_nl_paper768(const vshi_tuned_bases *b, uint32_t
     const uint32_t w1 = w << 1;
     const uint32_t p9 = w1 & VSHI_PHI_BYTES_MASK;
     const uint32_t d2 = (b->tl2 - w1) & VSHI_DTHETA_BYTES_MASK;
-    return vshi_q14_at(b->f - p9 + d2) + vshi_q14_at(b->g + p9 + d2);
+    const int32_t f = vshi_q14_at(b->f - p9 + d2); /* F, then G: the traced order */
+    const int32_t g = vshi_q14_at(b->g + p9 + d2);
+    return f + g;
 }
 
 /* paper128: F = T[|pl - p|][d]; G = T[256 - |255 - pl - p|][d + 128 mod 256]
@@ -74,15 +76,17 @@ static inline int32_t vshi_tuned_nl_paper128(const vshi_tuned_bases *b, uint32_t
     const uint32_t w1 = w << 1;
     const uint32_t p9 = w1 & VSHI_PHI_BYTES_MASK;
     const uint32_t d2 = (b->tl2 - w1) & VSHI_DTHETA_BYTES_MASK;
-    return vshi_q14_at(b->f + vshi_abs_diff(b->pl9, p9) + d2)
-         + vshi_q14_at(b->g - vshi_abs_diff(b->c9, p9) + (d2 ^ 0x100u));
+    const int32_t f = vshi_q14_at(b->f + vshi_abs_diff(b->pl9, p9) + d2); /* F, then G: the traced order */
+    const int32_t g = vshi_q14_at(b->g - vshi_abs_diff(b->c9, p9) + (d2 ^ 0x100u));
+    return f + g;
 }
 
 /* quarter: kf = |pl - p|, kg = 256 - |255 - pl - p| (unfolded rows), folded about row 128 with the
  * sign applied, and df = 128 - |128 - d|, dg = |d - 128|.  The row folds come from one constant
- * table of 767 words (kernel_quarter.c, 3,068 bytes) read as two of 511: entry i of folds_f is the
- * fold of row distance a = 128 - |i - 255|, entry i of folds_g = folds_f + 256 that of
- * a = |255 - i| - 128, each the byte offset of row 128 - |a| of Q (row stride 129 entries) in
+ * table of 767 words (3,068 bytes; tools/gentables writes it at build time from
+ * vshi_quarter_fold_entry below, kernel_quarter.c includes it) read as two of 511: entry i of
+ * folds_f is the fold of row distance a = 128 - |i - 255|, entry i of folds_g = folds_f + 256 that
+ * of a = |255 - i| - 128, each the byte offset of row 128 - |a| of Q (row stride 129 entries) in
  * bits 0..15 and bit 31 set when a < 0 (the term is negated).  f = folds_f + pl + 255 and g = folds_g + pl are per-call pointers, so
  * F's fold is f[-p] and G's is g[p] (4p bytes away, 4p taken from the voxel word with one shift and
  * one mask): two loads replace the folding arithmetic.  Same entries,
@@ -96,7 +100,21 @@ typedef struct vshi_quarter_folds {
 } vshi_quarter_folds;
 
 #define VSHI_QUARTER_FOLD_ENTRIES 511u
+#define VSHI_QUARTER_FOLD_TABLE_ENTRIES (2u * VSHI_QUARTER_FOLD_ENTRIES - 255u) /* 767: G's 511 start at F's 256 */
 #define VSHI_QUARTER_FOLD_OFFSET_MASK 0xFFFFu
+
+VSH_STATIC_ASSERT(VSH_QUARTER_COLS == 129u, quarter_fold_row_stride_is_258_bytes);
+
+/* Entry i (0 .. 766) of the fold table: the one definition, which tools/gentables writes out.
+ * Row distance a = 128 - |i - 255| for i <= 510 (folds_f) and a = |255 - (i - 256)| - 128 for
+ * i >= 256 (folds_g = folds_f + 256; on 256 .. 510 both are 383 - i); the word is the byte offset
+ * (row 128 - |a|) * 258, at most 128 * 258 = 33,024, with bit 31 set when a < 0. */
+static inline uint32_t vshi_quarter_fold_entry(uint32_t i)
+{
+    const int32_t a = i <= 510u ? 128 - (int32_t)vshi_abs_diff(i, 255u) : (int32_t)i - 639;
+    const uint32_t row = 128u - (uint32_t)(a < 0 ? -a : a);
+    return ((row << 8) + (row << 1)) | (a < 0 ? 0x80000000u : 0u); /* row * 258: Q's row stride in bytes */
+}
 
 /* The signed term of `v`, the entry read at `fold`'s row. */
 static inline int32_t vshi_quarter_fold_sign(int32_t v, uint32_t fold)
@@ -110,11 +128,9 @@ static inline int32_t vshi_tuned_nl_quarter(const vshi_quarter_folds *b, uint32_
     const uint32_t p4 = (w >> 6) & 0x3FCu;                            /* 4p: a word per fold entry */
     const uint32_t d2 = (b->tl2 - (w << 1)) & VSHI_DTHETA_BYTES_MASK; /* 2d */
     const uint32_t dg2 = vshi_abs_diff(d2, 256u);                     /* 2 |d - 128|; F's column is 128 - that */
-    /* Not through VSH_LD: the traced build reports the reference stream (voxel word, two table
-     * entries, material word, store), which the trace replay and the cache profiler check;
-     * these 3 KB of constant folds are left out of it. */
-    const uint32_t ff = *(const uint32_t *)(const void *)(b->f - p4);
-    const uint32_t fg = *(const uint32_t *)(const void *)(b->g + p4);
+    /* F's fold, G's fold, F's entry, G's entry: the traced order */
+    const uint32_t ff = VSH_LD((const uint32_t *)(const void *)(b->f - p4));
+    const uint32_t fg = VSH_LD((const uint32_t *)(const void *)(b->g + p4));
     const int32_t vf = vshi_q14_at(b->q256 + (ff & VSHI_QUARTER_FOLD_OFFSET_MASK) - dg2);
     const int32_t vg = vshi_q14_at(b->q + (fg & VSHI_QUARTER_FOLD_OFFSET_MASK) + dg2);
     return vshi_quarter_fold_sign(vf, ff) + vshi_quarter_fold_sign(vg, fg);

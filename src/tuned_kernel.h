@@ -15,7 +15,9 @@
  * Input raw: int32 Q1.14 F + G, |raw| <= 2^15 (|E| <= 2^14); output: the
  * material level 0 .. 2^B and the RGBA8 word; no value can overflow
  * (|x| <= 2^15 + 2^(13-B)).  Every access goes through
- * VSH_LD / VSH_ST, so the traced build sees the same loads and stores.
+ * VSH_LD / VSH_ST, so the counted and traced builds (VSH_COUNT_MULS,
+ * VSH_TRACE_MEM) are these loops as shipped - the same blocks and tail - and
+ * the trace lists their loads and stores in source order.
  */
 #ifndef VSH_TUNED_KERNEL_H
 #define VSH_TUNED_KERNEL_H
@@ -78,15 +80,5 @@ static inline uint32_t vshi_tuned_word(uint32_t level, uint32_t w, const uint32_
     return VSH_LD(&materials[vshi_material_row_offset(row) + level]);
 #endif
 }
-
-/* The traced build (VSH_TRACE_MEM) keeps one voxel per iteration: the same
- * loads and stores, reported voxel by voxel in the order the trace replay
- * (tests/test_tracemem.c, the cache profiler) expects; the other builds
- * unroll as asked. */
-#if defined(VSH_TRACE_MEM)
-#define VSHI_TUNED_UNROLL(u) 1
-#else
-#define VSHI_TUNED_UNROLL(u) (u)
-#endif
 
 #endif /* VSH_TUNED_KERNEL_H */

@@ -254,20 +254,21 @@ void test_quarter_compulsory_misses(void **)
                                      {Placement::naive, Placement::aligned, Placement::shipped});
     assert_int_equal(rows.size(), 9);
     for (const ProfileRow &r : rows) {
-        assert_int_equal(r.accesses(), 5 * n); // voxel word, two table entries, material word, output store
+        // voxel word, (the tuned loop's two fold words,) two table entries, material word, output store
+        assert_int_equal(r.accesses(), (VSH_OPT_TUNED ? 7 : 5) * n);
         assert_int_equal(r.write_arounds(), n);
         assert_int_equal(fills(r, Region::output), 0);
         assert_int_equal(r.table_bytes, VSH_QUARTER_BYTES);
     }
     const ProfileRow &a4 = row_for(rows, Placement::aligned, "64K-dm-4B-wt");
     assert_int_equal(fills(a4, Region::voxels), n);
-    assert_int_equal(fills(a4, Region::tables) + fills(a4, Region::materials), a4.lines_touched);
+    assert_int_equal(fills(a4, Region::tables) + fills(a4, Region::folds) + fills(a4, Region::materials), a4.lines_touched);
     const ProfileRow &a16 = row_for(rows, Placement::aligned, "64K-dm-16B-wt");
     assert_int_equal(fills(a16, Region::voxels), n / 4);
-    assert_int_equal(fills(a16, Region::tables) + fills(a16, Region::materials), a16.lines_touched);
+    assert_int_equal(fills(a16, Region::tables) + fills(a16, Region::folds) + fills(a16, Region::materials), a16.lines_touched);
     const ProfileRow &n4 = row_for(rows, Placement::naive, "64K-dm-4B-wt");
     assert_int_equal(fills(n4, Region::voxels), n);
-    assert_true(fills(n4, Region::tables) + fills(n4, Region::materials) > n4.lines_touched);
+    assert_true(fills(n4, Region::tables) + fills(n4, Region::folds) + fills(n4, Region::materials) > n4.lines_touched);
     // The firmware's carving is the aligned rule translated in set space: every region's fills equal.
     for (const char *label : {"64K-dm-4B-wt", "64K-dm-16B-wt", "256K-dm-4B-wt"}) {
         const ProfileRow &a = row_for(rows, Placement::aligned, label), &sh = row_for(rows, Placement::shipped, label);

@@ -2,7 +2,8 @@
  *
  * tools/check-contract.sh fails the build when a function declared in
  * a header of include/volshade/ is not called here (the unchecked vsh_kernel_* fast
- * path and the program-defined vsh_trace_access excepted).  Every output of
+ * path excepted; the instrumented builds' entry points are not public API and are
+ * checked in tests/test_tracemem.c).  Every output of
  * a failing call is filled with a canary byte first and must still hold it
  * afterwards: an error writes nothing.  Functions that cannot fail are
  * called with the edge inputs their header names (unknown enum values, out
@@ -16,21 +17,9 @@
 #include "support/fixture.h"
 #include "volshade.h"
 #include "volshade/host.h"
-#include "vsh_instrument/mulcount.h"
 #include "volshade/octa.h"
-#include "vsh_instrument/tracemem.h"
 
 #define CANARY 0xA5u
-
-/* The traced kernels report here; the contract calls only fail before any access. */
-static unsigned long trace_calls;
-void vsh_trace_access(const void *address, uint32_t bytes, uint32_t is_write)
-{
-    (void)address;
-    (void)bytes;
-    (void)is_write;
-    trace_calls++;
-}
 
 static void fill(void *p, size_t n) { memset(p, (int)CANARY, n); }
 
@@ -219,12 +208,6 @@ static void test_trad(void **state)
     BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_fixed(NULL, vox, rgba, 4));
     BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_fixed(&sh, NULL, rgba, 4));
     assert_int_equal(vsh_shade_trad_fixed(&sh, vox, NULL, 4), VSH_ERR_NULL);
-    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_fixed_counted(NULL, vox, rgba, 4));
-    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_fixed_counted(&sh, NULL, rgba, 4));
-    assert_int_equal(vsh_shade_trad_fixed_counted(&sh, vox, NULL, 4), VSH_ERR_NULL);
-    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_fixed_traced(NULL, vox, rgba, 4));
-    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_fixed_traced(&sh, NULL, rgba, 4));
-    assert_int_equal(vsh_shade_trad_fixed_traced(&sh, vox, NULL, 4), VSH_ERR_NULL);
     BAD(VSH_ERR_NULL, nl, sizeof nl, vsh_shade_nl_trad_fixed(NULL, vox, nl, 4));
     BAD(VSH_ERR_NULL, nl, sizeof nl, vsh_shade_nl_trad_fixed(&sh, NULL, nl, 4));
     assert_int_equal(vsh_shade_nl_trad_fixed(&sh, vox, NULL, 4), VSH_ERR_NULL);
@@ -452,10 +435,6 @@ static void test_trad_float(void **state)
     BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_float(NULL, vox, rgba, 4));
     BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_float(&sh, NULL, rgba, 4));
     assert_int_equal(vsh_shade_trad_float(&sh, vox, NULL, 4), VSH_ERR_NULL);
-    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_float_counted(NULL, vox, rgba, 4));
-    assert_int_equal(vsh_shade_trad_float_counted(&sh, vox, NULL, 4), VSH_ERR_NULL);
-    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_shade_trad_float_traced(&sh, NULL, rgba, 4));
-    assert_int_equal(vsh_shade_trad_float_traced(&sh, vox, NULL, 4), VSH_ERR_NULL);
     BAD(VSH_ERR_NULL, nl, sizeof nl, vsh_shade_nl_trad_float(NULL, vox, nl, 4));
     BAD(VSH_ERR_NULL, nl, sizeof nl, vsh_shade_nl_trad_float(&sh, NULL, nl, 4));
     assert_int_equal(vsh_shade_nl_trad_float(&sh, vox, NULL, 4), VSH_ERR_NULL);
@@ -776,10 +755,6 @@ static void test_plan(void **state)
     BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_plan_shade(NULL, vox, rgba, 4));
     BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_plan_shade(&plan, NULL, rgba, 4));
     assert_int_equal(vsh_plan_shade(&plan, vox, NULL, 4), VSH_ERR_NULL);
-    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_plan_shade_counted(NULL, vox, rgba, 4));
-    assert_int_equal(vsh_plan_shade_counted(&plan, vox, NULL, 4), VSH_ERR_NULL);
-    BAD(VSH_ERR_NULL, rgba, sizeof rgba, vsh_plan_shade_traced(&plan, NULL, rgba, 4));
-    assert_int_equal(vsh_plan_shade_traced(&plan, vox, NULL, 4), VSH_ERR_NULL);
     assert_int_equal(vsh_plan_shade(&plan, vox, rgba, 4), VSH_OK);
     {   /* vsh_plan_set_opacity: the caller's table replaces the plan's; nothing changes on an error */
         static uint8_t op[VSH_MAX_MATERIALS * 256u];

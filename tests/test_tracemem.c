@@ -1,4 +1,4 @@
-/* test_tracemem.c - the traced kernels record the real kernel's access stream: replayed, it gives the same output. */
+/* test_tracemem.c - the traced kernels record the shipped loops' access streams, access for access, in program order. */
 #include "support/testutil.h"
 
 #include <stdio.h>
@@ -8,6 +8,7 @@
 #include "support/fixture.h"
 #include "volshade.h"
 #include "volshade/host.h"
+#include "vsh_instrument/mulcount.h"
 #include "vsh_instrument/tracemem.h"
 
 typedef struct access {
@@ -15,21 +16,28 @@ typedef struct access {
     uint32_t bytes, is_write;
 } access;
 
-static access *trace;
-static size_t trace_n, trace_cap;
+typedef struct stream {
+    access *a;
+    size_t n, cap;
+} stream;
 
-void vsh_trace_access(const void *address, uint32_t bytes, uint32_t is_write)
+static stream trace; /* what the traced kernel reported */
+static stream want;  /* what this test expects, written from the voxel words alone */
+
+static void push(stream *s, const void *address, uint32_t bytes, uint32_t is_write)
 {
-    if (trace_n == trace_cap) {
-        trace_cap = trace_cap ? 2 * trace_cap : 4096;
-        trace = realloc(trace, trace_cap * sizeof *trace);
-        assert_non_null(trace);
+    if (s->n == s->cap) {
+        s->cap = s->cap ? 2 * s->cap : 4096;
+        s->a = realloc(s->a, s->cap * sizeof *s->a);
+        assert_non_null(s->a);
     }
-    trace[trace_n].address = address;
-    trace[trace_n].bytes = bytes;
-    trace[trace_n].is_write = is_write;
-    ++trace_n;
+    s->a[s->n].address = address;
+    s->a[s->n].bytes = bytes;
+    s->a[s->n].is_write = is_write;
+    ++s->n;
 }
+
+void vsh_trace_access(const void *address, uint32_t bytes, uint32_t is_write) { push(&trace, address, bytes, is_write); }
 
 static int inside(const access *a, const void *base, size_t bytes)
 {
@@ -37,74 +45,227 @@ static int inside(const access *a, const void *base, size_t bytes)
     return a->address >= b && a->address + a->bytes <= b + bytes;
 }
 
-#define NVOX 4096u
+/* Not a multiple of 2 or 4: every loop's one-voxel tail runs after its blocks. */
+#define NVOX 4099u
 
 static const vsh_material mats[3] = {
     {3277, 29491, 255, 255, 255, 255}, {0, 32768, 200, 100, 50, 128}, {32768, 0, 10, 20, 30, 40}};
 
-/* Per voxel a table kernel must read its voxel word, its table entries (two,
- * or one LUT entry), one material word, and store one output word - in that
- * order.  Replaying the recorded reads from memory (voxel word, the sum of
- * the recorded entries for the unfolded layouts, the material word) must give
- * exactly the stored word, and the stored word must equal the plain kernel's. */
-static void replay_table_kernel(vsh_kernel kernel, vsh_layout layout, void (*traced)(const vsh_shader *, const uint32_t *, uint32_t *, size_t),
-                                const char *name)
+/* The voxels per block of the shipped loop (options.h); the reference loops (VSH_OPT_TUNED = 0) take one. */
+static unsigned block_of(vsh_kernel kernel)
 {
-    size_t tbytes, mbytes, i, at = 0;
+#if VSH_OPT_TUNED
+    switch (kernel) {
+    case VSH_KERNEL_PAPER768: return VSH_OPT_PAPER768_UNROLL;
+    case VSH_KERNEL_PAPER128: return VSH_OPT_PAPER128_UNROLL;
+    case VSH_KERNEL_QUARTER: return VSH_OPT_QUARTER_UNROLL;
+    case VSH_KERNEL_LUT: return VSH_OPT_LUT_UNROLL;
+    default: break;
+    }
+#endif
+    (void)kernel;
+    return 1u;
+}
+
+/* The fold of row distance a (tuned_index.h, written again here): the byte offset of row
+ * 128 - |a| of Q, bit 31 when a < 0. */
+static uint32_t fold_word(int32_t a)
+{
+    const int32_t m = a < 0 ? -a : a;
+    return (uint32_t)(128 - m) * (VSH_QUARTER_COLS * 2u) | (a < 0 ? 0x80000000u : 0u);
+}
+
+/* Entry k of the quarter table at unfolded row k in [0, 256] and column d in [0, 128], with its sign. */
+static const vsh_q14 *quarter_entry(const vsh_q14 *q, uint32_t k, uint32_t d, int32_t *sign)
+{
+    *sign = k <= 128u ? 1 : -1;
+    if (k > 128u)
+        k = 256u - k;
+    return &q[k * VSH_QUARTER_COLS + d];
+}
+
+typedef struct kernel_case {
+    vsh_kernel kernel;
+    vsh_layout layout;
+    const vsh_q14 *tables; /* or the LUT */
+    const uint32_t *folds; /* quarter's fold table (tracemem.h), NULL for the others */
+    uint32_t pl, tl;
+} kernel_case;
+
+/* Appends to `want` the loads one voxel's N.L takes in the shipped loop (its table entries, and
+ * before them quarter's two fold words) and returns its raw F + G from those entries. */
+static int32_t expect_nl_reads(const kernel_case *c, uint32_t w)
+{
+    const uint32_t p = vsh_voxel_phi(w), t = vsh_voxel_theta(w), pl = c->pl, tl = c->tl;
+    const uint32_t d = (tl - t) & 255u;
+    const vsh_q14 *e0, *e1;
+    int32_t s0 = 1, s1 = 1;
+    if (c->kernel == VSH_KERNEL_LUT) {
+        e0 = &c->tables[w & 0xFFFFu];
+        push(&want, e0, 2, 0);
+        return *e0;
+    }
+    if (c->layout == VSH_LAYOUT_PAPER768) {
+        e0 = &c->tables[((pl + 256u - p) << 8) | d];
+        e1 = &c->tables[VSH_PAPER768_ROWS * VSH_PAPER768_COLS + (((pl + p + 257u) << 8) | d)];
+    } else if (c->layout == VSH_LAYOUT_PAPER128) {
+        const uint32_t kf = pl >= p ? pl - p : p - pl, s = pl + p + 1u;
+        e0 = &c->tables[(kf << 8) | d];
+        e1 = &c->tables[((s <= 256u ? s : 512u - s) << 8) | ((d + 128u) & 255u)];
+    } else {
+        const uint32_t kf = pl >= p ? pl - p : p - pl, s = pl + p + 1u;
+        e0 = quarter_entry(c->tables, kf, d <= 128u ? d : 256u - d, &s0);
+        e1 = quarter_entry(c->tables, s <= 256u ? s : 512u - s, d >= 128u ? d - 128u : 128u - d, &s1);
+        if (c->folds != NULL) { /* the tuned loop reads F's and G's row folds first */
+            push(&want, &c->folds[pl - p + 255u], 4, 0);
+            push(&want, &c->folds[256u + pl + p], 4, 0);
+        }
+    }
+    push(&want, e0, 2, 0);
+    push(&want, e1, 2, 0);
+    return s0 * *e0 + s1 * *e1;
+}
+
+/* The material-table word index of raw N.L (shade_word.h's rule, written again here). */
+static uint32_t material_index(const vsh_shader *sh, int32_t raw, uint32_t w, int two_sided)
+{
+    int32_t nl = raw > VSH_Q14_ONE ? VSH_Q14_ONE : raw < -VSH_Q14_ONE ? -VSH_Q14_ONE : raw;
+    uint32_t level;
+    if (nl < 0)
+        nl = two_sided ? -nl : 0;
+    if (vsh_voxel_magnitude(w) == 0)
+        nl = 0;
+    level = ((uint32_t)nl + (1u << (13 - VSH_OPT_NL_BITS))) >> (14 - VSH_OPT_NL_BITS);
+    return (vsh_voxel_material(w) & sh->material_mask) * VSH_MATERIAL_ROW_WORDS + level;
+}
+
+/* The shipped loop's stream over in[0..n): blocks of B voxels - the B voxel words, then each
+ * voxel's N.L reads and material word in turn, then the B stores - and then one voxel at a time. */
+static void expect_stream(const kernel_case *c, const vsh_shader *sh, const uint32_t *mt, const uint32_t *in,
+                          const uint32_t *out, size_t n, int two_sided, uint32_t *expect_word)
+{
+    const unsigned block = block_of(c->kernel);
+    size_t i = 0, j;
+    want.n = 0;
+    for (; i + block <= n && block > 1u; i += block) {
+        for (j = 0; j < block; ++j)
+            push(&want, &in[i + j], 4, 0);
+        for (j = 0; j < block; ++j) {
+            const uint32_t m = material_index(sh, expect_nl_reads(c, in[i + j]), in[i + j], two_sided);
+            push(&want, &mt[m], 4, 0);
+            expect_word[i + j] = mt[m];
+        }
+        for (j = 0; j < block; ++j)
+            push(&want, &out[i + j], 4, 1);
+    }
+    for (; i < n; ++i) {
+        uint32_t m;
+        push(&want, &in[i], 4, 0);
+        m = material_index(sh, expect_nl_reads(c, in[i]), in[i], two_sided);
+        push(&want, &mt[m], 4, 0);
+        expect_word[i] = mt[m];
+        push(&want, &out[i], 4, 1);
+    }
+}
+
+static int same_access(const access *a, const access *b)
+{
+    return a->address == b->address && a->bytes == b->bytes && a->is_write == b->is_write;
+}
+
+/* The reference loops' two entries of a voxel are the operands of one +, read in either order. */
+static int swapped_pair(size_t k)
+{
+#if VSH_OPT_TUNED
+    (void)k;
+    return 0;
+#else
+    return k + 1 < trace.n && k + 1 < want.n && same_access(&trace.a[k], &want.a[k + 1])
+        && same_access(&trace.a[k + 1], &want.a[k]) && trace.a[k].bytes == 2;
+#endif
+}
+
+/* Compares `trace` with `want` access for access; the first few differences are named. */
+static void compare_streams(tu_tally *t, const char *name, const char *const regions[], const void *const bases[],
+                            const size_t sizes[], unsigned n_regions)
+{
+    size_t k, shown = 0;
+    TU_CHECK(t, trace.n == want.n, "%s: %zu accesses traced, the shipped loop makes %zu", name, trace.n, want.n);
+    for (k = 0; k < trace.n && k < want.n; ++k) {
+        if (same_access(&trace.a[k], &want.a[k]))
+            continue;
+        if (swapped_pair(k)) {
+            ++k;
+            continue;
+        }
+        if (shown++ < 3) {
+            const char *got = "elsewhere", *exp = "elsewhere";
+            unsigned r;
+            for (r = 0; r < n_regions; ++r) {
+                if (inside(&trace.a[k], bases[r], sizes[r]))
+                    got = regions[r];
+                if (inside(&want.a[k], bases[r], sizes[r]))
+                    exp = regions[r];
+            }
+            TU_CHECK(t, 0, "%s: access %zu is a %u-byte %s in %s, the shipped loop's is a %u-byte %s in %s", name, k,
+                     trace.a[k].bytes, trace.a[k].is_write ? "store" : "load", got, want.a[k].bytes,
+                     want.a[k].is_write ? "store" : "load", exp);
+        } else {
+            TU_CHECK(t, 0, "%s: access %zu differs", name, k);
+        }
+    }
+}
+
+static void run_table_kernel(vsh_kernel kernel, vsh_layout layout, vsh_sides sides,
+                             void (*traced)(const vsh_shader *, const uint32_t *, uint32_t *, size_t), const char *name)
+{
+    size_t tbytes, mbytes, i, fold_bytes = 0;
     vsh_q14 *tables = fx_tables(layout, &tbytes);
     uint32_t *mt = fx_material_table(mats, 3, &mbytes);
     vsh_q14 *lut = kernel == VSH_KERNEL_LUT ? tu_alloc(VSH_LUT_BYTES) : NULL;
     uint32_t *in = tu_alloc(NVOX * 4), *plain = tu_alloc(NVOX * 4), *out = tu_alloc(NVOX * 4);
-    const unsigned entries = kernel == VSH_KERNEL_LUT ? 1u : 2u;
+    uint32_t *expect_word = tu_alloc(NVOX * 4);
+    const uint32_t *folds = kernel == VSH_KERNEL_QUARTER ? vsh_trace_quarter_folds(&fold_bytes) : NULL;
+    const int two_sided = sides == VSH_TWO_SIDED;
+    const vsh_light light = fx_light(77, 201);
+    kernel_case c;
     vsh_shader sh;
     tu_rng r;
     tu_tally t;
+    char label[64];
     tu_seed(&r, 0x7ACE);
     for (i = 0; i < NVOX; ++i)
         in[i] = (uint32_t)tu_next(&r) & (i % 5 == 0 ? 0x03FFFFFFu : 0x03FFFFFFu & ~(i % 7 == 0 ? 0x00FF0000u : 0u));
-    fx_shader(&sh, kernel, layout, tables, tbytes, lut, mt, mbytes, 3, VSH_ONE_SIDED);
-    vsh_shader_set_light(&sh, fx_light(77, 201));
+    fx_shader(&sh, kernel, layout, tables, tbytes, lut, mt, mbytes, 3, sides);
+    vsh_shader_set_light(&sh, light);
     assert_int_equal(vsh_shade(&sh, in, plain, NVOX), VSH_OK);
-    trace_n = 0;
+    c.kernel = kernel;
+    c.layout = layout;
+    c.tables = kernel == VSH_KERNEL_LUT ? lut : tables;
+    c.folds = folds;
+    c.pl = sh.light.phi;
+    c.tl = sh.light.theta;
+    trace.n = 0;
     traced(&sh, in, out, NVOX);
+    expect_stream(&c, &sh, mt, in, out, NVOX, two_sided, expect_word);
 
-    tu_tally_init(&t, name);
-    TU_CHECK(&t, trace_n == NVOX * (3u + entries), "%s: %zu accesses for %u voxels, expected %u each", name, trace_n,
-             NVOX, 3u + entries);
-    for (i = 0; i < NVOX && at + 3 + entries <= trace_n; ++i) {
-        const access *a = &trace[at];
-        const vsh_q14 *table = kernel == VSH_KERNEL_LUT ? lut : tables;
-        size_t table_bytes = kernel == VSH_KERNEL_LUT ? VSH_LUT_BYTES : tbytes;
-        int32_t sum = 0;
-        unsigned e;
-        uint32_t w, level, expect;
-        TU_CHECK(&t, !a[0].is_write && a[0].address == (const char *)&in[i] && a[0].bytes == 4, "%s voxel %zu: first access is not its voxel word", name, i);
-        w = *(const uint32_t *)(const void *)a[0].address;
-        for (e = 0; e < entries; ++e) {
-            TU_CHECK(&t, !a[1 + e].is_write && a[1 + e].bytes == 2 && inside(&a[1 + e], table, table_bytes),
-                     "%s voxel %zu: access %u is not a table entry", name, i, 1 + e);
-            sum += *(const vsh_q14 *)(const void *)a[1 + e].address;
-        }
-        TU_CHECK(&t, !a[1 + entries].is_write && a[1 + entries].bytes == 4 && inside(&a[1 + entries], mt, mbytes),
-                 "%s voxel %zu: no material-table read", name, i);
-        TU_CHECK(&t, a[2 + entries].is_write && a[2 + entries].address == (const char *)&out[i], "%s voxel %zu: no store to out", name, i);
-        /* the replayed material address: from the recorded entries' sum
-         * (quarter folds a sign the trace cannot show: use the kernel's N.L) */
-        if (layout == VSH_LAYOUT_QUARTER && kernel != VSH_KERNEL_LUT)
-            sum = vsh_shader_code_nl(&sh, w);
-        if (sum > VSH_Q14_ONE)
-            sum = VSH_Q14_ONE;
-        if (sum < 0 || vsh_voxel_magnitude(w) == 0)
-            sum = 0;
-        level = ((uint32_t)sum + (1u << (13 - VSH_OPT_NL_BITS))) >> (14 - VSH_OPT_NL_BITS);
-        expect = (vsh_voxel_material(w) & sh.material_mask) * VSH_MATERIAL_ROW_WORDS + level;
-        TU_CHECK(&t, a[1 + entries].address == (const char *)&mt[expect], "%s voxel %zu: material read at word %td, replay says %u",
-                 name, i, (const uint32_t *)(const void *)a[1 + entries].address - mt, expect);
-        TU_CHECK(&t, out[i] == mt[expect] && out[i] == plain[i], "%s voxel %zu: stored %08x, replay %08x, plain kernel %08x", name,
-                 i, out[i], mt[expect], plain[i]);
-        at += 3 + entries;
+    snprintf(label, sizeof label, "%s %s", name, two_sided ? "two-sided" : "one-sided");
+    tu_tally_init(&t, label);
+#if VSH_OPT_TUNED
+    TU_CHECK(&t, kernel != VSH_KERNEL_QUARTER || (folds != NULL && fold_bytes == 767u * 4u),
+             "%s: the fold table is %zu bytes, expected 767 words", label, fold_bytes);
+#endif
+    {
+        const char *const regions[] = {"voxels", "tables", "folds", "materials", "out"};
+        const void *const bases[] = {in, c.tables, folds, mt, out};
+        const size_t sizes[] = {NVOX * 4u, kernel == VSH_KERNEL_LUT ? VSH_LUT_BYTES : tbytes, fold_bytes, mbytes,
+                                NVOX * 4u};
+        compare_streams(&t, label, regions, bases, sizes, 5);
     }
-    printf("  %s: %zu accesses recorded and replayed\n", name, trace_n);
+    for (i = 0; i < NVOX; ++i)
+        TU_CHECK(&t, out[i] == expect_word[i] && out[i] == plain[i], "%s voxel %zu: stored %08x, replay %08x, vsh_shade %08x",
+                 label, i, out[i], expect_word[i], plain[i]);
+    printf("  %s: %zu accesses in blocks of %u voxels, as the shipped loop makes them\n", label, trace.n, block_of(kernel));
     tu_tally_done(&t);
     free(tables);
     free(mt);
@@ -112,12 +273,54 @@ static void replay_table_kernel(vsh_kernel kernel, vsh_layout layout, void (*tra
     free(in);
     free(plain);
     free(out);
+    free(expect_word);
 }
 
-static void test_traced_paper768(void **s) { (void)s; replay_table_kernel(VSH_KERNEL_PAPER768, VSH_LAYOUT_PAPER768, vsh_kernel_paper768_traced, "paper768"); }
-static void test_traced_paper128(void **s) { (void)s; replay_table_kernel(VSH_KERNEL_PAPER128, VSH_LAYOUT_PAPER128, vsh_kernel_paper128_traced, "paper128"); }
-static void test_traced_quarter(void **s) { (void)s; replay_table_kernel(VSH_KERNEL_QUARTER, VSH_LAYOUT_QUARTER, vsh_kernel_quarter_traced, "quarter"); }
-static void test_traced_lut(void **s) { (void)s; replay_table_kernel(VSH_KERNEL_LUT, VSH_LAYOUT_PAPER128, vsh_kernel_lut_traced, "lut"); }
+typedef void (*traced_kernel)(const vsh_shader *, const uint32_t *, uint32_t *, size_t);
+
+/* Both sides: the one-sided and two-sided loops are separate instances of each kernel's loop. */
+static void run_both_sides(vsh_kernel kernel, vsh_layout layout, traced_kernel traced, const char *name)
+{
+    run_table_kernel(kernel, layout, VSH_ONE_SIDED, traced, name);
+    run_table_kernel(kernel, layout, VSH_TWO_SIDED, traced, name);
+}
+
+static void test_traced_paper768(void **s) { (void)s; run_both_sides(VSH_KERNEL_PAPER768, VSH_LAYOUT_PAPER768, vsh_kernel_paper768_traced, "paper768"); }
+static void test_traced_paper128(void **s) { (void)s; run_both_sides(VSH_KERNEL_PAPER128, VSH_LAYOUT_PAPER128, vsh_kernel_paper128_traced, "paper128"); }
+static void test_traced_quarter(void **s) { (void)s; run_both_sides(VSH_KERNEL_QUARTER, VSH_LAYOUT_QUARTER, vsh_kernel_quarter_traced, "quarter"); }
+static void test_traced_lut(void **s) { (void)s; run_both_sides(VSH_KERNEL_LUT, VSH_LAYOUT_PAPER128, vsh_kernel_lut_traced, "lut"); }
+
+/* Every word of the fold table the traced quarter kernel reads (the generated one, tools/gentables)
+ * is the fold tuned_index.h defines: entry i of F's 511 (i <= 510) folds a = 128 - |i - 255|, entry
+ * i - 256 of G's 511 (i >= 256) folds a = |255 - (i - 256)| - 128; where both apply they agree. */
+static void test_quarter_fold_table(void **state)
+{
+    size_t bytes = 0, i;
+    const uint32_t *folds = vsh_trace_quarter_folds(&bytes);
+    tu_tally t;
+    (void)state;
+    tu_tally_init(&t, "quarter fold table");
+#if VSH_OPT_TUNED
+    TU_CHECK(&t, folds != NULL && bytes == 767u * 4u, "%zu bytes, expected 767 words", bytes);
+    for (i = 0; folds != NULL && i < bytes / 4u; ++i) {
+        if (i <= 510u) {
+            const int32_t k = (int32_t)i - 255;
+            TU_CHECK(&t, folds[i] == fold_word(128 - (k < 0 ? -k : k)), "F entry %zu: %08x, expected %08x", i, folds[i],
+                     fold_word(128 - (k < 0 ? -k : k)));
+        }
+        if (i >= 256u) {
+            const int32_t k = 255 - (int32_t)(i - 256u);
+            TU_CHECK(&t, folds[i] == fold_word((k < 0 ? -k : k) - 128), "G entry %zu: %08x, expected %08x", i - 256u,
+                     folds[i], fold_word((k < 0 ? -k : k) - 128));
+        }
+    }
+    printf("  quarter fold table: %zu words, each the fold of its row distance\n", bytes / 4u);
+#else
+    TU_CHECK(&t, folds == NULL && bytes == 0, "the reference loop reads no fold table, yet %zu bytes", bytes);
+    (void)i;
+#endif
+    tu_tally_done(&t);
+}
 
 /* trad_fixed: per voxel it reads the material index, the three normal
  * components, alpha and per channel KaC, KdC and the limit (13 loads), and
@@ -145,21 +348,21 @@ static void test_traced_trad_fixed(void **state)
     assert_int_equal(vsh_trad_materials_build(mats, 3, tm, bytes), VSH_OK);
     assert_int_equal(vsh_trad_shader_init(&sh, &light, VSH_ONE_SIDED, tm, bytes, 3), VSH_OK);
     assert_int_equal(vsh_shade_trad_fixed(&sh, in, plain, NVOX), VSH_OK);
-    trace_n = 0;
+    trace.n = 0;
     assert_int_equal(vsh_shade_trad_fixed_traced(&sh, in, out, NVOX), VSH_OK);
     tu_tally_init(&t, "trad_fixed");
-    TU_CHECK(&t, trace_n == NVOX * 15u, "%zu accesses, expected 15 per voxel", trace_n);
-    for (i = 0; i < NVOX && at + 15 <= trace_n; ++i, at += 15) {
+    TU_CHECK(&t, trace.n == NVOX * 15u, "%zu accesses, expected 15 per voxel", trace.n);
+    for (i = 0; i < NVOX && at + 15 <= trace.n; ++i, at += 15) {
         unsigned k, loads_in_voxel = 0, loads_in_materials = 0;
         for (k = 0; k < 14; ++k) {
-            loads_in_voxel += !trace[at + k].is_write && inside(&trace[at + k], &in[i], sizeof in[i]);
-            loads_in_materials += !trace[at + k].is_write && inside(&trace[at + k], &tm[in[i].material & sh.material_mask], sizeof *tm);
+            loads_in_voxel += !trace.a[at + k].is_write && inside(&trace.a[at + k], &in[i], sizeof in[i]);
+            loads_in_materials += !trace.a[at + k].is_write && inside(&trace.a[at + k], &tm[in[i].material & sh.material_mask], sizeof *tm);
         }
         TU_CHECK(&t, loads_in_voxel == 4 && loads_in_materials == 10, "voxel %zu: %u voxel and %u material loads", i, loads_in_voxel, loads_in_materials);
-        TU_CHECK(&t, trace[at + 14].is_write && trace[at + 14].address == (const char *)&out[i] && out[i] == plain[i],
+        TU_CHECK(&t, trace.a[at + 14].is_write && trace.a[at + 14].address == (const char *)&out[i] && out[i] == plain[i],
                  "voxel %zu: store %08x vs plain %08x", i, out[i], plain[i]);
     }
-    printf("  trad_fixed: %zu accesses recorded and checked\n", trace_n);
+    printf("  trad_fixed: %zu accesses recorded and checked\n", trace.n);
     tu_tally_done(&t);
     free(tm);
     free(in);
@@ -167,14 +370,44 @@ static void test_traced_trad_fixed(void **state)
     free(out);
 }
 
+/* The instrumented entry points keep the checked entry points' argument checks: a NULL fails
+ * before any access or count. */
+static void test_instrumented_null(void **state)
+{
+    vsh_trad_shader tsh;
+    vsh_trad_voxel vox[4];
+    uint32_t rgba[4];
+    const size_t bytes = fx_trad_materials_size(3);
+    vsh_trad_material *tm = tu_alloc(bytes);
+    vsh_light light = fx_light(30, 99);
+    unsigned long long muls = vsh_mul_count;
+    (void)state;
+    memset(vox, 0, sizeof vox);
+    assert_int_equal(vsh_trad_materials_build(mats, 3, tm, bytes), VSH_OK);
+    assert_int_equal(vsh_trad_shader_init(&tsh, &light, VSH_ONE_SIDED, tm, bytes, 3), VSH_OK);
+    trace.n = 0;
+    assert_int_equal(vsh_shade_trad_fixed_traced(NULL, vox, rgba, 4), VSH_ERR_NULL);
+    assert_int_equal(vsh_shade_trad_fixed_traced(&tsh, NULL, rgba, 4), VSH_ERR_NULL);
+    assert_int_equal(vsh_shade_trad_fixed_traced(&tsh, vox, NULL, 4), VSH_ERR_NULL);
+    assert_int_equal(vsh_shade_trad_fixed_counted(NULL, vox, rgba, 4), VSH_ERR_NULL);
+    assert_int_equal(vsh_shade_trad_fixed_counted(&tsh, vox, NULL, 4), VSH_ERR_NULL);
+    assert_int_equal(vsh_plan_shade_traced(NULL, rgba, rgba, 4), VSH_ERR_NULL);
+    assert_int_equal(vsh_plan_shade_counted(NULL, rgba, rgba, 4), VSH_ERR_NULL);
+    assert_int_equal(trace.n, 0);
+    assert_int_equal(vsh_mul_count, muls);
+    free(tm);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_traced_paper768), cmocka_unit_test(test_traced_paper128),
-        cmocka_unit_test(test_traced_quarter), cmocka_unit_test(test_traced_lut),
-        cmocka_unit_test(test_traced_trad_fixed),
+        cmocka_unit_test(test_traced_quarter),  cmocka_unit_test(test_traced_lut),
+        cmocka_unit_test(test_quarter_fold_table), cmocka_unit_test(test_traced_trad_fixed),
+        cmocka_unit_test(test_instrumented_null),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
-    free(trace);
+    free(trace.a);
+    free(want.a);
     return rc;
 }

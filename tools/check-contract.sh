@@ -8,7 +8,9 @@
 # contract test fails `make check`.  Exempt, with the reason:
 #   vsh_kernel_*       the unchecked fast path: shade.h says they do not
 #                      re-check (vsh_shade is their checked entry point)
-#   vsh_trace_access   defined by the program, not by the library
+#   vsh_trace_access   defined by the program, not by the library (it and the
+#                      other instrumentation entry points now live outside
+#                      include/volshade/, in instrument/vsh_instrument/)
 set -eu
 test_file=${1:-tests/test_contract.c}
 [ -f "$test_file" ] || { echo "check-contract: $test_file: no such file" >&2; exit 1; }

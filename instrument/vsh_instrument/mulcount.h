@@ -3,7 +3,9 @@
  * Each kernel source is compiled a second time with VSH_COUNT_MULS defined:
  * every multiplication in it goes through the VSH_MUL macro, which then also
  * adds one to vsh_mul_count.  The counted kernels carry the suffix _counted
- * and are otherwise the same code.  Divide the count by the voxels shaded to
+ * and are otherwise the same code (the shipped portable C loops, blocks and
+ * tail as shipped; on x86-64 the plain vsh_kernel_lut is an SSE2 loop, the
+ * counted one the portable tuned loop).  Divide the count by the voxels shaded to
  * get multiplications per voxel.
  */
 #ifndef VSH_MULCOUNT_H

@@ -39,6 +39,7 @@ const char *region_name(Region region)
     case Region::voxels: return "voxels";
     case Region::tables: return "tables";
     case Region::lut: return "lut";
+    case Region::folds: return "folds";
     case Region::materials: return "materials";
     case Region::output: return "output";
     case Region::other: return "other";
@@ -48,7 +49,7 @@ const char *region_name(Region region)
 
 bool is_resident(Region region)
 {
-    return region == Region::tables || region == Region::lut || region == Region::materials;
+    return region == Region::tables || region == Region::lut || region == Region::folds || region == Region::materials;
 }
 
 const char *placement_name(Placement placement)
@@ -85,7 +86,7 @@ ArenaLayout::ArenaLayout(Placement placement, const CacheConfig &cache, const Re
     };
 
     if (placement == Placement::naive) {
-        for (Region r : {Region::tables, Region::lut, Region::materials, Region::voxels, Region::output})
+        for (Region r : {Region::tables, Region::folds, Region::lut, Region::materials, Region::voxels, Region::output})
             place(r);
         parts_[index_of(Region::other)].base = round_up(at, way) + (uint64_t{1} << 44);
         window_begin_ = 0;
@@ -102,7 +103,9 @@ ArenaLayout::ArenaLayout(Placement placement, const CacheConfig &cache, const Re
     // its RAM variant) - the tables at a way boundary, the materials at the next address past
     // them at set offset T - R (vsh_place_materials).
     const uint64_t material_bytes = size(Region::materials);
-    const uint64_t table_bytes = size(Region::tables) + size(Region::lut); // one of the two is used
+    // One of tables and LUT is used; quarter's fold table follows its tables (a port keeps it beside them).
+    const uint64_t table_bytes = size(Region::folds) ? round_up(size(Region::tables), region_align) + size(Region::folds)
+                                                     : size(Region::tables) + size(Region::lut);
     if (material_bytes > 0xffffffc0u || table_bytes > 0xffffffc0u)
         throw Error("cacheprof", "a resident region of " + std::to_string(std::max(material_bytes, table_bytes))
                                      + " B is beyond the placement rule's 32-bit sizes");
@@ -112,13 +115,13 @@ ArenaLayout::ArenaLayout(Placement placement, const CacheConfig &cache, const Re
                                        static_cast<uint32_t>(table_bytes), &rel_begin, &length) != 0;
     uint64_t tables_at = 0, footprint_end = 0;
     if (placement == Placement::aligned) {
-        for (Region r : {Region::materials, Region::tables, Region::lut})
+        for (Region r : {Region::materials, Region::tables, Region::folds, Region::lut})
             place(r);
         tables_at = material_bytes ? r_bytes : 0;
         footprint_end = at;
     } else {
         tables_at = 0;
-        for (Region r : {Region::tables, Region::lut})
+        for (Region r : {Region::tables, Region::folds, Region::lut})
             place(r);
         Part &m = parts_[index_of(Region::materials)];
         m.base = vsh_place_materials(static_cast<uintptr_t>(at), static_cast<uintptr_t>(tables_at),
@@ -247,7 +250,7 @@ uint64_t SimulatorBank::lines_touched(Region region, uint32_t line_bytes) const
 uint64_t SimulatorBank::lines_touched(uint32_t line_bytes) const
 {
     return lines_touched(Region::tables, line_bytes) + lines_touched(Region::lut, line_bytes)
-         + lines_touched(Region::materials, line_bytes);
+         + lines_touched(Region::folds, line_bytes) + lines_touched(Region::materials, line_bytes);
 }
 
 double CycleModel::base_of(const std::string &layout) const
@@ -486,6 +489,12 @@ std::vector<ProfileRow> profile_layout(const VolumeSample &sample, const std::st
             set(Region::lut, lut.data(), VSH_LUT_BYTES);
         else
             set(Region::tables, config.tables, config.table_bytes);
+        if (config.kernel == VSH_KERNEL_QUARTER) { // the tuned loop's fold table (none with VSH_OPT_TUNED = 0)
+            size_t fold_bytes = 0;
+            const uint32_t *folds = vsh_trace_quarter_folds(&fold_bytes);
+            if (folds != nullptr)
+                set(Region::folds, folds, fold_bytes);
+        }
         voxel_bytes = sizeof(uint32_t);
     }
 

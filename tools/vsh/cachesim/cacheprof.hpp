@@ -2,7 +2,7 @@
 //
 // A traced kernel (volshade/tracemem.h) reports each load and store with its host address.  The
 // profiler classifies it by host address range into a region (packed voxels, N.L tables, LUT,
-// material table, output), turns (region, offset in region) into an address of a simulated arena
+// quarter's fold table, material table, output), turns (region, offset in region) into an address of a simulated arena
 // laid out by a placement, and feeds that to every cache simulator at once - the trace is never
 // stored.  Host addresses never reach a simulator, so results do not depend on the host's malloc.
 //
@@ -37,11 +37,12 @@
 
 namespace vsh {
 
-enum class Region : uint8_t { voxels, tables, lut, materials, output, other };
-constexpr size_t region_count = 6;
-const char *region_name(Region region); // "voxels", "tables", "lut", "materials", "output", "other"
+// folds: the tuned quarter loop's constant row-fold table (3,068 B), placed right after the tables.
+enum class Region : uint8_t { voxels, tables, lut, folds, materials, output, other };
+constexpr size_t region_count = 7;
+const char *region_name(Region region); // "voxels", "tables", "lut", "folds", "materials", "output", "other"
 inline size_t index_of(Region r) { return static_cast<size_t>(r); }
-// Regions that stay resident if they fit (tables, lut, materials), as opposed to the streams.
+// Regions that stay resident if they fit (tables, lut, folds, materials), as opposed to the streams.
 bool is_resident(Region region);
 
 enum class Placement : uint8_t { naive, aligned, shipped };
