@@ -83,11 +83,10 @@ static inline int32_t vshi_tuned_nl_paper128(const vshi_tuned_bases *b, uint32_t
 
 /* quarter: kf = |pl - p|, kg = 256 - |255 - pl - p| (unfolded rows), folded about row 128 with the
  * sign applied, and df = 128 - |128 - d|, dg = |d - 128|.  The row folds come from one constant
- * table of 767 words (3,068 bytes; tools/gentables writes it at build time from
- * vshi_quarter_fold_entry below, kernel_quarter.c includes it) read as two of 511: entry i of
- * folds_f is the fold of row distance a = 128 - |i - 255|, entry i of folds_g = folds_f + 256 that
- * of a = |255 - i| - 128, each the byte offset of row 128 - |a| of Q (row stride 129 entries) in
- * bits 0..15 and bit 31 set when a < 0 (the term is negated).  f = folds_f + pl + 255 and g = folds_g + pl are per-call pointers, so
+ * table of 767 words (3,068 bytes; what entry i is: vshi_quarter_fold_entry below, from which
+ * tools/gentables writes the table at build time for kernel_quarter.c to include) read as two of
+ * 511, folds_f and folds_g = folds_f + 256: a row's byte offset in bits 0..15, bit 31 when the
+ * term is negated.  f = folds_f + pl + 255 and g = folds_g + pl are per-call pointers, so
  * F's fold is f[-p] and G's is g[p] (4p bytes away, 4p taken from the voxel word with one shift and
  * one mask): two loads replace the folding arithmetic.  Same entries,
  * same signs, same sum as table_index.h's vshi_nl_quarter, bit for bit, for any table. */
