@@ -67,6 +67,7 @@ static unsigned block_of(vsh_kernel kernel)
     return 1u;
 }
 
+#if VSH_OPT_TUNED
 /* The fold of row distance a (tuned_index.h, written again here): the byte offset of row
  * 128 - |a| of Q, bit 31 when a < 0. */
 static uint32_t fold_word(int32_t a)
@@ -74,6 +75,7 @@ static uint32_t fold_word(int32_t a)
     const int32_t m = a < 0 ? -a : a;
     return (uint32_t)(128 - m) * (VSH_QUARTER_COLS * 2u) | (a < 0 ? 0x80000000u : 0u);
 }
+#endif
 
 /* Entry k of the quarter table at unfolded row k in [0, 256] and column d in [0, 128], with its sign. */
 static const vsh_q14 *quarter_entry(const vsh_q14 *q, uint32_t k, uint32_t d, int32_t *sign)
