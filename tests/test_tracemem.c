@@ -91,6 +91,7 @@ typedef struct kernel_case {
     vsh_layout layout;
     const vsh_q14 *tables; /* or the LUT */
     const uint32_t *folds; /* quarter's fold table (tracemem.h), NULL for the others */
+    const uint16_t *levels; /* the LUT's attached level table, read by the tuned loop instead of the LUT */
     uint32_t pl, tl;
 } kernel_case;
 
@@ -141,6 +142,22 @@ static uint32_t material_index(const vsh_shader *sh, int32_t raw, uint32_t w, in
     return (vsh_voxel_material(w) & sh->material_mask) * VSH_MATERIAL_ROW_WORDS + level;
 }
 
+/* Appends one voxel's N.L reads and returns the index of the material word it then reads: from
+ * F + G (or the LUT entry), or straight from the level table's byte offset in the row. */
+static uint32_t expect_voxel(const kernel_case *c, const vsh_shader *sh, uint32_t w, int two_sided)
+{
+    uint32_t level_bytes;
+    if (c->levels == NULL)
+        return material_index(sh, expect_nl_reads(c, w), w, two_sided);
+    push(&want, &c->levels[w & 0xFFFFu], 2, 0);
+    level_bytes = c->levels[w & 0xFFFFu];
+#if !VSH_OPT_ZERO_CODE
+    if (vsh_voxel_magnitude(w) == 0) /* the zero-gradient rule the loop still applies */
+        level_bytes = 0;
+#endif
+    return (vsh_voxel_material(w) & sh->material_mask) * VSH_MATERIAL_ROW_WORDS + level_bytes / 4u;
+}
+
 /* The shipped loop's stream over in[0..n): blocks of B voxels - the B voxel words, then each
  * voxel's N.L reads and material word in turn, then the B stores - and then one voxel at a time. */
 static void expect_stream(const kernel_case *c, const vsh_shader *sh, const uint32_t *mt, const uint32_t *in,
@@ -153,7 +170,7 @@ static void expect_stream(const kernel_case *c, const vsh_shader *sh, const uint
         for (j = 0; j < block; ++j)
             push(&want, &in[i + j], 4, 0);
         for (j = 0; j < block; ++j) {
-            const uint32_t m = material_index(sh, expect_nl_reads(c, in[i + j]), in[i + j], two_sided);
+            const uint32_t m = expect_voxel(c, sh, in[i + j], two_sided);
             push(&want, &mt[m], 4, 0);
             expect_word[i + j] = mt[m];
         }
@@ -163,7 +180,7 @@ static void expect_stream(const kernel_case *c, const vsh_shader *sh, const uint
     for (; i < n; ++i) {
         uint32_t m;
         push(&want, &in[i], 4, 0);
-        m = material_index(sh, expect_nl_reads(c, in[i]), in[i], two_sided);
+        m = expect_voxel(c, sh, in[i], two_sided);
         push(&want, &mt[m], 4, 0);
         expect_word[i] = mt[m];
         push(&want, &out[i], 4, 1);
@@ -221,6 +238,8 @@ static void compare_streams(tu_tally *t, const char *name, const char *const reg
 static void run_table_kernel(vsh_kernel kernel, vsh_layout layout, vsh_sides sides,
                              void (*traced)(const vsh_shader *, const uint32_t *, uint32_t *, size_t), const char *name)
 {
+    const int with_levels = strcmp(name, "lut_levels") == 0;
+    uint16_t *levels = with_levels ? tu_alloc(VSH_LUT_LEVELS_BYTES) : NULL;
     size_t tbytes, mbytes, i, fold_bytes = 0;
     vsh_q14 *tables = fx_tables(layout, &tbytes);
     uint32_t *mt = fx_material_table(mats, 3, &mbytes);
@@ -236,15 +255,22 @@ static void run_table_kernel(vsh_kernel kernel, vsh_layout layout, vsh_sides sid
     tu_tally t;
     char label[64];
     tu_seed(&r, 0x7ACE);
-    for (i = 0; i < NVOX; ++i)
+    for (i = 0; i < NVOX; ++i) {
         in[i] = (uint32_t)tu_next(&r) & (i % 5 == 0 ? 0x03FFFFFFu : 0x03FFFFFFu & ~(i % 7 == 0 ? 0x00FF0000u : 0u));
+        /* the level table relies on the encoder's rule that a zero gradient has code 0 (VSH_OPT_ZERO_CODE) */
+        if (with_levels && VSH_OPT_ZERO_CODE && vsh_voxel_magnitude(in[i]) == 0)
+            in[i] &= ~0xFFFFu;
+    }
     fx_shader(&sh, kernel, layout, tables, tbytes, lut, mt, mbytes, 3, sides);
+    if (with_levels)
+        assert_int_equal(vsh_shader_attach_lut_levels(&sh, levels, VSH_LUT_LEVELS_BYTES), VSH_OK);
     vsh_shader_set_light(&sh, light);
     assert_int_equal(vsh_shade(&sh, in, plain, NVOX), VSH_OK);
     c.kernel = kernel;
     c.layout = layout;
     c.tables = kernel == VSH_KERNEL_LUT ? lut : tables;
     c.folds = folds;
+    c.levels = VSH_OPT_TUNED ? levels : NULL; /* the reference loop reads the LUT */
     c.pl = sh.light.phi;
     c.tl = sh.light.theta;
     trace.n = 0;
@@ -258,11 +284,11 @@ static void run_table_kernel(vsh_kernel kernel, vsh_layout layout, vsh_sides sid
              "%s: the fold table is %zu bytes, expected 767 words", label, fold_bytes);
 #endif
     {
-        const char *const regions[] = {"voxels", "tables", "folds", "materials", "out"};
-        const void *const bases[] = {in, c.tables, folds, mt, out};
-        const size_t sizes[] = {NVOX * 4u, kernel == VSH_KERNEL_LUT ? VSH_LUT_BYTES : tbytes, fold_bytes, mbytes,
-                                NVOX * 4u};
-        compare_streams(&t, label, regions, bases, sizes, 5);
+        const char *const regions[] = {"voxels", "tables", "folds", "levels", "materials", "out"};
+        const void *const bases[] = {in, c.tables, folds, levels, mt, out};
+        const size_t sizes[] = {NVOX * 4u, kernel == VSH_KERNEL_LUT ? VSH_LUT_BYTES : tbytes, fold_bytes,
+                                with_levels ? VSH_LUT_LEVELS_BYTES : 0u, mbytes, NVOX * 4u};
+        compare_streams(&t, label, regions, bases, sizes, 6);
     }
     for (i = 0; i < NVOX; ++i)
         TU_CHECK(&t, out[i] == expect_word[i] && out[i] == plain[i], "%s voxel %zu: stored %08x, replay %08x, vsh_shade %08x",
@@ -276,6 +302,7 @@ static void run_table_kernel(vsh_kernel kernel, vsh_layout layout, vsh_sides sid
     free(plain);
     free(out);
     free(expect_word);
+    free(levels);
 }
 
 typedef void (*traced_kernel)(const vsh_shader *, const uint32_t *, uint32_t *, size_t);
@@ -291,6 +318,8 @@ static void test_traced_paper768(void **s) { (void)s; run_both_sides(VSH_KERNEL_
 static void test_traced_paper128(void **s) { (void)s; run_both_sides(VSH_KERNEL_PAPER128, VSH_LAYOUT_PAPER128, vsh_kernel_paper128_traced, "paper128"); }
 static void test_traced_quarter(void **s) { (void)s; run_both_sides(VSH_KERNEL_QUARTER, VSH_LAYOUT_QUARTER, vsh_kernel_quarter_traced, "quarter"); }
 static void test_traced_lut(void **s) { (void)s; run_both_sides(VSH_KERNEL_LUT, VSH_LAYOUT_PAPER128, vsh_kernel_lut_traced, "lut"); }
+/* The LUT kernel with a level table attached: the tuned loop reads it instead of the LUT. */
+static void test_traced_lut_levels(void **s) { (void)s; run_both_sides(VSH_KERNEL_LUT, VSH_LAYOUT_PAPER128, vsh_kernel_lut_traced, "lut_levels"); }
 
 /* Every word of the fold table the traced quarter kernel reads (the generated one, tools/gentables)
  * is the fold tuned_index.h defines: entry i of F's 511 (i <= 510) folds a = 128 - |i - 255|, entry
@@ -405,6 +434,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_traced_paper768), cmocka_unit_test(test_traced_paper128),
         cmocka_unit_test(test_traced_quarter),  cmocka_unit_test(test_traced_lut),
+        cmocka_unit_test(test_traced_lut_levels),
         cmocka_unit_test(test_quarter_fold_table), cmocka_unit_test(test_traced_trad_fixed),
         cmocka_unit_test(test_instrumented_null),
     };
