@@ -53,7 +53,7 @@ GEN         := $(HOST)/gen
 QFOLD_H     := $(GEN)/vsh_quarter_folds.h
 # The instrumented builds' headers (vsh_instrument/mulcount.h, tracemem.h): host tools, tests and
 # the bench only; not public API, not installed.
-INSTR_INC   := -Iinstrument
+INSTR_INC   := -Isrc/host
 CORE_CFLAGS := -std=c99 $(OPT) $(WARN) -ffreestanding -Iinclude -Iport -Iport/posix -I$(GEN) $(VSH_DEFS) $(SAN_FLAGS)
 HOST_CFLAGS := -std=c99 $(OPT) $(WARN) -Iinclude -Iport -Iport/posix -I$(GEN) $(INSTR_INC) $(VSH_DEFS) $(SAN_FLAGS)
 TEST_CFLAGS := -std=c99 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Iport/posix -Itests $(INSTR_INC) $(VSH_DEFS) $(SAN_FLAGS)
@@ -65,8 +65,8 @@ CXXFLAGS_TOOL := -std=c++17 $(OPT) -g -Wall -Wextra -Werror -Iinclude -Iport -Ip
 CORE_SRC := $(wildcard src/*.c)
 # Host-only float paths (volshade/host.h) and the mult counter.
 HOSTONLY_SRC := $(wildcard src/host/*.c)
-# Kernel sources compiled again with VSH_COUNT_MULS (instrument/vsh_instrument/mulcount.h) and
-# with VSH_TRACE_MEM (instrument/vsh_instrument/tracemem.h): the shipped loops, instrumented.
+# Kernel sources compiled again with VSH_COUNT_MULS (src/host/vsh_instrument/mulcount.h) and
+# with VSH_TRACE_MEM (src/host/vsh_instrument/tracemem.h): the shipped loops, instrumented.
 COUNTED_SRC := src/kernel_paper768.c src/kernel_paper128.c src/kernel_quarter.c \
                src/kernel_lut.c src/kernel_trad_fixed.c src/host/kernel_trad_float.c src/plan_kernels.c
 

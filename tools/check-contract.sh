@@ -10,7 +10,7 @@
 #                      re-check (vsh_shade is their checked entry point)
 #   vsh_trace_access   defined by the program, not by the library (it and the
 #                      other instrumentation entry points now live outside
-#                      include/volshade/, in instrument/vsh_instrument/)
+#                      include/volshade/, in src/host/vsh_instrument/)
 set -eu
 test_file=${1:-tests/test_contract.c}
 [ -f "$test_file" ] || { echo "check-contract: $test_file: no such file" >&2; exit 1; }

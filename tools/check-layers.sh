@@ -7,7 +7,7 @@
 # may include "M/name.hpp" only when M is L or a layer listed before L, and the header must exist;
 # a bare "name.hpp" (no layer) and a "../" path back into ROOT are refused.  Library headers
 # (volshade.h, volshade/..., vsh_port.h), the instrumented builds' headers (vsh_instrument/...,
-# instrument/ at the top of the tree) and "../" paths leaving ROOT are allowed.  Prints each
+# src/host/vsh_instrument/) and "../" paths leaving ROOT are allowed.  Prints each
 # violation as FILE:LINE: what is wrong, and exits 1 if there is any.
 set -eu
 root=${1:-tools/vsh}

@@ -30,7 +30,7 @@ namespace {
 const char *const help_footer = R"(What is measured
   Every load and store of each kernel, exactly as the kernel makes it: the kernels are the
   library's shipped portable C loops, compiled again with VSH_TRACE_MEM
-  (instrument/vsh_instrument/tracemem.h): the same blocks of 4 or 2 voxels and the same
+  (src/host/vsh_instrument/tracemem.h): the same blocks of 4 or 2 voxels and the same
   one-voxel tail, each access in source order (on x86-64 the plain lut kernel is an SSE2 loop;
   the traced one is the portable tuned loop the MIPS targets run).  Each access is
   classified by host address into a region (voxels, tables, LUT, quarter's fold table,
