@@ -94,8 +94,8 @@ vsh_status vsh_nvol_parse_header(const uint8_t header[VSH_NVOL_HEADER_BYTES], si
     return VSH_OK;
 }
 
-vsh_status vsh_nvol_decode(const vsh_nvol_info *info, const uint8_t *payload, size_t first, size_t count,
-                           uint32_t *out)
+vsh_status vsh_nvol_decode(const vsh_nvol_info *info, const uint8_t *payload, size_t payload_bytes, size_t first,
+                           size_t count, uint32_t *out, size_t out_bytes)
 {
     size_t i, voxels;
     if (info == NULL || payload == NULL || out == NULL)
@@ -108,6 +108,9 @@ vsh_status vsh_nvol_decode(const vsh_nvol_info *info, const uint8_t *payload, si
         return VSH_ERR_RANGE;
     if (first > info->voxels || count > info->voxels - first)
         return VSH_ERR_RANGE;
+    /* compared in words (first + count <= voxels cannot wrap), so no byte count is multiplied */
+    if (payload_bytes / 4u < first + count || out_bytes / 4u < count)
+        return VSH_ERR_SIZE;
     payload += first * 4u;
     for (i = 0; i < count; ++i, payload += 4) {
         if (info->byte_order == VSH_NVOL_BIG_ENDIAN)
@@ -121,7 +124,7 @@ vsh_status vsh_nvol_decode(const vsh_nvol_info *info, const uint8_t *payload, si
 
 /* Version 1 with spacing NULL (zeros in its place), else version 2. */
 static vsh_status make_header(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order, const uint16_t *spacing,
-                              const uint32_t *words, uint8_t header[VSH_NVOL_HEADER_BYTES])
+                              const uint32_t *words, size_t word_count, uint8_t header[VSH_NVOL_HEADER_BYTES])
 {
     size_t voxels;
     vsh_status st;
@@ -133,6 +136,8 @@ static vsh_status make_header(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t by
     st = count_voxels(nx, ny, nz, &voxels);
     if (st != VSH_OK)
         return st;
+    if (word_count < voxels) /* the checksum reads nx ny nz words */
+        return VSH_ERR_SIZE;
     for (i = 0; i < 7; ++i)
         header[i] = magic[i];
     header[7] = spacing != NULL ? 2u : 1u;
@@ -149,21 +154,22 @@ static vsh_status make_header(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t by
 }
 
 vsh_status vsh_nvol_make_header(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order,
-                                const uint32_t *words, uint8_t header[VSH_NVOL_HEADER_BYTES])
+                                const uint32_t *words, size_t word_count, uint8_t header[VSH_NVOL_HEADER_BYTES])
 {
-    return make_header(nx, ny, nz, byte_order, NULL, words, header);
+    return make_header(nx, ny, nz, byte_order, NULL, words, word_count, header);
 }
 
 vsh_status vsh_nvol_make_header_spaced(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order,
-                                       const uint16_t spacing[3], const uint32_t *words,
+                                       const uint16_t spacing[3], const uint32_t *words, size_t word_count,
                                        uint8_t header[VSH_NVOL_HEADER_BYTES])
 {
     if (spacing == NULL)
         return VSH_ERR_NULL;
-    return make_header(nx, ny, nz, byte_order, spacing, words, header);
+    return make_header(nx, ny, nz, byte_order, spacing, words, word_count, header);
 }
 
-vsh_status vsh_nvol_encode(uint32_t byte_order, const uint32_t *words, size_t count, uint8_t *out)
+vsh_status vsh_nvol_encode(uint32_t byte_order, const uint32_t *words, size_t count, uint8_t *out,
+                           size_t out_bytes)
 {
     size_t i;
     if (words == NULL || out == NULL)
@@ -172,6 +178,8 @@ vsh_status vsh_nvol_encode(uint32_t byte_order, const uint32_t *words, size_t co
         return VSH_ERR_RANGE;
     if (count > SIZE_MAX / 4u) /* 4 * count bytes of output must be addressable */
         return VSH_ERR_OVERFLOW;
+    if (out_bytes / 4u < count)
+        return VSH_ERR_SIZE;
     for (i = 0; i < count; ++i, out += 4) {
         if (byte_order == VSH_NVOL_BIG_ENDIAN) {
             put_be32(out, words[i]);

@@ -584,34 +584,45 @@ static void test_shader(void **state)
 
 static void test_nvol(void **state)
 {
-    uint32_t words[6] = {1, 2, 3, 4, 5, 6}, out[6];
-    uint8_t header[VSH_NVOL_HEADER_BYTES], bytes[24], h2[VSH_NVOL_HEADER_BYTES];
+    uint32_t words[6] = {1, 2, 3, 4, 5, 6}, out[6], out_g[8];
+    uint8_t header[VSH_NVOL_HEADER_BYTES], bytes[24], h2[VSH_NVOL_HEADER_BYTES], guarded[4 + 24 + 4];
     vsh_nvol_info info, bad_info;
     (void)state;
     assert_int_equal(vsh_fnv1a_words(VSH_FNV_OFFSET, NULL, 0), VSH_FNV_OFFSET);
     assert_int_not_equal(vsh_fnv1a_words(VSH_FNV_OFFSET, words, 1), VSH_FNV_OFFSET);
 
-    BAD(VSH_ERR_NULL, header, sizeof header, vsh_nvol_make_header(1, 2, 3, 0, NULL, header));
-    assert_int_equal(vsh_nvol_make_header(1, 2, 3, 0, words, NULL), VSH_ERR_NULL);
-    BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header(1, 2, 3, 2, words, header));
-    BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header(0, 2, 3, 0, words, header));
+    BAD(VSH_ERR_NULL, header, sizeof header, vsh_nvol_make_header(1, 2, 3, 0, NULL, 6, header));
+    assert_int_equal(vsh_nvol_make_header(1, 2, 3, 0, words, 6, NULL), VSH_ERR_NULL);
+    BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header(1, 2, 3, 2, words, 6, header));
+    BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header(0, 2, 3, 0, words, 6, header));
     {
         const uint16_t spacing[3] = {256, 256, 512}, zero[3] = {256, 0, 256};
-        BAD(VSH_ERR_NULL, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, NULL, words, header));
-        BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, zero, words, header));
-        BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header_spaced(0, 2, 3, 0, spacing, words, header));
-        BAD(VSH_ERR_NULL, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, spacing, NULL, header));
-        assert_int_equal(vsh_nvol_make_header_spaced(1, 2, 3, 0, spacing, words, header), VSH_OK);
+        BAD(VSH_ERR_NULL, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, NULL, words, 6, header));
+        BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, zero, words, 6, header));
+        BAD(VSH_ERR_RANGE, header, sizeof header, vsh_nvol_make_header_spaced(0, 2, 3, 0, spacing, words, 6, header));
+        BAD(VSH_ERR_NULL, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, spacing, NULL, 6, header));
+        BAD(VSH_ERR_SIZE, header, sizeof header, vsh_nvol_make_header_spaced(1, 2, 3, 0, spacing, words, 5, header));
+        assert_int_equal(vsh_nvol_make_header_spaced(1, 2, 3, 0, spacing, words, 6, header), VSH_OK);
     }
     if (sizeof(size_t) <= 8u)
         BAD(VSH_ERR_OVERFLOW, header, sizeof header,
-            vsh_nvol_make_header(UINT32_MAX, UINT32_MAX, UINT32_MAX, 0, words, header));
-    assert_int_equal(vsh_nvol_make_header(1, 2, 3, VSH_NVOL_LITTLE_ENDIAN, words, header), VSH_OK);
+            vsh_nvol_make_header(UINT32_MAX, UINT32_MAX, UINT32_MAX, 0, words, 6, header));
+    /* fewer words than nx ny nz: SIZE, the checksum never reads past them */
+    BAD(VSH_ERR_SIZE, header, sizeof header, vsh_nvol_make_header(1, 2, 3, VSH_NVOL_LITTLE_ENDIAN, words, 5, header));
+    BAD(VSH_ERR_SIZE, header, sizeof header, vsh_nvol_make_header(1, 2, 3, VSH_NVOL_LITTLE_ENDIAN, words, 0, header));
+    assert_int_equal(vsh_nvol_make_header(1, 2, 3, VSH_NVOL_LITTLE_ENDIAN, words, 6, header), VSH_OK);
 
-    BAD(VSH_ERR_NULL, bytes, sizeof bytes, vsh_nvol_encode(0, NULL, 6, bytes));
-    assert_int_equal(vsh_nvol_encode(0, words, 6, NULL), VSH_ERR_NULL);
-    BAD(VSH_ERR_RANGE, bytes, sizeof bytes, vsh_nvol_encode(2, words, 6, bytes));
-    assert_int_equal(vsh_nvol_encode(VSH_NVOL_LITTLE_ENDIAN, words, 6, bytes), VSH_OK);
+    BAD(VSH_ERR_NULL, bytes, sizeof bytes, vsh_nvol_encode(0, NULL, 6, bytes, sizeof bytes));
+    assert_int_equal(vsh_nvol_encode(0, words, 6, NULL, sizeof bytes), VSH_ERR_NULL);
+    BAD(VSH_ERR_RANGE, bytes, sizeof bytes, vsh_nvol_encode(2, words, 6, bytes, sizeof bytes));
+    /* a short buffer, 4 guard bytes each side: SIZE, and not one byte written */
+    BAD(VSH_ERR_SIZE, guarded, sizeof guarded, vsh_nvol_encode(0, words, 6, guarded + 4, 23));
+    BAD(VSH_ERR_SIZE, guarded, sizeof guarded, vsh_nvol_encode(0, words, 1, guarded + 4, 0));
+    fill(guarded, sizeof guarded); /* the exact size writes 24 bytes, the guards stay */
+    assert_int_equal(vsh_nvol_encode(0, words, 6, guarded + 4, 24), VSH_OK);
+    assert_true(intact(guarded, 4) && intact(guarded + 28, 4) && !intact(guarded + 4, 4));
+    BAD(VSH_OK, guarded, sizeof guarded, vsh_nvol_encode(0, words, 0, guarded + 4, 0)); /* nothing to write */
+    assert_int_equal(vsh_nvol_encode(VSH_NVOL_LITTLE_ENDIAN, words, 6, bytes, sizeof bytes), VSH_OK);
 
     assert_int_equal(vsh_nvol_parse_header(NULL, 56, &info), VSH_ERR_NULL);
     assert_int_equal(vsh_nvol_parse_header(header, 56, NULL), VSH_ERR_NULL);
@@ -636,26 +647,40 @@ static void test_nvol(void **state)
         BAD(VSH_ERR_OVERFLOW, &info, sizeof info, vsh_nvol_parse_header(h2, 56, &info));
     assert_int_equal(vsh_nvol_parse_header(header, 56, &info), VSH_OK);
 
-    BAD(VSH_ERR_NULL, out, sizeof out, vsh_nvol_decode(NULL, bytes, 0, 6, out));
-    BAD(VSH_ERR_NULL, out, sizeof out, vsh_nvol_decode(&info, NULL, 0, 6, out));
-    assert_int_equal(vsh_nvol_decode(&info, bytes, 0, 6, NULL), VSH_ERR_NULL);
-    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&info, bytes, 1, 6, out));
-    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&info, bytes, 7, 0, out));
-    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&info, bytes, 2, SIZE_MAX, out));
+    BAD(VSH_ERR_NULL, out, sizeof out, vsh_nvol_decode(NULL, bytes, sizeof bytes, 0, 6, out, sizeof out));
+    BAD(VSH_ERR_NULL, out, sizeof out, vsh_nvol_decode(&info, NULL, sizeof bytes, 0, 6, out, sizeof out));
+    assert_int_equal(vsh_nvol_decode(&info, bytes, sizeof bytes, 0, 6, NULL, sizeof out), VSH_ERR_NULL);
+    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&info, bytes, sizeof bytes, 1, 6, out, sizeof out));
+    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&info, bytes, sizeof bytes, 7, 0, out, sizeof out));
+    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&info, bytes, sizeof bytes, 2, SIZE_MAX, out, sizeof out));
+    /* the payload holds fewer bytes than the words asked for: SIZE (word 5 needs 24 bytes) */
+    BAD(VSH_ERR_SIZE, out, sizeof out, vsh_nvol_decode(&info, bytes, 23, 0, 6, out, sizeof out));
+    BAD(VSH_ERR_SIZE, out, sizeof out, vsh_nvol_decode(&info, bytes, 23, 5, 1, out, sizeof out));
+    BAD(VSH_ERR_SIZE, out, sizeof out, vsh_nvol_decode(&info, bytes, 0, 0, 1, out, sizeof out));
+    /* a short output, a guard word each side: SIZE, nothing written */
+    BAD(VSH_ERR_SIZE, out_g, sizeof out_g, vsh_nvol_decode(&info, bytes, sizeof bytes, 0, 6, out_g + 1, 23));
+    BAD(VSH_ERR_SIZE, out_g, sizeof out_g, vsh_nvol_decode(&info, bytes, sizeof bytes, 5, 1, out_g + 1, 3));
+    fill(out_g, sizeof out_g); /* the exact sizes: the first 3 words of a 12-byte payload prefix */
+    assert_int_equal(vsh_nvol_decode(&info, bytes, 12, 0, 3, out_g + 1, 12), VSH_OK);
+    assert_true(intact(out_g, 4) && intact(out_g + 4, 16));
+    assert_int_equal(out_g[1], words[0]);
+    assert_int_equal(out_g[3], words[2]);
+    BAD(VSH_OK, out_g, sizeof out_g, vsh_nvol_decode(&info, bytes, 0, 0, 0, out_g + 1, 0)); /* nothing to read */
     bad_info = info;
     bad_info.voxels = 3;
-    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&bad_info, bytes, 0, 4, out));
+    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&bad_info, bytes, sizeof bytes, 0, 4, out, sizeof out));
     /* Tampered infos (issue 21): a byte order of 0xFFFFFFFF, and a voxel count that would let
        4 * first wrap past the buffer. */
     bad_info = info;
     bad_info.byte_order = 0xFFFFFFFFu;
-    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&bad_info, bytes, 0, 6, out));
+    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&bad_info, bytes, sizeof bytes, 0, 6, out, sizeof out));
     bad_info = info;
     bad_info.voxels = SIZE_MAX;
-    BAD(VSH_ERR_RANGE, out, sizeof out, vsh_nvol_decode(&bad_info, bytes, SIZE_MAX - 1u, 1, out));
+    BAD(VSH_ERR_RANGE, out, sizeof out,
+        vsh_nvol_decode(&bad_info, bytes, sizeof bytes, SIZE_MAX - 1u, 1, out, sizeof out));
     if (sizeof(size_t) <= 8u)
-        BAD(VSH_ERR_OVERFLOW, h2, sizeof h2, vsh_nvol_encode(0, words, SIZE_MAX / 2u, h2));
-    assert_int_equal(vsh_nvol_decode(&info, bytes, 0, 6, out), VSH_OK);
+        BAD(VSH_ERR_OVERFLOW, h2, sizeof h2, vsh_nvol_encode(0, words, SIZE_MAX / 2u, h2, sizeof h2));
+    assert_int_equal(vsh_nvol_decode(&info, bytes, sizeof bytes, 0, 6, out, sizeof out), VSH_OK);
     assert_memory_equal(out, words, sizeof words);
 }
 

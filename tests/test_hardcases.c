@@ -676,7 +676,7 @@ static void hard_shapes_whose_byte_count_overflows_are_rejected_never_wrapped(vo
             TU_CHECK(&t, st == VSH_ERR_OVERFLOW, "%ux%ux%u: vsh_gradient %s", n3[0], n3[1], n3[2], vsh_status_name(st));
         }
         uint8_t hdr[VSH_NVOL_HEADER_BYTES];
-        assert_int_equal(vsh_nvol_make_header(1, 1, 1, VSH_NVOL_BIG_ENDIAN, out, hdr), VSH_OK);
+        assert_int_equal(vsh_nvol_make_header(1, 1, 1, VSH_NVOL_BIG_ENDIAN, out, 1, hdr), VSH_OK);
         for (int a = 0; a < 3; a++)
             for (int b = 0; b < 4; b++) hdr[12 + 4 * a + b] = (uint8_t)(n3[a] >> (24 - 8 * b));
         hdr[24] = hdr[25] = hdr[26] = hdr[27] = 0;

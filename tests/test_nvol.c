@@ -67,7 +67,7 @@ static void test_header_bytes_and_parse(void **state)
     for (uint32_t order = 0; order < 2; order++) {
         uint8_t h[VSH_NVOL_HEADER_BYTES];
         memset(h, 0xEE, sizeof h);
-        assert_int_equal(vsh_nvol_make_header(nx, ny, nz, order, w, h), VSH_OK);
+        assert_int_equal(vsh_nvol_make_header(nx, ny, nz, order, w, n, h), VSH_OK);
         assert_memory_equal(h, "VSHNVOL\x01", 8);
         assert_int_equal(h[8], order);
         assert_int_equal(h[9], 1);
@@ -88,7 +88,7 @@ static void test_header_bytes_and_parse(void **state)
         assert_int_equal(info.voxels, n);
         /* payload: each word in the stated order, and back */
         uint8_t pay[120];
-        assert_int_equal(vsh_nvol_encode(order, w, n, pay), VSH_OK);
+        assert_int_equal(vsh_nvol_encode(order, w, n, pay, 4u * n), VSH_OK);
         for (size_t i = 0; i < n; i++) {
             uint32_t be = be32(pay + 4 * i);
             uint32_t le = (uint32_t)pay[4 * i] | (uint32_t)pay[4 * i + 1] << 8 | (uint32_t)pay[4 * i + 2] << 16 |
@@ -99,13 +99,43 @@ static void test_header_bytes_and_parse(void **state)
         for (size_t first = 0; first < n; first += 7) {
             size_t cnt = n - first < 9 ? n - first : 9;
             memset(back, 0, sizeof back);
-            assert_int_equal(vsh_nvol_decode(&info, pay, first, cnt, back), VSH_OK);
+            /* the payload cut just after the last word asked for is enough */
+            assert_int_equal(vsh_nvol_decode(&info, pay, 4u * (first + cnt), first, cnt, back, 4u * cnt), VSH_OK);
             assert_memory_equal(back, w + first, cnt * 4u);
         }
-        assert_true(vsh_nvol_decode(&info, pay, n - 2u, 3, back) < 0); /* past the payload */
-        assert_true(vsh_nvol_decode(NULL, pay, 0, 1, back) < 0);
-        assert_true(vsh_nvol_decode(&info, NULL, 0, 1, back) < 0);
-        assert_true(vsh_nvol_decode(&info, pay, 0, 1, NULL) < 0);
+        assert_int_equal(vsh_nvol_decode(&info, pay, 4u * n, n - 2u, 3, back, sizeof back),
+                         VSH_ERR_RANGE); /* past the volume */
+        assert_int_equal(vsh_nvol_decode(NULL, pay, 4u * n, 0, 1, back, sizeof back), VSH_ERR_NULL);
+        assert_int_equal(vsh_nvol_decode(&info, NULL, 4u * n, 0, 1, back, sizeof back), VSH_ERR_NULL);
+        assert_int_equal(vsh_nvol_decode(&info, pay, 4u * n, 0, 1, NULL, sizeof back), VSH_ERR_NULL);
+        /* short buffers: SIZE, and guard words around the output keep their value */
+        for (size_t cut = 0; cut < 4u * n; cut += 3u) {
+            uint32_t guard[32];
+            const size_t words_in = n < 30u ? n : 30u;
+            for (size_t i = 0; i < 32u; i++)
+                guard[i] = 0xC0FFEE00u + (uint32_t)i;
+            /* the payload one byte (or more) short of the words asked for */
+            assert_int_equal(vsh_nvol_decode(&info, pay, cut, 0, cut / 4u + 1u, guard + 1, 4u * words_in),
+                             VSH_ERR_SIZE);
+            /* the output one byte short */
+            assert_int_equal(vsh_nvol_decode(&info, pay, 4u * n, 0, words_in, guard + 1, 4u * words_in - 1u),
+                             VSH_ERR_SIZE);
+            for (size_t i = 0; i < 32u; i++)
+                assert_int_equal(guard[i], 0xC0FFEE00u + (uint32_t)i);
+        }
+        {
+            uint8_t enc[4 + 120 + 4];
+            memset(enc, 0x5A, sizeof enc);
+            assert_int_equal(vsh_nvol_encode(order, w, n, enc + 4, 4u * n - 1u), VSH_ERR_SIZE);
+            for (size_t i = 0; i < sizeof enc; i++)
+                assert_int_equal(enc[i], 0x5A);
+            assert_int_equal(vsh_nvol_encode(order, w, n, enc + 4, 4u * n), VSH_OK);
+            assert_memory_equal(enc + 4, pay, 4u * n);
+            for (size_t i = 4u + 4u * n; i < sizeof enc; i++)
+                assert_int_equal(enc[i], 0x5A); /* not a byte past 4 n */
+            for (size_t i = 0; i < 4u; i++)
+                assert_int_equal(enc[i], 0x5A);
+        }
 
         /* parse errors */
         assert_int_equal(vsh_nvol_parse_header(NULL, 32u + 4u * n, &info), VSH_ERR_NULL);
@@ -137,7 +167,7 @@ static void test_version2_spacing(void **state)
     const uint16_t sp[3] = {20906, 0x0102, 32768};
     uint8_t h[VSH_NVOL_HEADER_BYTES], v1[VSH_NVOL_HEADER_BYTES];
     vsh_nvol_info info;
-    assert_int_equal(vsh_nvol_make_header_spaced(3, 2, 1, VSH_NVOL_LITTLE_ENDIAN, sp, w, h), VSH_OK);
+    assert_int_equal(vsh_nvol_make_header_spaced(3, 2, 1, VSH_NVOL_LITTLE_ENDIAN, sp, w, 6, h), VSH_OK);
     assert_memory_equal(h, "VSHNVOL\x02", 8);
     assert_int_equal(h[10], 20906 >> 8);
     assert_int_equal(h[11], 20906 & 0xFF);
@@ -152,7 +182,7 @@ static void test_version2_spacing(void **state)
     assert_int_equal(info.spacing[2], 32768);
     assert_int_equal(info.checksum, ref_hash_words(w, 6));
     /* the rest of the header is version 1's */
-    assert_int_equal(vsh_nvol_make_header(3, 2, 1, VSH_NVOL_LITTLE_ENDIAN, w, v1), VSH_OK);
+    assert_int_equal(vsh_nvol_make_header(3, 2, 1, VSH_NVOL_LITTLE_ENDIAN, w, 6, v1), VSH_OK);
     for (unsigned i = 0; i < VSH_NVOL_HEADER_BYTES; i++)
         if (i != 7 && i != 10 && i != 11 && i < 28) assert_int_equal(h[i], v1[i]);
     assert_int_equal(vsh_nvol_parse_header(v1, 32u + 24u, &info), VSH_OK);
@@ -165,13 +195,13 @@ static void test_version2_spacing(void **state)
         static const unsigned pos[3] = {10, 28, 30};
         z[at] = 0;
         memset(hh, 0x5A, sizeof hh);
-        assert_int_equal(vsh_nvol_make_header_spaced(3, 2, 1, 0, z, w, hh), VSH_ERR_RANGE);
+        assert_int_equal(vsh_nvol_make_header_spaced(3, 2, 1, 0, z, w, 6, hh), VSH_ERR_RANGE);
         assert_int_equal(hh[0], 0x5A); /* nothing written */
         memcpy(hh, h, sizeof hh);
         hh[pos[at]] = hh[pos[at] + 1] = 0;
         assert_int_equal(vsh_nvol_parse_header(hh, 32u + 24u, &info), VSH_ERR_RANGE);
     }
-    assert_int_equal(vsh_nvol_make_header_spaced(3, 2, 1, 0, NULL, w, h), VSH_ERR_NULL);
+    assert_int_equal(vsh_nvol_make_header_spaced(3, 2, 1, 0, NULL, w, 6, h), VSH_ERR_NULL);
 }
 
 static void test_make_and_overflow_errors(void **state)
@@ -179,15 +209,28 @@ static void test_make_and_overflow_errors(void **state)
     (void)state;
     uint32_t w[4] = {1, 2, 3, 4};
     uint8_t h[VSH_NVOL_HEADER_BYTES];
-    assert_true(vsh_nvol_make_header(2, 2, 1, 2, w, h) < 0);
-    assert_true(vsh_nvol_make_header(0, 2, 1, 0, w, h) < 0);
-    assert_true(vsh_nvol_make_header(2, 2, 1, 0, NULL, h) < 0);
-    assert_true(vsh_nvol_make_header(2, 2, 1, 0, w, NULL) < 0);
-    assert_true(vsh_nvol_encode(2, w, 4, h) < 0);
-    assert_true(vsh_nvol_encode(0, NULL, 4, h) < 0);
-    assert_true(vsh_nvol_encode(0, w, 4, NULL) < 0);
+    assert_true(vsh_nvol_make_header(2, 2, 1, 2, w, 4, h) < 0);
+    assert_true(vsh_nvol_make_header(0, 2, 1, 0, w, 4, h) < 0);
+    assert_true(vsh_nvol_make_header(2, 2, 1, 0, NULL, 4, h) < 0);
+    assert_true(vsh_nvol_make_header(2, 2, 1, 0, w, 4, NULL) < 0);
+    assert_int_equal(vsh_nvol_encode(2, w, 4, h, sizeof h), VSH_ERR_RANGE);
+    assert_int_equal(vsh_nvol_encode(0, NULL, 4, h, sizeof h), VSH_ERR_NULL);
+    assert_int_equal(vsh_nvol_encode(0, w, 4, NULL, sizeof h), VSH_ERR_NULL);
+    assert_int_equal(vsh_nvol_encode(0, w, 4, h, 15), VSH_ERR_SIZE);
+    /* fewer words than the dimensions: SIZE, the header untouched */
+    memset(h, 0x5A, sizeof h);
+    assert_int_equal(vsh_nvol_make_header(2, 2, 1, 0, w, 3, h), VSH_ERR_SIZE);
+    for (size_t i = 0; i < sizeof h; i++)
+        assert_int_equal(h[i], 0x5A);
+    const uint16_t sp1[3] = {256, 256, 256};
+    assert_int_equal(vsh_nvol_make_header_spaced(2, 2, 1, 0, sp1, w, 3, h), VSH_ERR_SIZE);
+    assert_int_equal(h[0], 0x5A);
+    assert_int_equal(vsh_nvol_make_header(2, 2, 1, 0, w, 4, h), VSH_OK); /* a longer buffer is fine too: */
+    uint8_t h5[VSH_NVOL_HEADER_BYTES];
+    assert_int_equal(vsh_nvol_make_header(2, 2, 1, 0, w, 5, h5), VSH_OK); /* the first nx ny nz words */
+    assert_memory_equal(h, h5, sizeof h);
     /* a header whose payload cannot be addressed */
-    assert_int_equal(vsh_nvol_make_header(1, 1, 1, 0, w, h), VSH_OK);
+    assert_int_equal(vsh_nvol_make_header(1, 1, 1, 0, w, 4, h), VSH_OK);
     for (int i = 12; i < 24; i++) h[i] = 0xFF;
     vsh_nvol_info info;
     assert_int_equal(vsh_nvol_parse_header(h, 36, &info), VSH_ERR_OVERFLOW);

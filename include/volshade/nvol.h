@@ -63,30 +63,37 @@ uint32_t vsh_fnv1a_words(uint32_t hash, const uint32_t *words, size_t n);
 vsh_status vsh_nvol_parse_header(const uint8_t header[VSH_NVOL_HEADER_BYTES], size_t file_bytes,
                                  vsh_nvol_info *info);
 
-/* Decodes count words starting at word `first` of a payload into out.
- * Errors: NULL (info, payload, out), RANGE (first + count beyond the
- * volume's words); nothing is written on an error. */
-vsh_status vsh_nvol_decode(const vsh_nvol_info *info, const uint8_t *payload, size_t first, size_t count,
-                           uint32_t *out);
-
-/* Writes a version 1 header (no spacing) for words, computing their
- * checksum into the header.  Errors: NULL, RANGE (byte order not 0 or 1, a
- * zero dimension), OVERFLOW (the byte count does not fit size_t); nothing is
+/* Decodes count words starting at word `first` of a payload (payload_bytes
+ * long: the bytes after the header that the caller holds) into out
+ * (out_bytes long).  Errors: NULL (info, payload, out), RANGE (an info whose
+ * byte order or voxel count is not its parser's, first + count beyond the
+ * volume's words), SIZE (payload_bytes below 4 (first + count): the words
+ * asked for are not all in the buffer; out_bytes below 4 count); nothing is
  * written on an error. */
+vsh_status vsh_nvol_decode(const vsh_nvol_info *info, const uint8_t *payload, size_t payload_bytes, size_t first,
+                           size_t count, uint32_t *out, size_t out_bytes);
+
+/* Writes a version 1 header (no spacing) for the first nx ny nz of
+ * word_count words, computing their checksum into the header.  Errors: NULL,
+ * RANGE (byte order not 0 or 1, a zero dimension), OVERFLOW (the byte count
+ * does not fit size_t), SIZE (word_count below nx ny nz); nothing is written
+ * on an error. */
 vsh_status vsh_nvol_make_header(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order,
-                                const uint32_t *words, uint8_t header[VSH_NVOL_HEADER_BYTES]);
+                                const uint32_t *words, size_t word_count, uint8_t header[VSH_NVOL_HEADER_BYTES]);
 
 /* The same as version 2, with the voxel spacing (UQ8.8, each 1 .. 65535).
  * Errors: those of vsh_nvol_make_header, NULL for spacing, RANGE for a zero
  * spacing. */
 vsh_status vsh_nvol_make_header_spaced(uint32_t nx, uint32_t ny, uint32_t nz, uint32_t byte_order,
-                                       const uint16_t spacing[3], const uint32_t *words,
+                                       const uint16_t spacing[3], const uint32_t *words, size_t word_count,
                                        uint8_t header[VSH_NVOL_HEADER_BYTES]);
 
-/* Encodes count words into 4 * count bytes in the given byte order.
- * Errors: NULL, RANGE (byte order not 0 or 1); nothing is written on an
- * error. */
-vsh_status vsh_nvol_encode(uint32_t byte_order, const uint32_t *words, size_t count, uint8_t *out);
+/* Encodes count words into the first 4 * count bytes of out (out_bytes
+ * long) in the given byte order.  Errors: NULL, RANGE (byte order not 0 or
+ * 1), OVERFLOW (4 * count does not fit size_t), SIZE (out_bytes below
+ * 4 * count); nothing is written on an error. */
+vsh_status vsh_nvol_encode(uint32_t byte_order, const uint32_t *words, size_t count, uint8_t *out,
+                           size_t out_bytes);
 
 #ifdef __cplusplus
 }

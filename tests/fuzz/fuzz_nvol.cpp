@@ -18,15 +18,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (info.voxels != size_t(info.nx) * info.ny * info.nz || size != VSH_NVOL_HEADER_BYTES + 4 * info.voxels)
             fuzz::violated("vsh_nvol_parse_header accepted a size that does not match the dimensions");
         std::vector<uint32_t> words(info.voxels);
-        if (vsh_nvol_decode(&info, data + VSH_NVOL_HEADER_BYTES, 0, info.voxels, words.data()) != VSH_OK)
+        if (vsh_nvol_decode(&info, data + VSH_NVOL_HEADER_BYTES, size - VSH_NVOL_HEADER_BYTES, 0, info.voxels,
+                            words.data(), 4 * words.size()) != VSH_OK)
             fuzz::violated("vsh_nvol_decode refused a payload its parser accepted");
         std::vector<uint8_t> again(4 * info.voxels);
-        if (vsh_nvol_encode(info.byte_order, words.data(), words.size(), again.data()) != VSH_OK
+        if (vsh_nvol_encode(info.byte_order, words.data(), words.size(), again.data(), again.size()) != VSH_OK
             || (!again.empty() && std::memcmp(again.data(), data + VSH_NVOL_HEADER_BYTES, again.size()) != 0))
             fuzz::violated("vsh_nvol_encode does not give the decoded payload back");
         // One word past the end must be refused.
         uint32_t extra = 0;
-        if (vsh_nvol_decode(&info, data + VSH_NVOL_HEADER_BYTES, info.voxels, 1, &extra) != VSH_ERR_RANGE)
+        if (vsh_nvol_decode(&info, data + VSH_NVOL_HEADER_BYTES, size - VSH_NVOL_HEADER_BYTES, info.voxels, 1, &extra,
+                            sizeof extra) != VSH_ERR_RANGE)
             fuzz::violated("vsh_nvol_decode read past the payload");
     }
 

@@ -961,8 +961,10 @@ static int write_nvol(const char *path)
     char tmp[4096];
     static uint8_t bytes[VSH_NVOL_HEADER_BYTES + 4 * GOLDEN_NORM_VOXELS];
     FILE *f;
-    if (vsh_nvol_make_header(GOLDEN_NORM_NX, GOLDEN_NORM_NY, GOLDEN_NORM_NZ, VSH_NVOL_BIG_ENDIAN, norm_out, bytes) != VSH_OK
-        || vsh_nvol_encode(VSH_NVOL_BIG_ENDIAN, norm_out, GOLDEN_NORM_VOXELS, bytes + VSH_NVOL_HEADER_BYTES) != VSH_OK)
+    if (vsh_nvol_make_header(GOLDEN_NORM_NX, GOLDEN_NORM_NY, GOLDEN_NORM_NZ, VSH_NVOL_BIG_ENDIAN, norm_out,
+                             GOLDEN_NORM_VOXELS, bytes) != VSH_OK
+        || vsh_nvol_encode(VSH_NVOL_BIG_ENDIAN, norm_out, GOLDEN_NORM_VOXELS, bytes + VSH_NVOL_HEADER_BYTES,
+                           sizeof bytes - VSH_NVOL_HEADER_BYTES) != VSH_OK)
         return -1;
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     f = fopen(tmp, "wb");

@@ -364,7 +364,7 @@ static void check_hard_shapes(void)
             st = vsh_gradient(&v, w, 0, 0, 0, grad);
             check(st == VSH_ERR_OVERFLOW, "hard shape: vsh_gradient", k, (uint32_t)st, (uint32_t)VSH_ERR_OVERFLOW);
         }
-        check(vsh_nvol_make_header(1, 1, 1, VSH_NVOL_BIG_ENDIAN, out, hdr) == VSH_OK, "hard shape: header", k, 0, 0);
+        check(vsh_nvol_make_header(1, 1, 1, VSH_NVOL_BIG_ENDIAN, out, 1, hdr) == VSH_OK, "hard shape: header", k, 0, 0);
         for (a = 0; a < 3; ++a)
             for (b = 0; b < 4; ++b)
                 hdr[12 + 4 * a + b] = (uint8_t)(dims[a] >> (24 - 8 * b));
@@ -644,8 +644,11 @@ static void check_nvol_file(const char *path)
     check(info.nx == GOLDEN_NORM_NX && info.ny == GOLDEN_NORM_NY && info.nz == GOLDEN_NORM_NZ, "nvol dims", 0, info.nx, GOLDEN_NORM_NX);
     check(info.checksum == vsh_fnv1a_words(VSH_FNV_OFFSET, norm, GOLDEN_NORM_VOXELS), "nvol checksum", 0, info.checksum, 0);
     for (i = 0; i < GOLDEN_NORM_VOXELS && i < info.voxels; ++i) {
-        (void)vsh_nvol_decode(&info, file_buf + VSH_NVOL_HEADER_BYTES, i, 1, &w);
-        check(w == norm[i], "nvol voxel", i, w, norm[i]);
+        vsh_status st;
+        w = 0;
+        st = vsh_nvol_decode(&info, file_buf + VSH_NVOL_HEADER_BYTES, (size_t)total - VSH_NVOL_HEADER_BYTES, i, 1,
+                             &w, sizeof w);
+        check(st == VSH_OK && w == norm[i], "nvol voxel", i, w, norm[i]);
     }
 }
 

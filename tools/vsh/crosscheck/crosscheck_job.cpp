@@ -71,10 +71,11 @@ void write_job_files(const JobInputs &in, const std::filesystem::path &sample_fi
     Bytes nvol;
     {
         uint8_t header[VSH_NVOL_HEADER_BYTES];
-        check(vsh_nvol_make_header(static_cast<uint32_t>(n), 1, 1, VSH_NVOL_BIG_ENDIAN, words.data(), header),
+        check(vsh_nvol_make_header(static_cast<uint32_t>(n), 1, 1, VSH_NVOL_BIG_ENDIAN, words.data(),
+                                   words.size(), header),
               "vsh_nvol_make_header", sample_file.string());
         std::vector<uint8_t> payload(4 * n);
-        check(vsh_nvol_encode(VSH_NVOL_BIG_ENDIAN, words.data(), n, payload.data()), "vsh_nvol_encode",
+        check(vsh_nvol_encode(VSH_NVOL_BIG_ENDIAN, words.data(), n, payload.data(), payload.size()), "vsh_nvol_encode",
               sample_file.string());
         nvol.raw(header, sizeof header);
         nvol.raw(payload.data(), payload.size());

@@ -111,7 +111,8 @@ NormalizedVolume read_nvol(const std::string &path)
     if (info.version >= 2)
         v.aspect = std::array<double, 3>{info.spacing[0] / 256.0, info.spacing[1] / 256.0, info.spacing[2] / 256.0};
     v.words.resize(info.voxels);
-    check(vsh_nvol_decode(&info, payload.data(), 0, info.voxels, v.words.data()), "vsh_nvol_decode", path);
+    check(vsh_nvol_decode(&info, payload.data(), payload.size(), 0, info.voxels, v.words.data(), 4 * v.words.size()),
+          "vsh_nvol_decode", path);
     const uint32_t sum = vsh_fnv1a_words(VSH_FNV_OFFSET, v.words.data(), v.words.size());
     if (sum != info.checksum)
         throw Error(path, "payload checksum does not match the header (stored " + std::to_string(info.checksum)
@@ -130,13 +131,15 @@ void write_nvol(const NormalizedVolume &v, const std::string &path)
     std::vector<uint8_t> bytes(VSH_NVOL_HEADER_BYTES + 4 * v.words.size());
     if (v.aspect) {
         const std::array<uint16_t, 3> spacing = render_spacing(*v.aspect, path);
-        check(vsh_nvol_make_header_spaced(v.nx, v.ny, v.nz, order, spacing.data(), v.words.data(), bytes.data()),
+        check(vsh_nvol_make_header_spaced(v.nx, v.ny, v.nz, order, spacing.data(), v.words.data(),
+                                          v.words.size(), bytes.data()),
               "vsh_nvol_make_header_spaced", path);
     } else {
-        check(vsh_nvol_make_header(v.nx, v.ny, v.nz, order, v.words.data(), bytes.data()), "vsh_nvol_make_header",
-              path);
+        check(vsh_nvol_make_header(v.nx, v.ny, v.nz, order, v.words.data(), v.words.size(), bytes.data()),
+              "vsh_nvol_make_header", path);
     }
-    check(vsh_nvol_encode(order, v.words.data(), v.words.size(), bytes.data() + VSH_NVOL_HEADER_BYTES),
+    check(vsh_nvol_encode(order, v.words.data(), v.words.size(), bytes.data() + VSH_NVOL_HEADER_BYTES,
+                          bytes.size() - VSH_NVOL_HEADER_BYTES),
           "vsh_nvol_encode", path);
 
     const std::filesystem::path target(path);

@@ -52,9 +52,10 @@ void write_plan_job(const vsh_scene &s, const std::vector<uint32_t> &words, cons
         throw Error(job_file.string(), "a traced sample needs 1 to " + std::to_string(XC_MAX_VOXELS) + " voxels, not "
                                            + std::to_string(n));
     std::vector<uint8_t> nvol(VSH_NVOL_HEADER_BYTES + 4 * n);
-    check(vsh_nvol_make_header(uint32_t(n), 1, 1, VSH_NVOL_BIG_ENDIAN, words.data(), nvol.data()),
+    check(vsh_nvol_make_header(uint32_t(n), 1, 1, VSH_NVOL_BIG_ENDIAN, words.data(), n, nvol.data()),
           "vsh_nvol_make_header", sample_file.string());
-    check(vsh_nvol_encode(VSH_NVOL_BIG_ENDIAN, words.data(), n, nvol.data() + VSH_NVOL_HEADER_BYTES),
+    check(vsh_nvol_encode(VSH_NVOL_BIG_ENDIAN, words.data(), n, nvol.data() + VSH_NVOL_HEADER_BYTES,
+                          nvol.size() - VSH_NVOL_HEADER_BYTES),
           "vsh_nvol_encode", sample_file.string());
 
     std::vector<uint8_t> job(XC_PLAN_MAGIC, XC_PLAN_MAGIC + 4);

@@ -86,10 +86,12 @@ uint32_t gathered_fnv(const std::vector<uint32_t> &rgba, const std::vector<size_
 void write_words_vshn(const std::filesystem::path &path, const std::vector<uint32_t> &words)
 {
     uint8_t header[VSH_NVOL_HEADER_BYTES];
-    check(vsh_nvol_make_header(uint32_t(words.size()), 1, 1, VSH_NVOL_BIG_ENDIAN, words.data(), header),
+    check(vsh_nvol_make_header(uint32_t(words.size()), 1, 1, VSH_NVOL_BIG_ENDIAN, words.data(), words.size(),
+                               header),
           "vsh_nvol_make_header", path.string());
     std::vector<uint8_t> payload(words.size() * 4);
-    check(vsh_nvol_encode(VSH_NVOL_BIG_ENDIAN, words.data(), words.size(), payload.data()), "vsh_nvol_encode",
+    check(vsh_nvol_encode(VSH_NVOL_BIG_ENDIAN, words.data(), words.size(), payload.data(), payload.size()),
+          "vsh_nvol_encode",
           path.string());
     AtomicFile file(path);
     FILE *f = std::fopen(file.temp_path().c_str(), "wb");
