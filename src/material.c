@@ -14,22 +14,25 @@
 VSH_STATIC_ASSERT(255ull * (1ull << (15 + VSH_OPT_NL_BITS)) + (1ull << (14 + VSH_OPT_NL_BITS)) <= 0xFFFFFFFFull,
                   material_arithmetic_fits_uint32);
 
-uint32_t vsh_material_table_rows(uint32_t n_materials)
+vsh_status vsh_material_table_rows(uint32_t n_materials, uint32_t *rows)
 {
-    uint32_t rows = 1;
+    uint32_t r = 1;
+    if (rows == NULL)
+        return VSH_ERR_NULL;
     if (n_materials == 0u || n_materials > VSH_MAX_MATERIALS)
-        return 0;
-    while (rows < n_materials)
-        rows <<= 1;
-    return rows;
+        return VSH_ERR_RANGE;
+    while (r < n_materials)
+        r <<= 1;
+    *rows = r;
+    return VSH_OK;
 }
 
 vsh_status vshi_rows_size(uint32_t n_materials, size_t row_bytes, size_t *bytes)
 {
-    uint32_t rows = vsh_material_table_rows(n_materials);
+    uint32_t rows = 0;
     if (bytes == NULL)
         return VSH_ERR_NULL;
-    if (rows == 0u)
+    if (vsh_material_table_rows(n_materials, &rows) != VSH_OK)
         return VSH_ERR_RANGE;
     *bytes = (size_t)rows * row_bytes;
     return VSH_OK;
@@ -65,8 +68,7 @@ vsh_status vshi_check_materials(const vsh_material *materials, uint32_t n_materi
     uint32_t m;
     if (materials == NULL || out == NULL)
         return VSH_ERR_NULL;
-    *rows = vsh_material_table_rows(n_materials);
-    if (*rows == 0u)
+    if (vsh_material_table_rows(n_materials, rows) != VSH_OK)
         return VSH_ERR_RANGE;
     for (m = 0; m < n_materials; ++m)
         if (materials[m].ka > VSH_UQ15_ONE || materials[m].kd > VSH_UQ15_ONE)

@@ -47,8 +47,8 @@ static vsh_status analyse(const vsh_scene *s, needs *n)
         return VSH_ERR_SIZE;
     if (!VSH_IS_ALIGNED(s->tables, 2))
         return VSH_ERR_ALIGN;
-    n->rows = vsh_material_table_rows(s->n_materials);
-    if (n->rows == 0u || s->n_lights > VSH_PLAN_MAX_LIGHTS || (s->sides != VSH_ONE_SIDED && s->sides != VSH_TWO_SIDED)
+    if (vsh_material_table_rows(s->n_materials, &n->rows) != VSH_OK || s->n_lights > VSH_PLAN_MAX_LIGHTS
+        || (s->sides != VSH_ONE_SIDED && s->sides != VSH_TWO_SIDED)
         || s->ambient > VSH_UQ15_ONE || s->depth_front > VSH_UQ15_ONE || s->depth_back > VSH_UQ15_ONE
         || (s->effects & ~VSH_EFFECTS_ALL) != 0u)
         return VSH_ERR_RANGE;

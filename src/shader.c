@@ -26,8 +26,7 @@ vsh_status vsh_shader_init(vsh_shader *shader, const vsh_shader_config *c)
         return VSH_ERR_RANGE;
     if (c->sides != VSH_ONE_SIDED && c->sides != VSH_TWO_SIDED)
         return VSH_ERR_RANGE;
-    rows = vsh_material_table_rows(c->n_materials);
-    if (rows == 0u)
+    if (vsh_material_table_rows(c->n_materials, &rows) != VSH_OK)
         return VSH_ERR_RANGE;
     if (vsh_tables_size(c->layout, &table_need) != VSH_OK)
         return VSH_ERR_LAYOUT;
@@ -160,7 +159,7 @@ static int shader_fields_ok(const vsh_shader *s)
     if (s->tables == NULL || s->materials == NULL)
         return 0;
     if ((s->material_mask & (s->material_mask + 1u)) != 0u
-        || s->material_mask >= vsh_material_table_rows(VSH_MAX_MATERIALS))
+        || s->material_mask >= VSH_MAX_MATERIALS) /* the rows of 256 materials: 256 */
         return 0;
     return 1;
 }

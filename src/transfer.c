@@ -238,8 +238,7 @@ vsh_status vsh_tf_opacity_table(const uint8_t *alpha, uint32_t n_materials, cons
         return VSH_ERR_NULL;
     if (n_gradient > 0u && (st = check_ramp(gradient, n_gradient)) != VSH_OK)
         return st;
-    rows = vsh_material_table_rows(n_materials);
-    if (rows == 0u)
+    if (vsh_material_table_rows(n_materials, &rows) != VSH_OK)
         return VSH_ERR_RANGE;
     if (bytes < (size_t)rows * 256u)
         return VSH_ERR_SIZE;

@@ -157,9 +157,17 @@ static void test_materials(void **state)
     size_t n;
     (void)state;
     BAD(VSH_ERR_NULL, &n, sizeof n, vsh_material_table_size(2, NULL));
-    assert_int_equal(vsh_material_table_rows(0), 0);
-    assert_int_equal(vsh_material_table_rows(257), 0);
-    assert_int_equal(vsh_material_table_rows(3), 4);
+    {
+        uint32_t rows = 0;
+        BAD(VSH_ERR_NULL, &rows, sizeof rows, vsh_material_table_rows(3, NULL));
+        BAD(VSH_ERR_RANGE, &rows, sizeof rows, vsh_material_table_rows(0, &rows));
+        BAD(VSH_ERR_RANGE, &rows, sizeof rows, vsh_material_table_rows(257, &rows));
+        BAD(VSH_ERR_RANGE, &rows, sizeof rows, vsh_material_table_rows(UINT32_MAX, &rows));
+        assert_int_equal(vsh_material_table_rows(3, &rows), VSH_OK);
+        assert_int_equal(rows, 4);
+        assert_int_equal(vsh_material_table_rows(256, &rows), VSH_OK);
+        assert_int_equal(rows, 256);
+    }
     BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_material_table_size(0, &n));
     BAD(VSH_ERR_RANGE, &n, sizeof n, vsh_material_table_size(UINT32_MAX, &n));
     BAD(VSH_ERR_NULL, t, sz, vsh_material_table_build(NULL, 2, t, sz));

@@ -33,7 +33,9 @@ void test_calls_link_and_answer(void **)
     assert_int_equal(vsh_tables_size(VSH_LAYOUT_QUARTER, &size), VSH_OK);
     assert_int_equal(size, VSH_QUARTER_ENTRIES * sizeof(vsh_q14));
     assert_int_equal(vsh_material_table_size(1, &size), VSH_OK);
-    assert_int_equal(size, vsh_material_table_rows(1) * VSH_MATERIAL_ROW_WORDS * sizeof(uint32_t));
+    uint32_t rows = 0;
+    assert_int_equal(vsh_material_table_rows(1, &rows), VSH_OK);
+    assert_int_equal(size, rows * VSH_MATERIAL_ROW_WORDS * sizeof(uint32_t));
     vsh_light light;
     assert_int_equal(vsh_light_from_vector(0, 0, 1, &light), VSH_OK);
     assert_int_equal(vsh_light_from_vector(0, 0, 0, &light), VSH_ERR_ZERO);

@@ -77,7 +77,11 @@ static void test_material_errors(void **state)
     m[0].kd = 2;
     assert_int_equal(vsh_material_table_build(m, 2, t, sz - 1u), VSH_ERR_SIZE);
     assert_int_equal(vsh_material_table_build(m, 2, (uint32_t *)tu_offset(t, 2), sz + 4u), VSH_ERR_ALIGN);
-    assert_int_equal(vsh_material_table_rows(0), 0);
+    {
+        uint32_t rows = 0xA5A5u;
+        assert_int_equal(vsh_material_table_rows(0, &rows), VSH_ERR_RANGE);
+        assert_int_equal(rows, 0xA5A5u);
+    }
     FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_material_table_size, 300);
     free(t);
 }

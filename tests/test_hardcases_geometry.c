@@ -529,7 +529,8 @@ static void hard_index_extremes_read_only_inside_every_table(void **state)
     for (unsigned mi = 0; mi < 2; mi++) {
         size_t sb;
         uint32_t *small = fx_material_table(mats, nms[mi], &sb);
-        uint32_t rows = vsh_material_table_rows(nms[mi]);
+        uint32_t rows = 0;
+        assert_int_equal(vsh_material_table_rows(nms[mi], &rows), VSH_OK);
         fx_shaders_rebind(&s, small, sb, nms[mi], VSH_TWO_SIDED);
         fx_shaders_set_light(&s, lights[mi]);
         for (uint32_t c = 0; c < NV; c++)

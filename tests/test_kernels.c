@@ -224,7 +224,8 @@ static void test_material_padding(void **state)
     vsh_material many[256];
     for (unsigned i = 0; i < 256; i++) many[i] = mats[i % NM];
     for (unsigned ni = 0; ni < 5; ni++) {
-        uint32_t n = ns[ni], rows = vsh_material_table_rows(n);
+        uint32_t n = ns[ni], rows = 0;
+        assert_int_equal(vsh_material_table_rows(n, &rows), VSH_OK);
         size_t mb;
         uint32_t *mt = fx_material_table(many, n, &mb);
         for (unsigned k = 0; k < NK; k++) {

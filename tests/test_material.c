@@ -88,9 +88,16 @@ static uint32_t next_pow2(uint32_t n)
 static void test_table_rows_and_padding(void **state)
 {
     (void)state;
-    assert_int_equal(vsh_material_table_rows(0), 0);
-    assert_int_equal(vsh_material_table_rows(257), 0);
-    assert_int_equal(vsh_material_table_rows(100000), 0);
+    {
+        static const uint32_t bad[] = {0, 257, 100000, UINT32_MAX};
+        uint32_t rows;
+        for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+            rows = 0xC0DEu;
+            assert_int_equal(vsh_material_table_rows(bad[i], &rows), VSH_ERR_RANGE);
+            assert_int_equal(rows, 0xC0DEu); /* nothing written */
+        }
+        assert_int_equal(vsh_material_table_rows(1, NULL), VSH_ERR_NULL);
+    }
     FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_material_table_size, 0);
     FX_SIZE_FAILS(VSH_ERR_RANGE, vsh_material_table_size, 257);
     tu_rng r;
@@ -103,8 +110,9 @@ static void test_table_rows_and_padding(void **state)
     tu_tally t;
     tu_tally_init(&t, "material table: rows, entries, padding, guard");
     for (uint32_t n = 1; n <= 256u; n++) {
-        uint32_t rows = vsh_material_table_rows(n);
-        TU_CHECK(&t, rows == next_pow2(n), "rows(%u) = %u", n, rows);
+        uint32_t rows = 0;
+        const vsh_status rs = vsh_material_table_rows(n, &rows);
+        TU_CHECK(&t, rs == VSH_OK && rows == next_pow2(n), "rows(%u) = %u (status %d)", n, rows, (int)rs);
         size_t sz = fx_material_table_size(n);
         TU_CHECK(&t, sz == (size_t)next_pow2(n) * STRIDE * 4u, "size(%u) = %zu", n, sz);
         if (n > 12 && n % 17 != 0 && n != 128 && n != 129 && n != 255 && n != 256) continue;

@@ -44,9 +44,10 @@ typedef struct vsh_material {
     uint8_t a;       /* alpha, copied to the output word */
 } vsh_material;
 
-/* Rows of the material table for n materials (the next power of two); 0 when
- * n is 0 or above 256. */
-uint32_t vsh_material_table_rows(uint32_t n_materials);
+/* Rows of the material table for n materials (the next power of two >= n)
+ * into *rows.  Errors: NULL, RANGE (n is 0 or above 256); *rows is written
+ * only on success. */
+vsh_status vsh_material_table_rows(uint32_t n_materials, uint32_t *rows);
 
 /* Bytes of the material table for n materials (4-byte aligned buffer).
  * Errors: NULL, RANGE (n is 0 or above 256). */

@@ -44,11 +44,11 @@ vsh_status vsh_trad_float_shader_init(vsh_trad_float_shader *shader, const vsh_l
                                       const vsh_trad_float_material *materials, size_t bytes,
                                       uint32_t n_materials)
 {
-    uint32_t rows = vsh_material_table_rows(n_materials);
+    uint32_t rows = 0;
     double phi, theta;
     if (shader == NULL || light == NULL || materials == NULL)
         return VSH_ERR_NULL;
-    if (rows == 0u || (sides != VSH_ONE_SIDED && sides != VSH_TWO_SIDED))
+    if (vsh_material_table_rows(n_materials, &rows) != VSH_OK || (sides != VSH_ONE_SIDED && sides != VSH_TWO_SIDED))
         return VSH_ERR_RANGE;
     if (bytes < (size_t)rows * sizeof(vsh_trad_float_material))
         return VSH_ERR_SIZE;

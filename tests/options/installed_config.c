@@ -9,8 +9,10 @@
 int main(void)
 {
     const vsh_material m = {VSH_UQ15_ONE / 4u, VSH_UQ15_ONE - VSH_UQ15_ONE / 4u, 255, 255, 255, 255};
-    size_t library_bytes = 0;
-    const size_t header_bytes = (size_t)vsh_material_table_rows(1) * VSH_MATERIAL_ROW_WORDS * sizeof(uint32_t);
+    size_t library_bytes = 0, header_bytes;
+    uint32_t rows = 0;
+    (void)vsh_material_table_rows(1, &rows); /* an error leaves 0, which fails below */
+    header_bytes = (size_t)rows * VSH_MATERIAL_ROW_WORDS * sizeof(uint32_t);
     /* The last level is full intensity: white; one level below is not. */
     const uint32_t top = vsh_material_shade_level(&m, VSH_NL_LEVELS - 1u);
     const uint32_t below = vsh_material_shade_level(&m, VSH_NL_LEVELS - 2u);

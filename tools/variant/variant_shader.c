@@ -16,8 +16,7 @@ vsh_status VSHV_NAME(shader_init)(vshv_shader *shader, vshv_layout layout, const
         return VSH_ERR_RANGE;
     if (light_phi >= VSHV_N || light_theta >= VSHV_N)
         return VSH_ERR_RANGE;
-    rows = vsh_material_table_rows(n_materials);
-    if (rows == 0u)
+    if (vsh_material_table_rows(n_materials, &rows) != VSH_OK)
         return VSH_ERR_RANGE;
     if (table_bytes < VSHV_NAME(table_bytes)(layout) || material_bytes < (size_t)rows * VSH_NL_LEVELS * sizeof(uint32_t))
         return VSH_ERR_SIZE;

@@ -111,7 +111,9 @@ bool demo_volume(const Scene &scene, const DemoContext &ctx, std::ostream &out)
     std::vector<uint32_t> material_table((material_bytes + 3) / 4);
     check(vsh_material_table_build(scene.materials.data(), nm, material_table.data(), material_bytes),
           "vsh_material_table_build", name);
-    out << "   material table: " << vsh_material_table_rows(nm) << " rows x " << VSH_NL_LEVELS << " levels = "
+    uint32_t table_rows = 0;
+    check(vsh_material_table_rows(nm, &table_rows), "vsh_material_table_rows", name);
+    out << "   material table: " << table_rows << " rows x " << VSH_NL_LEVELS << " levels = "
         << material_bytes << " bytes\n";
 
     const KernelInputs inputs{scene, packed, material_table, *ctx.tables, ctx.light->light, ctx.sides, ctx.runs};
