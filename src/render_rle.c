@@ -370,28 +370,58 @@ vsh_status vsh_render_rle_workspace_size(const vsh_render_view *view, size_t *by
 }
 
 /* The copy a view's principal axis reads, and how lines are indexed; NULL when not built. */
+vsh_status vsh_rle_copy_for_axis(vsh_axis axis, uint32_t built, uint32_t *copy)
+{
+    uint32_t c;
+    if (copy == NULL)
+        return VSH_ERR_NULL;
+    if (built == 0u || (built & ~VSH_RLE_ALL) != 0u)
+        return VSH_ERR_RANGE;
+    switch (axis) {
+    case VSH_AXIS_X:
+        c = VSH_RLE_Y_RUNS;
+        break;
+    case VSH_AXIS_Y: /* x runs by y stream (a slice's lines adjacent); x runs give the same bits */
+        c = (built & VSH_RLE_XY_RUNS) ? VSH_RLE_XY_RUNS : VSH_RLE_X_RUNS;
+        break;
+    case VSH_AXIS_Z:
+        c = VSH_RLE_X_RUNS;
+        break;
+    default:
+        return VSH_ERR_RANGE;
+    }
+    if ((built & c) == 0u)
+        return VSH_ERR_RANGE;
+    *copy = c;
+    return VSH_OK;
+}
+
+/* The lines of the copy vsh_rle_copy_for_axis picks, how a slice index k scales to its first
+   line and the step between a slice's rows; NULL when no built copy serves the axis. */
 static const vsh_rle_lines *lines_for(const vsh_rle_volume *rle, vsh_axis axis, uint32_t *k_scale, uint32_t *step)
 {
-    switch (axis) {
-    case VSH_AXIS_Z: /* rows y, slice z: line y + ny z */
-        *k_scale = rle->ny;
-        *step = 1u;
-        return (rle->flags & VSH_RLE_X_RUNS) ? &rle->x_runs : NULL;
-    case VSH_AXIS_Y:
-        if (rle->flags & VSH_RLE_XY_RUNS) { /* rows z, slice y: line z + nz y, a slice's lines adjacent */
-            *k_scale = rle->nz;
-            *step = 1u;
-            return &rle->xy_runs;
-        }
-        *k_scale = 1u; /* rows z, slice y: line y + ny z */
-        *step = rle->ny;
-        return (rle->flags & VSH_RLE_X_RUNS) ? &rle->x_runs : NULL;
-    case VSH_AXIS_X: /* rows z, slice x: line z + nz x */
+    uint32_t copy = 0;
+    if (vsh_rle_copy_for_axis(axis, rle->flags, &copy) != VSH_OK)
+        return NULL;
+    switch (copy) {
+    case VSH_RLE_Y_RUNS: /* axis x: rows z, slice x: line z + nz x */
         *k_scale = rle->nz;
         *step = 1u;
-        return (rle->flags & VSH_RLE_Y_RUNS) ? &rle->y_runs : NULL;
+        return &rle->y_runs;
+    case VSH_RLE_XY_RUNS: /* axis y: rows z, slice y: line z + nz y, a slice's lines adjacent */
+        *k_scale = rle->nz;
+        *step = 1u;
+        return &rle->xy_runs;
+    default: /* x runs, line y + ny z: axis z (rows y, slice z) or y (rows z, slice y, ny apart) */
+        if (axis == VSH_AXIS_Z) {
+            *k_scale = rle->ny;
+            *step = 1u;
+        } else {
+            *k_scale = 1u;
+            *step = rle->ny;
+        }
+        return &rle->x_runs;
     }
-    return NULL;
 }
 
 /* The checks a run-length volume must pass to be walked for this view. */

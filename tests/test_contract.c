@@ -1056,6 +1056,16 @@ static void test_rle(void **state)
     BAD(VSH_ERR_SIZE, &bytes, sizeof bytes, vsh_rle_measure(vox, NV - 1u, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, &bytes));
     BAD(VSH_ERR_RANGE, &bound, sizeof bound, vsh_rle_bound(NX, NY, NZ, 8u, &bound));
     BAD(VSH_ERR_OVERFLOW, &bound, sizeof bound, vsh_rle_bound(4096, 4096, 4096, VSH_RLE_BOTH, &bound));
+    {
+        uint32_t copy = 0;
+        BAD(VSH_ERR_NULL, &copy, sizeof copy, vsh_rle_copy_for_axis(VSH_AXIS_X, VSH_RLE_ALL, NULL));
+        BAD(VSH_ERR_RANGE, &copy, sizeof copy, vsh_rle_copy_for_axis((vsh_axis)3, VSH_RLE_ALL, &copy));
+        BAD(VSH_ERR_RANGE, &copy, sizeof copy, vsh_rle_copy_for_axis(VSH_AXIS_Z, 0u, &copy));
+        BAD(VSH_ERR_RANGE, &copy, sizeof copy, vsh_rle_copy_for_axis(VSH_AXIS_Z, VSH_RLE_X_RUNS | 8u, &copy));
+        BAD(VSH_ERR_RANGE, &copy, sizeof copy, vsh_rle_copy_for_axis(VSH_AXIS_X, VSH_RLE_X_RUNS, &copy));
+        assert_int_equal(vsh_rle_copy_for_axis(VSH_AXIS_Y, VSH_RLE_BOTH, &copy), VSH_OK);
+        assert_int_equal(copy, VSH_RLE_X_RUNS);
+    }
     bytes = 0;
     assert_int_equal(vsh_rle_measure(vox, NV, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, &bytes), VSH_OK);
     BAD(VSH_ERR_SIZE, &out, sizeof out, vsh_rle_build(&out, vox, NV, NX, NY, NZ, opacity, 1, VSH_RLE_BOTH, mem, bytes - 1u));

@@ -566,6 +566,91 @@ static void test_errors(void **state)
     free(img);
 }
 
+/* vsh_rle_copy_for_axis against a table written out from rle.h's rule, and the renderer reading
+ * exactly that copy: with every other copy broken it still renders (reaching the span), with that
+ * one broken it is refused, and with no copy for the axis it is refused. */
+static void test_copy_for_axis(void **state)
+{
+    (void)state;
+    /* [axis x, y, z][built 0 .. 7]: the copy, 0 for refused (VSH_ERR_RANGE) */
+    static const uint32_t want[3][8] = {
+        {0, 0, VSH_RLE_Y_RUNS, VSH_RLE_Y_RUNS, 0, 0, VSH_RLE_Y_RUNS, VSH_RLE_Y_RUNS},
+        {0, VSH_RLE_X_RUNS, 0, VSH_RLE_X_RUNS, VSH_RLE_XY_RUNS, VSH_RLE_XY_RUNS, VSH_RLE_XY_RUNS, VSH_RLE_XY_RUNS},
+        {0, VSH_RLE_X_RUNS, 0, VSH_RLE_X_RUNS, 0, VSH_RLE_X_RUNS, 0, VSH_RLE_X_RUNS},
+    };
+    static const int view_of_axis[3] = {0, 2, 4}; /* dirs[]: along x, y, z */
+    uint32_t w[64], mem[1024];
+    uint8_t op[256];
+    memset(op, 1, sizeof op);
+    for (int i = 0; i < 64; i++)
+        w[i] = vsh_voxel_pack(0, 1, 1, 1);
+    size_t all = 0;
+    assert_int_equal(vsh_rle_measure(w, 64, 4, 4, 4, op, 1, VSH_RLE_ALL, &all), VSH_OK);
+    assert_true(all <= sizeof mem);
+    const uint32_t n[3] = {4, 4, 4};
+    const unsigned sp[3] = {1, 1, 1};
+    for (uint32_t a = 0; a < 3u; a++) {
+        uint32_t copy;
+        vsh_render_params p;
+        vsh_render_view v;
+        params_of(&p, n, dirs[view_of_axis[a]], ups[view_of_axis[a]], VSH_RENDER_ERT_DEFAULT, sp);
+        assert_int_equal(vsh_render_view_init(&v, &p), VSH_OK);
+        assert_int_equal(v.axis, (vsh_axis)a);
+        size_t wr = 0, ib = 0;
+        assert_int_equal(vsh_render_rle_workspace_size(&v, &wr), VSH_OK);
+        assert_int_equal(vsh_render_image_size(&v, &ib), VSH_OK);
+        uint32_t *ws = tu_alloc(wr);
+        uint8_t *img = tu_alloc(ib);
+        for (uint32_t built = 0; built < 8u; built++) {
+            copy = 0xC0FFEEu;
+            const vsh_status st = vsh_rle_copy_for_axis((vsh_axis)a, built, &copy);
+            if (want[a][built] == 0u) {
+                assert_int_equal(st, VSH_ERR_RANGE);
+                assert_int_equal(copy, 0xC0FFEEu); /* nothing written */
+            } else {
+                assert_int_equal(st, VSH_OK);
+                assert_int_equal(copy, want[a][built]);
+            }
+            if (built == 0u)
+                continue; /* vsh_rle_build refuses no copies */
+            vsh_rle_volume rle;
+            assert_int_equal(vsh_rle_build(&rle, w, 64, 4, 4, 4, op, 1, built, mem, sizeof mem), VSH_OK);
+            if (want[a][built] == 0u) {
+                assert_int_equal(vsh_render_rle(&v, &rle, failing_span, NULL, ws, wr, img, ib, NULL), VSH_ERR_RANGE);
+                continue;
+            }
+            vsh_rle_volume only = rle, without = rle;
+            if (want[a][built] != VSH_RLE_X_RUNS)
+                only.x_runs.line_pair = NULL;
+            if (want[a][built] != VSH_RLE_Y_RUNS)
+                only.y_runs.line_pair = NULL;
+            if (want[a][built] != VSH_RLE_XY_RUNS)
+                only.xy_runs.line_pair = NULL;
+            if (want[a][built] == VSH_RLE_X_RUNS)
+                without.x_runs.line_pair = NULL;
+            else if (want[a][built] == VSH_RLE_Y_RUNS)
+                without.y_runs.line_pair = NULL;
+            else
+                without.xy_runs.line_pair = NULL;
+            /* the failing span's status: the walk reached a voxel of the copy it read */
+            assert_int_equal(vsh_render_rle(&v, &only, failing_span, NULL, ws, wr, img, ib, NULL), VSH_ERR_LAYOUT);
+            assert_int_equal(vsh_render_rle(&v, &without, failing_span, NULL, ws, wr, img, ib, NULL), VSH_ERR_RANGE);
+        }
+        /* unknown bits and axes are refused before any choice */
+        copy = 0xC0FFEEu;
+        assert_int_equal(vsh_rle_copy_for_axis((vsh_axis)a, VSH_RLE_ALL | 8u, &copy), VSH_ERR_RANGE);
+        assert_int_equal(vsh_rle_copy_for_axis((vsh_axis)a, 0x80000000u, &copy), VSH_ERR_RANGE);
+        assert_int_equal(vsh_rle_copy_for_axis((vsh_axis)a, VSH_RLE_ALL, NULL), VSH_ERR_NULL);
+        assert_int_equal(copy, 0xC0FFEEu);
+        free(ws);
+        free(img);
+    }
+    uint32_t copy = 0xC0FFEEu;
+    assert_int_equal(vsh_rle_copy_for_axis((vsh_axis)3, VSH_RLE_ALL, &copy), VSH_ERR_RANGE);
+    assert_int_equal(vsh_rle_copy_for_axis((vsh_axis)-1, VSH_RLE_ALL, &copy), VSH_ERR_RANGE);
+    assert_int_equal(copy, 0xC0FFEEu);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -576,6 +661,7 @@ int main(void)
         cmocka_unit_test(test_wrong_classification_differs),
         cmocka_unit_test(test_nothing_visible),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_copy_for_axis),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -115,6 +115,17 @@ typedef struct vsh_rle_volume {
     size_t bytes;              /* memory in use */
 } vsh_rle_volume;
 
+/* The copy (one VSH_RLE_* flag) a render along principal axis `axis` reads
+ * when the copies in `built` exist, into *copy: the renderer's own choice
+ * (vsh_render_rle_composite asks this function).  Axis x: y runs; axis y: x
+ * runs by y when built, else x runs; axis z: x runs.  With built =
+ * VSH_RLE_ALL it is the copy that streams best for the axis, so OR-ing it
+ * over a set of views gives the copies to build for them.  Errors: NULL,
+ * RANGE (axis not x, y or z; built 0 or with unknown bits; no copy in built
+ * serves the axis - the render would be refused); *copy is written only on
+ * success. */
+vsh_status vsh_rle_copy_for_axis(vsh_axis axis, uint32_t built, uint32_t *copy);
+
 /* Exact bytes vsh_rle_build needs for this classification.  Errors: NULL,
  * RANGE (a dimension 0 or above VSH_RENDER_DIM_MAX, rows 0 or above 256,
  * flags 0 or unknown), SIZE (voxel_count below nx ny nz), OVERFLOW (more

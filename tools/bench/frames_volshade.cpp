@@ -202,8 +202,10 @@ uint32_t VolshadeFrames::copies_for(const std::vector<FrameCamera> &cameras) con
         const vsh_render_params p = params_for(c);
         vsh_render_view view{};
         check(vsh_render_view_init(&view, &p), "vsh_render_view_init", v_.label);
-        // the copy whose lines are adjacent for the view's principal axis (rle.h)
-        copies |= view.axis == VSH_AXIS_X ? VSH_RLE_Y_RUNS : view.axis == VSH_AXIS_Y ? VSH_RLE_XY_RUNS : VSH_RLE_X_RUNS;
+        // the copy the renderer reads for the view's axis when every copy is there (rle.h)
+        uint32_t copy = 0;
+        check(vsh_rle_copy_for_axis(view.axis, VSH_RLE_ALL, &copy), "vsh_rle_copy_for_axis", v_.label);
+        copies |= copy;
     }
     return copies;
 }
