@@ -1,4 +1,12 @@
-/* test_lut_simd.c - the LUT kernel's SSE2 / AVX2 loops (src/host/kernel_lut_x86.c) word for word against a scalar oracle and vsh_kernel_lut_ref. */
+/* test_lut_simd.c - the LUT kernel's SSE2 / AVX2 loops (src/host/kernel_lut_x86.c) word for word against a scalar oracle and vsh_kernel_lut_ref.
+ *
+ * Exit status: 0 every loop tested and passed; 1 a failure; 77 (the automake
+ * skip, reported as SKIPPED by tests/run_tests.sh) when a part could not run
+ * here and nothing that ran failed - the whole test on a host that is not
+ * x86-64, the AVX2 loop alone on a CPU without AVX2 (or with
+ * VSH_TEST_PRETEND_NO_AVX2=1 in the environment, which checks that path on
+ * an AVX2 machine).  A skip prints one "SKIPPED: " line saying what did not
+ * run and why. */
 #define _DEFAULT_SOURCE /* MAP_ANONYMOUS */
 #include "support/fixture.h"
 #include "support/testutil.h"
@@ -9,6 +17,8 @@
 
 #include "volshade.h"
 #include "../src/host/kernel_lut_x86.h"
+
+#define EXIT_SKIP 77 /* the automake convention: tests/run_tests.sh reports it as SKIPPED */
 
 #if defined(VSHI_HAVE_LUT_X86)
 #include <sys/mman.h>
@@ -270,11 +280,19 @@ static void test_sse2(void **state)
     check_path(vshi_kernel_lut_sse2, "sse2");
 }
 
+/* Why the AVX2 loop was not tested, or NULL when it was. */
+static const char *avx2_skipped;
+
 static void test_avx2(void **state)
 {
+    const char *pretend = getenv("VSH_TEST_PRETEND_NO_AVX2");
     (void)state;
-    if (!vshi_lut_x86_has_avx2()) {
-        print_message("this CPU has no AVX2: the AVX2 loop is not tested here\n");
+    if (pretend != NULL && strcmp(pretend, "1") == 0)
+        avx2_skipped = "VSH_TEST_PRETEND_NO_AVX2=1 is set";
+    else if (!vshi_lut_x86_has_avx2())
+        avx2_skipped = "this CPU has no AVX2";
+    if (avx2_skipped != NULL) {
+        print_message("%s: the AVX2 loop is not tested here\n", avx2_skipped);
         skip();
     }
     check_path(vshi_kernel_lut_avx2, "avx2");
@@ -294,21 +312,22 @@ int main(void)
         cmocka_unit_test(test_avx2),
         cmocka_unit_test(test_pick),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    const int failed = cmocka_run_group_tests(tests, setup, teardown);
+    if (failed != 0)
+        return 1; /* a failure of what ran fails the program, skip or not */
+    if (avx2_skipped != NULL) {
+        printf("SKIPPED: the AVX2 loop (%s); the SSE2 loop and the x86 pick were tested and passed\n",
+               avx2_skipped);
+        return EXIT_SKIP;
+    }
+    return 0;
 }
 
 #else
 /* Not x86-64: the SIMD loops do not exist, so there is nothing to compare. */
-static void test_not_x86(void **state)
-{
-    (void)state;
-    print_message("not an x86-64 host: no SIMD LUT loops to test\n");
-    skip();
-}
-
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_not_x86)};
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    printf("SKIPPED: the whole test (not an x86-64 host: no SIMD LUT loops to test)\n");
+    return EXIT_SKIP;
 }
 #endif
