@@ -442,17 +442,18 @@ vsh_status vsh_plan_shade(const vsh_plan *plan, const uint32_t *voxels, uint32_t
     return VSH_OK;
 }
 
-uint32_t vsh_plan_depth_factor(const vsh_plan *plan, uint32_t k, uint32_t n_slices)
+vsh_uq15 vsh_plan_depth_factor(const vsh_plan *plan, uint32_t k, uint32_t n_slices)
 {
     int32_t front, back;
     if (plan == NULL)
         return VSH_UQ15_ONE;
     if (n_slices < 2u || n_slices > 65536u || k >= n_slices)
-        return plan->depth_front;
+        return (vsh_uq15)plan->depth_front; /* <= VSH_UQ15_ONE (vsh_plan_build checks) */
     front = (int32_t)plan->depth_front;
     back = (int32_t)plan->depth_back;
-    /* |back - front| <= 2^15 and k < 2^16: the product fits int32 */
-    return (uint32_t)(front + (back - front) * (int32_t)k / (int32_t)(n_slices - 1u));
+    /* |back - front| <= 2^15 and k < 2^16: the product fits int32; the result lies between
+       front and back, both <= VSH_UQ15_ONE, so it fits vsh_uq15 */
+    return (vsh_uq15)(front + (back - front) * (int32_t)k / (int32_t)(n_slices - 1u));
 }
 
 vsh_status vsh_plan_set_opacity(vsh_plan *plan, const uint8_t *table, size_t bytes)

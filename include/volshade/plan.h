@@ -156,7 +156,7 @@ vsh_status vsh_plan_shade(const vsh_plan *plan, const uint32_t *voxels, uint32_t
 /* Depth-cue factor of slice k of n_slices front to back, UQ1.15 (1.0 without
  * depth cueing): linear from depth_front to depth_back (depth_front for a
  * single slice, or k or n_slices out of range; n_slices at most 65,536). */
-uint32_t vsh_plan_depth_factor(const vsh_plan *plan, uint32_t k, uint32_t n_slices);
+vsh_uq15 vsh_plan_depth_factor(const vsh_plan *plan, uint32_t k, uint32_t n_slices);
 
 #ifdef __cplusplus
 }
