@@ -1,6 +1,5 @@
 // cmd_crosscheck.cpp - `vsh crosscheck`: options, the volumes, host half then MIPS half, the report and the exit status.
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "base/parse.hpp"
 #include "base/progress.hpp"
 #include "cli/commands.hpp"
+#include "cli/target_options.hpp"
 #include "crosscheck/crosscheck.hpp"
 #include "crosscheck/crosscheck_report.hpp"
 #include "crosscheck/crosscheck_target.hpp"
@@ -63,31 +63,10 @@ void check_options(const CrosscheckOptions &o)
         throw Error("--miss-penalty", "must be 0 .. 1000 cycles, got " + std::to_string(o.miss_penalty));
     if (o.refill_word < 0 || o.refill_word > 1000)
         throw Error("--refill-word", "must be 0 .. 1000 cycles, got " + std::to_string(o.refill_word));
-    if (o.jobs < 1 || o.jobs > 64)
-        throw Error("--jobs", "must be 1 .. 64, got " + std::to_string(o.jobs));
+    check_jobs(o.jobs);
     for (const std::string &v : split_nonempty(o.volumes, ','))
         if (v != "sphere" && v != "phantom" && v != "cthead")
             throw Error("--volumes", "unknown volume '" + v + "' (known: sphere, phantom, cthead)");
-}
-
-void write_json_file(const std::string &path, const RunInfo &info, const std::vector<VolumeFigures> &volumes,
-                     const SharedFigures &shared, const std::vector<std::string> &failures)
-{
-    const std::filesystem::path p(path);
-    std::error_code ec;
-    if (p.has_parent_path())
-        std::filesystem::create_directories(p.parent_path(), ec);
-    AtomicFile file(p);
-    {
-        std::ofstream out(file.temp_path(), std::ios::trunc);
-        if (!out)
-            throw Error(path, "cannot create " + file.temp_path().string());
-        write_json(out, info, volumes, shared, failures);
-        out.close();
-        if (!out)
-            throw Error(path, "write failed (disk full?)");
-    }
-    file.commit();
 }
 
 } // namespace
@@ -127,10 +106,7 @@ CLI::App *add_crosscheck_command(CLI::App &app, CrosscheckOptions &o)
         ->capture_default_str();
     c->add_flag("--no-cache-sim", o.no_cache_sim,
                 "no data-cache simulation: assume one miss per streamed input word instead");
-    c->add_option("--jobs", o.jobs, "qemu traces run at once")->capture_default_str();
-    c->add_option("--build", o.build, "build folder (r3000-be/obj/, crosscheck/r3000-be/)")->capture_default_str();
-    c->add_option("--cross", o.cross, "prefix of the MIPS binutils (objdump)")->capture_default_str();
-    c->add_option("--qemu", o.qemu, "qemu user-mode emulator for big-endian MIPS")->capture_default_str();
+    add_target_options(c, o.jobs, o.build, o.cross, o.qemu);
     c->add_flag("--no-target", o.no_target, "host half only: no static or dynamic count, no R3000 model");
     c->add_flag("--json", o.json, "print the figures as one JSON document instead of the tables");
     c->add_option("--json-file", o.json_file, "also write the JSON document to this file");
@@ -152,11 +128,7 @@ void run_crosscheck(const CrosscheckOptions &o)
     const LightSetup light = make_light(parse_vector(o.light, "--light"), "--light");
     std::optional<Volume> raw = read_raw_option({o.raw, o.dims, o.type, o.endian, o.aspect, ""});
 
-    TargetConfig tc;
-    tc.build = o.build;
-    tc.cross = o.cross;
-    tc.qemu = o.qemu;
-    tc.jobs = o.jobs;
+    TargetConfig tc = target_config(o.build, o.cross, o.qemu, o.jobs);
     tc.model.miss_penalty = o.miss_penalty;
     tc.model.refill_word = o.refill_word;
     std::optional<Target> target;
@@ -223,8 +195,11 @@ void run_crosscheck(const CrosscheckOptions &o)
     else
         print_report(std::cout, info, volumes, shared, failures);
     std::cout.flush();
-    if (!o.json_file.empty())
-        write_json_file(o.json_file, info, volumes, shared, failures);
+    if (!o.json_file.empty()) {
+        std::ostringstream doc;
+        write_json(doc, info, volumes, shared, failures);
+        write_file_atomically(o.json_file, doc.str());
+    }
     if (!failures.empty())
         throw Error("crosscheck", std::to_string(failures.size()) + " check(s) FAILED; the first: " + failures.front());
 }

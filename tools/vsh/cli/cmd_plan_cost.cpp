@@ -2,14 +2,14 @@
 #include "cli/cmd_plan_cost.hpp"
 
 #include <deque>
-#include <fstream>
 #include <iostream>
+#include <filesystem>
 #include <optional>
-#include <system_error>
 
 #include "base/atomic_file.hpp"
 #include "base/error.hpp"
 #include "base/progress.hpp"
+#include "cli/target_options.hpp"
 #include "crosscheck/crosscheck_target.hpp"
 #include "plan/plan_cost.hpp"
 #include "plan/plan_proof.hpp"
@@ -30,29 +30,9 @@ void check_options(const PlanCostOptions &o)
     if (o.trace_voxels < 1 || o.trace_voxels > XC_MAX_VOXELS)
         throw Error("--trace-voxels", "must be 1 .. " + std::to_string(XC_MAX_VOXELS) + " (the runner's buffers), got "
                                           + std::to_string(o.trace_voxels));
-    if (o.jobs < 1 || o.jobs > 64)
-        throw Error("--jobs", "must be 1 .. 64, got " + std::to_string(o.jobs));
+    check_jobs(o.jobs);
     if (o.prove && o.no_target)
         throw Error("--prove", "counts instructions on MIPS I: it cannot run with --no-target");
-}
-
-void write_json_file(const std::string &path, const nlohmann::ordered_json &doc)
-{
-    const std::filesystem::path p(path);
-    std::error_code ec;
-    if (p.has_parent_path())
-        std::filesystem::create_directories(p.parent_path(), ec);
-    AtomicFile file(p);
-    {
-        std::ofstream out(file.temp_path(), std::ios::trunc);
-        if (!out)
-            throw Error(path, "cannot create " + file.temp_path().string());
-        out << doc.dump(2) << "\n";
-        out.close();
-        if (!out)
-            throw Error(path, "write failed (disk full?)");
-    }
-    file.commit();
 }
 
 } // namespace
@@ -76,10 +56,7 @@ CLI::App *add_plan_cost_command(CLI::App &app, PlanCostOptions &o)
         ->capture_default_str();
     c->add_option("--shared", o.shared_dir,
                   "shared folder holding data/cthead/ (default: $VSH_SHARED_DIR, else ../shared)");
-    c->add_option("--jobs", o.jobs, "qemu traces run at once")->capture_default_str();
-    c->add_option("--build", o.build, "build folder (r3000-be/obj/, crosscheck/r3000-be/)")->capture_default_str();
-    c->add_option("--cross", o.cross, "prefix of the MIPS binutils (objdump)")->capture_default_str();
-    c->add_option("--qemu", o.qemu, "qemu user-mode emulator for big-endian MIPS")->capture_default_str();
+    add_target_options(c, o.jobs, o.build, o.cross, o.qemu);
     c->add_flag("--no-target", o.no_target, "host only: no MIPS instruction counts, no bit-identity check");
     return c;
 }
@@ -98,14 +75,8 @@ void run_plan_cost(const PlanCostOptions &o)
     }
 
     std::optional<Target> target;
-    if (!o.no_target) {
-        TargetConfig tc;
-        tc.build = o.build;
-        tc.cross = o.cross;
-        tc.qemu = o.qemu;
-        tc.jobs = o.jobs;
-        target.emplace(tc); // fails now, before the host half, if the runners are missing
-    }
+    if (!o.no_target) // fails now, before the host half, if the runners are missing
+        target.emplace(target_config(o.build, o.cross, o.qemu, o.jobs));
 
     progress("building the tables of every layout");
     const LayoutTables tables;
@@ -171,7 +142,7 @@ void run_plan_cost(const PlanCostOptions &o)
     }
     std::cout.flush();
     if (!o.json_file.empty())
-        write_json_file(o.json_file, doc);
+        write_file_atomically(o.json_file, doc.dump(2) + "\n");
     if (failed)
         throw Error("plan-cost", std::to_string(failed) + " check(s) FAILED; the first: " + first);
 }
