@@ -10,8 +10,7 @@
 # same library with render_rle.c and render_warp.c compiled again so that every
 # function stays out of line (always_inline read as noinline, GCC's own inlining
 # of small and called-once functions off): the trace then names each part by
-# its function.  frame_runner_idea1 and _idea2 link render_rle.c with the
-# compositing experiments of sample_ideas.h.  All are built by a recursive `make TARGET=r3000-be
+# its function.  Both are built by a recursive `make TARGET=r3000-be
 # framecost-runners` with the firmware's flags.
 
 FC_DIR := $(BUILD)/framecost
@@ -22,10 +21,8 @@ FC_OOL_FLAGS := -Dalways_inline=noinline -Wno-attributes -fno-inline-small-funct
 FC_RUNNER_OBJ := $(XC_FW)/frame_runner.o $(XC_FW)/runner_io.o $(XC_FW)/runner_mark.o $(XC_FW)/sys_linux_mips.o
 FC_OOL_OBJ    := $(XC_FW)/ool/render_rle.o $(XC_FW)/ool/render_warp.o
 
-FC_IDEAS      := 1 2
-
 .PHONY: framecost-runners
-framecost-runners: $(XC_FW)/frame_runner $(XC_FW)/frame_runner_ool $(foreach i,$(FC_IDEAS),$(XC_FW)/frame_runner_idea$(i))
+framecost-runners: $(XC_FW)/frame_runner $(XC_FW)/frame_runner_ool
 
 $(XC_FW)/ool/%.o: src/%.c $(wildcard include/volshade/*.h src/*.h port/*.h port/$(FW_PORT)/*.h)
 	@mkdir -p $(@D)
@@ -38,17 +35,6 @@ $(XC_FW)/frame_runner: $(FC_RUNNER_OBJ) $(FW_LIB)
 # render_warp.o are never pulled in.
 $(XC_FW)/frame_runner_ool: $(FC_RUNNER_OBJ) $(FC_OOL_OBJ) $(FW_LIB)
 	$(FW_CC) $(XC_CFLAGS) $(XC_LDFLAGS) -Wl,-Map,$@.map $(FC_RUNNER_OBJ) $(FC_OOL_OBJ) $(FW_LIB) -lgcc -o $@
-
-.PRECIOUS: $(XC_FW)/idea%/render_rle.o
-
-# The compositing experiments (tools/crosscheck/sample_ideas.h): render_rle.c
-# again with the header force-included, src/ unchanged.
-$(XC_FW)/idea%/render_rle.o: src/render_rle.c $(XC_SRC)/sample_ideas.h $(wildcard include/volshade/*.h src/*.h port/*.h port/$(FW_PORT)/*.h)
-	@mkdir -p $(@D)
-	$(FW_CC) $(FW_CFLAGS) -DXC_SAMPLE_IDEAS=$* -include $(XC_SRC)/sample_ideas.h -c $< -o $@
-
-$(XC_FW)/frame_runner_idea%: $(FC_RUNNER_OBJ) $(XC_FW)/idea%/render_rle.o $(FW_LIB)
-	$(FW_CC) $(XC_CFLAGS) $(XC_LDFLAGS) -Wl,-Map,$@.map $(FC_RUNNER_OBJ) $(XC_FW)/idea$*/render_rle.o $(FW_LIB) -lgcc -o $@
 endif
 
 ifeq ($(TARGET),host)

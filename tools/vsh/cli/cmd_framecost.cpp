@@ -1,7 +1,6 @@
 // cmd_framecost.cpp - `vsh framecost`: the R3000 frame's modelled cycles by part, as a table and as frames_r3000 JSON.
 #include "cli/cmd_framecost.hpp"
 
-#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +9,7 @@
 #include "base/progress.hpp"
 #include "base/text_table.hpp"
 #include "base/vsh_api.hpp"
+#include "cli/target_options.hpp"
 #include "mips/framecost.hpp"
 
 extern "C" {
@@ -81,38 +81,6 @@ void print_frame(std::ostream &out, const FrameTrace &ool, const FrameTrace &pro
         << "build costs " << fixed(100.0 * extra, 1) << "% more (calls, spills)\n";
 }
 
-// The compositing experiments against the production build, frame 1.
-void print_ideas(std::ostream &out, const std::vector<FrameTrace> &traces)
-{
-    const FrameTrace &prod = find_trace(traces, kProductionBuild, 1);
-    out << "\ncompositing with fewer multiplications (frame 1; src/render_rle.c with tools/crosscheck/sample_ideas.h; "
-           "images identical to the library's)\n";
-    TextTable t({"build", "instructions", "multiplies", "cycles", "saving", "frames/s at 40 MHz"});
-    t.add({kProductionBuild, count(prod.counts.instructions), count(prod.counts.multiplies), count(prod.counts.cycles),
-           "-", fixed(kClockHz / double(prod.counts.cycles), 2)});
-    for (const char *idea : kIdeaBuilds) {
-        const FrameTrace &i = find_trace(traces, idea, 1);
-        t.add({idea, count(i.counts.instructions), count(i.counts.multiplies), count(i.counts.cycles),
-               share(prod.counts.cycles - std::min(prod.counts.cycles, i.counts.cycles), prod.counts.cycles),
-               fixed(kClockHz / double(i.counts.cycles), 2)});
-    }
-    t.print(out);
-}
-
-nlohmann::ordered_json ideas_json(const std::vector<FrameTrace> &traces)
-{
-    nlohmann::ordered_json a = nlohmann::ordered_json::array();
-    for (const char *idea : kIdeaBuilds) {
-        const FrameTrace &i = find_trace(traces, idea, 1);
-        a.push_back({{"build", idea},
-                     {"cycles", i.counts.cycles},
-                     {"fps_40mhz", kClockHz / double(i.counts.cycles)},
-                     {"instructions", i.counts.instructions},
-                     {"multiplies", i.counts.multiplies}});
-    }
-    return a;
-}
-
 nlohmann::ordered_json part_json(const PartCost &c)
 {
     return {{"instructions", c.instructions}, {"cycles", c.cycles}, {"multiplies", c.multiplies}};
@@ -155,7 +123,6 @@ nlohmann::ordered_json frame_json(const std::vector<FrameTrace> &traces, const F
             {"skipped", r.skipped[f]},
             {"kept", r.kept},
             {"rle_bytes", r.rle_bytes},
-            {"ideas", ideas_json(traces)},
             {"model", "core cycles: 1 per instruction, MULT 12 with the MFLO interlock, DIV 35; "
                       "no data-cache misses"}};
 }
@@ -171,15 +138,14 @@ CLI::App *add_framecost_command(CLI::App &app, FrameCostOptions &o)
     c->add_option("--build", o.build, "build folder (crosscheck/r3000-be/frame_runner*, from make framecost)")
         ->capture_default_str();
     c->add_option("--qemu", o.qemu, "qemu user-mode emulator for big-endian MIPS")->capture_default_str();
-    c->add_option("--jobs", o.jobs, "qemu traces run at once (six in all)")->capture_default_str();
+    c->add_option("--jobs", o.jobs, "qemu traces run at once (four in all)")->capture_default_str();
     c->add_option("--json-file", o.json_file, "also write {\"frames_r3000\": [...]} (results.json's format) here");
     return c;
 }
 
 void run_framecost(const FrameCostOptions &o)
 {
-    if (o.jobs < 1 || o.jobs > 64)
-        throw Error("--jobs", "must be 1 .. 64, got " + std::to_string(o.jobs));
+    check_jobs(o.jobs);
     progress("host reference: the same scene and frames on the host library");
     const FrameReference ref = render_frame_reference();
     FrameCostConfig cfg;
@@ -197,7 +163,6 @@ void run_framecost(const FrameCostOptions &o)
                  "misses\n";
     for (uint32_t f = 0; f < 2; ++f)
         print_frame(std::cout, find_trace(traces, kOutOfLineBuild, f), find_trace(traces, kProductionBuild, f), ref);
-    print_ideas(std::cout, traces);
     if (!o.json_file.empty()) {
         nlohmann::ordered_json doc;
         doc["frames_r3000"] = nlohmann::ordered_json::array({frame_json(traces, ref)});

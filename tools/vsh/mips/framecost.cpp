@@ -264,17 +264,13 @@ std::vector<FrameTrace> trace_frames(const FrameCostConfig &config, const FrameR
     std::vector<Run> runs;
     struct Build {
         const char *name, *file;
-        uint32_t first_frame; // frames first_frame .. 1 are traced
     };
-    const Build builds[] = {{kProductionBuild, "frame_runner", 0},
-                            {kOutOfLineBuild, "frame_runner_ool", 0},
-                            {kIdeaBuilds[0], "frame_runner_idea1", 1},
-                            {kIdeaBuilds[1], "frame_runner_idea2", 1}};
-    for (const auto &[build, file, first_frame] : builds) {
+    const Build builds[] = {{kProductionBuild, "frame_runner"}, {kOutOfLineBuild, "frame_runner_ool"}};
+    for (const auto &[build, file] : builds) {
         const std::filesystem::path runner = xc / file;
         const TextRanges ranges = read_text_ranges(runner.string() + ".map", "make framecost");
         const std::string filter = dfilter_of(ranges, kFrameObjects, runner);
-        for (uint32_t f = first_frame; f < 2; ++f) {
+        for (uint32_t f = 0; f < 2; ++f) {
             Run r;
             r.trace.build = build;
             r.trace.frame = f;

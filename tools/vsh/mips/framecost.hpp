@@ -7,8 +7,7 @@
 // name (part_of): traversal, shading, compositing or warp; a name in no part is an error, so no
 // executed instruction goes unaccounted.  Two builds are traced: "production" (the firmware library
 // as it is: compositing inlined into the traversal loops) and "out-of-line" (render_rle.c and
-// render_warp.c again with every function kept out of line, framecost.mk), which names each part;
-// and two production-like builds with the compositing experiments (kIdeaBuilds).
+// render_warp.c again with every function kept out of line, framecost.mk), which names each part.
 #pragma once
 
 #include <array>
@@ -35,11 +34,9 @@ struct PartCost {
     std::vector<std::string> functions; // the functions counted here, as the trace names them
 };
 
-// The builds traced: the library as it is, every frame function out of line, and the two compositing
-// experiments of tools/crosscheck/sample_ideas.h (frame 1 only; images checked like the others').
+// The builds traced: the library as it is, and every frame function out of line.
 constexpr const char *kProductionBuild = "production";
 constexpr const char *kOutOfLineBuild = "out-of-line";
-constexpr const char *kIdeaBuilds[2] = {"idea 1: weight x alpha tables", "idea 2: tables + zero-corner and A=0 shortcuts"};
 
 // One traced frame of one build.
 struct FrameTrace {
@@ -68,9 +65,9 @@ struct FrameCostConfig {
     int jobs = 2;
 };
 
-// Traces frames 0 and 1 of the production and out-of-line builds and frame 1 of each idea (six qemu
-// runs, `jobs` at a time).  Throws Error when a
-// runner is missing, fails, or reports other results than the host's reference.
+// Traces frames 0 and 1 of the production and out-of-line builds (four qemu runs, `jobs` at a
+// time).  Throws Error when a runner is missing, fails, or reports other results than the host's
+// reference.
 std::vector<FrameTrace> trace_frames(const FrameCostConfig &config, const FrameReference &reference);
 
 } // namespace vsh
