@@ -1,8 +1,6 @@
 // frames_run.cpp - timing the light orbit and the view orbit of one volume, frame by frame, renderers interleaved.
 #include "frames_run.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,16 +10,10 @@
 #include "base/error.hpp"
 #include "progress_line.hpp"
 #include "base/text_table.hpp"
+#include "base/thread_clock.hpp"
 
 namespace vsh::bench {
 namespace {
-
-double thread_seconds()
-{
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 
 double wall_seconds()
 {
@@ -44,11 +36,11 @@ struct Stage {
 
 void time_frame(Stage &s, int frame)
 {
-    const double w0 = wall_seconds(), t0 = thread_seconds();
+    const double w0 = wall_seconds(), t0 = thread_cpu_seconds();
     s.setup(frame);
-    const double t1 = thread_seconds();
+    const double t1 = thread_cpu_seconds();
     s.render();
-    const double t2 = thread_seconds(), w1 = wall_seconds();
+    const double t2 = thread_cpu_seconds(), w1 = wall_seconds();
     s.total.push_back((t2 - t0) * 1e3);
     s.setup_ms.push_back((t1 - t0) * 1e3);
     s.render_ms.push_back((t2 - t1) * 1e3);

@@ -1,8 +1,6 @@
 // tradeoff_measure.cpp - one volume through every configuration: codes, N.L errors, image PSNR, interleaved host times, cache misses, MIPS files.
 #include "tradeoff/tradeoff_measure.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +12,7 @@
 #include "base/error.hpp"
 #include "base/progress.hpp"
 #include "base/stats.hpp"
+#include "base/thread_clock.hpp"
 #include "base/vsh_api.hpp"
 #include "cachesim/cacheprof.hpp"
 #include "crosscheck/crosscheck.hpp"
@@ -32,15 +31,6 @@ extern "C" {
 
 namespace vsh {
 namespace {
-
-// CPU time of this thread in ns, what the host column reports, as make bench (CPU time of the
-// process) and bench/frames do: time spent waiting for a CPU on a shared machine is not counted.
-double thread_cpu_ns()
-{
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return 1e9 * double(t.tv_sec) + double(t.tv_nsec);
-}
 
 constexpr double pi = 3.14159265358979323846;
 
@@ -361,11 +351,13 @@ void measure_volume(const Scene &scene, const TradeoffSettings &s, std::vector<C
     for (int r = 0; r < std::max(1, s.runs); ++r)
         for (size_t ci = 0; ci < results.size(); ++ci) {
             const auto w0 = std::chrono::steady_clock::now();
-            const double c0 = thread_cpu_ns();
+            // The host column is this thread's CPU time, as make bench (CPU time of the process)
+            // and bench/frames report: waiting for a CPU on a shared machine is not counted.
+            const double c0 = thread_cpu_seconds();
             prep[ci].shade(rgba.data());
-            const double c1 = thread_cpu_ns();
+            const double c1 = thread_cpu_seconds();
             const auto w1 = std::chrono::steady_clock::now();
-            ns[ci].push_back((c1 - c0) / double(n));
+            ns[ci].push_back(1e9 * (c1 - c0) / double(n));
             wall_ns[ci].push_back(std::chrono::duration<double, std::nano>(w1 - w0).count() / double(n));
         }
     for (size_t ci = 0; ci < results.size(); ++ci) {
