@@ -22,12 +22,12 @@
 #include <dcmtk/oflog/oflog.h>
 
 #include "base/error.hpp"
+#include "base/file_order.hpp"
 #include "base/orientation.hpp"
 #include "base/parse.hpp"
 #include "base/progress.hpp"
 #include "base/value_units.hpp"
 #include "io/dicom_nesting.hpp"
-#include "io/stack_io.hpp"
 
 namespace vsh {
 namespace {
@@ -220,24 +220,13 @@ Pixels read_pixels(const std::string &file, DcmFileFormat &ff)
     return px;
 }
 
+// The folder's regular files (hidden ones skipped), in natural order of their names.
 std::vector<std::string> folder_files(const std::string &folder)
 {
-    std::vector<std::string> files;
-    std::error_code ec;
-    std::filesystem::directory_iterator it(folder, ec), end;
-    if (ec)
-        throw Error(folder, "cannot list the folder: " + ec.message());
-    for (; it != end; it.increment(ec)) {
-        if (ec)
-            throw Error(folder, "cannot list the folder: " + ec.message());
-        const std::string name = it->path().filename().string();
-        if (!name.empty() && name[0] != '.' && it->is_regular_file(ec))
-            files.push_back(it->path().string());
-    }
-    std::sort(files.begin(), files.end(), [](const std::string &x, const std::string &y) {
-        return natural_less(std::filesystem::path(x).filename().string(), std::filesystem::path(y).filename().string());
+    return list_folder(folder, [](const std::filesystem::directory_entry &e) {
+        std::error_code ec;
+        return e.is_regular_file(ec);
     });
-    return files;
 }
 
 // The series' patient axes: x along the rows (ImageOrientationPatient's first triple), y down
@@ -306,8 +295,7 @@ std::vector<size_t> order_series(const std::vector<SliceKey> &slices)
                                        + with->file + " does: the series cannot be ordered");
     if (!with) {
         std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-            return natural_less(std::filesystem::path(slices[a].file).filename().string(),
-                                std::filesystem::path(slices[b].file).filename().string());
+            return natural_name_less(slices[a].file, slices[b].file);
         });
         return order;
     }

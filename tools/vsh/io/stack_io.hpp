@@ -1,16 +1,14 @@
-// stack_io.hpp - volumes from stacks of 2-D slice images (PNG, TIFF, ... through OpenImageIO), and the file-name order.
+// stack_io.hpp - volumes from stacks of 2-D slice images (PNG, TIFF, ... through OpenImageIO), and the list of a folder's image files.
 #pragma once
 
 #include <array>
 #include <string>
 #include <vector>
 
+#include "base/file_order.hpp" // natural_less: the order of list_image_files
 #include "base/volume.hpp"
 
 namespace vsh {
-
-// a < b in "natural" order: runs of digits compare by value (slice2 < slice10), the rest by character.
-bool natural_less(const std::string &a, const std::string &b);
 
 // The image files of a folder that OpenImageIO can read (by extension), in natural order of
 // their names; hidden files are skipped.  Throws Error(folder, ...) when it cannot be listed.
