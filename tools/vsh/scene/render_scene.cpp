@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "base/error.hpp"
-#include "base/fixed_point.hpp"
+#include "base/library_params.hpp"
 #include "base/text_table.hpp"
 #include "scene/preset_data.hpp"
 
@@ -54,29 +54,14 @@ bool RenderScene::has_ramp() const
 
 vsh_normalize_params RenderScene::params() const
 {
-    vsh_normalize_params p;
-    p.classify = classify.data();
-    p.classify_shift = classify_shift;
-    p.weight_q8[0] = weights[0];
-    p.weight_q8[1] = weights[1];
-    p.weight_q8[2] = weights[2];
-    p.mag_shift = mag_shift;
-    return p;
+    return normalize_params(classify, classify_shift, weights, mag_shift);
 }
 
 std::vector<vsh_material> RenderScene::library_materials() const
 {
     std::vector<vsh_material> out;
-    for (const RenderMaterial &m : materials) {
-        vsh_material v;
-        v.ka = to_uq15(m.ka);
-        v.kd = to_uq15(m.kd);
-        v.r = m.r;
-        v.g = m.g;
-        v.b = m.b;
-        v.a = m.a;
-        out.push_back(v);
-    }
+    for (const RenderMaterial &m : materials)
+        out.push_back(library_material(m.ka, m.kd, m.r, m.g, m.b, m.a));
     return out;
 }
 

@@ -4,22 +4,17 @@
 #include <cmath>
 
 #include "base/error.hpp"
-#include "base/fixed_point.hpp"
+#include "base/library_params.hpp"
 
 namespace vsh {
 namespace {
 
+// library_material with kd reduced so that ka + kd <= 1 (UQ1.15).
 vsh_material material(double ka, double kd, uint8_t r, uint8_t g, uint8_t b, uint8_t a)
 {
-    vsh_material m;
-    m.ka = to_uq15(ka);
-    m.kd = to_uq15(kd);
+    vsh_material m = library_material(ka, kd, r, g, b, a);
     if (m.ka + m.kd > VSH_UQ15_ONE)
         m.kd = static_cast<vsh_uq15>(VSH_UQ15_ONE - m.ka);
-    m.r = r;
-    m.g = g;
-    m.b = b;
-    m.a = a;
     return m;
 }
 
@@ -32,14 +27,7 @@ constexpr int32_t ct_bone_from = 1360;
 
 vsh_normalize_params Scene::params() const
 {
-    vsh_normalize_params p;
-    p.classify = classify.data();
-    p.classify_shift = classify_shift;
-    p.weight_q8[0] = weights[0];
-    p.weight_q8[1] = weights[1];
-    p.weight_q8[2] = weights[2];
-    p.mag_shift = mag_shift;
-    return p;
+    return normalize_params(classify, classify_shift, weights, mag_shift);
 }
 
 uint8_t Scene::material_of(int32_t value) const
