@@ -266,6 +266,7 @@ check: deps
 	@$(call CHECK_SHELL,check); \
 	id="$$(sh tools/check-tree-id.sh) | $(CHECK_CONFIG)"; rm -f $(CHECK_STAMP); \
 	step sh tests/layers/test_check_layers.sh; \
+	step sh tests/run_tests_check.sh; \
 	step $(CHECK_ONE) all; \
 	step $(CHECK_ONE) test; \
 	echo "== the same tests under AddressSanitizer + UndefinedBehaviorSanitizer (build/host-san)"; \

@@ -1,8 +1,6 @@
 // frames_volshade.cpp - volshade set up for the frame benchmark: classification table, run-length volume, plan or shader.
 #include "frames_volshade.hpp"
 
-#include <time.h>
-
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -11,6 +9,7 @@
 
 #include "base/error.hpp"
 #include "base/fixed_point.hpp"
+#include "base/thread_clock.hpp"
 #include "frames_volpack.hpp"
 #include "progress_line.hpp"
 
@@ -23,9 +22,7 @@ bool volpack_keeps(const FrameVolume &v, uint32_t m, uint32_t g) { return v.opac
 
 double thread_ms()
 {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+    return 1e3 * thread_cpu_seconds();
 }
 
 // Wraps a span function: passes every call on and records it, so the frame's shading can be

@@ -99,7 +99,9 @@ static uint32_t load_sample(const char *sample)
     require(vsh_nvol_parse_header(file_buf, bytes, &info), "vsh_nvol_parse_header");
     if (info.voxels > XC_MAX_VOXELS)
         xc_fail("sample has more voxels than XC_MAX_VOXELS:", sample);
-    require(vsh_nvol_decode(&info, file_buf + VSH_NVOL_HEADER_BYTES, 0, info.voxels, words), "vsh_nvol_decode");
+    require(vsh_nvol_decode(&info, file_buf + VSH_NVOL_HEADER_BYTES, bytes - VSH_NVOL_HEADER_BYTES, 0, info.voxels,
+                            words, sizeof words),
+            "vsh_nvol_decode");
     return (uint32_t)info.voxels;
 }
 

@@ -113,8 +113,8 @@ bool demo_volume(const Scene &scene, const DemoContext &ctx, std::ostream &out)
           "vsh_material_table_build", name);
     uint32_t table_rows = 0;
     check(vsh_material_table_rows(nm, &table_rows), "vsh_material_table_rows", name);
-    out << "   material table: " << table_rows << " rows x " << VSH_NL_LEVELS << " levels = "
-        << material_bytes << " bytes\n";
+    out << "   material table: " << table_rows << " rows x " << VSH_MATERIAL_ROW_WORDS << " words ("
+        << VSH_NL_LEVELS << " levels) = " << material_bytes << " bytes\n";
 
     const KernelInputs inputs{scene, packed, material_table, *ctx.tables, ctx.light->light, ctx.sides, ctx.runs};
     std::vector<uint32_t> rgba(n), rgba_counted(n);
