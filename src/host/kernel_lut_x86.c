@@ -67,10 +67,10 @@ static void lut_tail(const vsh_shader *s, const uint32_t *in, uint32_t *out, siz
 static inline __m128i sse2_entries(const uint16_t *table, __m128i w)
 {
     __m128i v = _mm_setzero_si128();
-    v = _mm_insert_epi16(v, table[_mm_extract_epi16(w, 0)], 0);
-    v = _mm_insert_epi16(v, table[_mm_extract_epi16(w, 2)], 2);
-    v = _mm_insert_epi16(v, table[_mm_extract_epi16(w, 4)], 4);
-    v = _mm_insert_epi16(v, table[_mm_extract_epi16(w, 6)], 6);
+    v = _mm_insert_epi16(v, (int16_t)table[_mm_extract_epi16(w, 0)], 0); /* the 16 bits as they are */
+    v = _mm_insert_epi16(v, (int16_t)table[_mm_extract_epi16(w, 2)], 2); /* the 16 bits as they are */
+    v = _mm_insert_epi16(v, (int16_t)table[_mm_extract_epi16(w, 4)], 4); /* the 16 bits as they are */
+    v = _mm_insert_epi16(v, (int16_t)table[_mm_extract_epi16(w, 6)], 6); /* the 16 bits as they are */
     return v;
 }
 

@@ -49,6 +49,7 @@ const PartEntry kParts[] = {
     {"first_open_col", FramePart::traversal}, /* the first open column of two link rows */
     {"open_at", FramePart::traversal},
     {"lines_for", FramePart::traversal},
+    {"vsh_rle_copy_for_axis", FramePart::traversal}, /* which run-length copy the view's axis reads */
     {"rle_ok", FramePart::traversal},
     {"rle_workspace_bytes", FramePart::traversal},
     {"vshi_render_view_ok", FramePart::traversal},
