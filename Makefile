@@ -24,9 +24,10 @@ BUILD   ?= build
 # SAN=1: the host library and tests again, under AddressSanitizer and
 # UndefinedBehaviorSanitizer with no recovery (a signed overflow, a shift out
 # of range, a float-to-int conversion out of range or a read outside a table
-# is a failure), into build/host-san/.  At -O1 (OPT below; ASan's advised level)
-# and -g1 (line tables: a report still names function, file and line): the same
-# checks, at about half the compile time of -O2 -g (docs/testing.md).
+# is a failure), into build/host-san/.  At -O0 (OPT below) and -g1 (line tables:
+# a report still names function, file and line): the same checks, at about a
+# third of the compile time of -O2 -g; the programs run slower, the step is
+# shorter (docs/testing.md).
 SAN     ?=
 HOST    := $(BUILD)/host$(if $(SAN),-san)
 SANITIZERS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer -g1
@@ -43,7 +44,7 @@ CXX := g++
 endif
 
 WARN    := -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror
-OPT     ?= $(if $(SAN),-O1,-O2)
+OPT     ?= $(if $(SAN),-O0,-O2)
 VSH_DEFS ?=
 # Every object also writes its header dependencies (NAME.d, included below).
 DEPFLAGS := -MMD -MP
