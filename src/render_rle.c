@@ -369,7 +369,7 @@ vsh_status vsh_render_rle_workspace_size(const vsh_render_view *view, size_t *by
     return VSH_OK;
 }
 
-/* The copy a view's principal axis reads, and how lines are indexed; NULL when not built. */
+/* The copy a render along `axis` reads from the copies `built` (rle.h). */
 vsh_status vsh_rle_copy_for_axis(vsh_axis axis, uint32_t built, uint32_t *copy)
 {
     uint32_t c;

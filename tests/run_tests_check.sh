@@ -6,7 +6,10 @@
 # exit with the status under test, so the runner is checked without building anything.
 set -u
 runner=$(cd "$(dirname "$0")" && pwd)/run_tests.sh
-dir=$(mktemp -d "${TMPDIR:-/tmp}/run_tests_check.XXXXXX") || exit 1
+dir=$(mktemp -d "${TMPDIR:-/tmp}/run_tests_check.XXXXXX") || {
+    echo "run_tests_check: cannot make a temporary folder under ${TMPDIR:-/tmp}" >&2
+    exit 1
+}
 trap 'rm -rf "$dir"' EXIT
 bad=0
 

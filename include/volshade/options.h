@@ -142,7 +142,8 @@
  * and never read), so a kernel's row offset is one shift and a mask of the
  * voxel word instead of x 257 as shift and add: 2 MIPS I instructions a voxel
  * fewer in every tuned table loop (lut_levels 13.75 -> 11.75 instructions and
- * 2 modelled R3000 cycles a voxel, docs/per-voxel-limits.md section 3).  The shaded bits are the same; the table's size is not:
+ * 2 modelled R3000 cycles a voxel, docs/per-voxel-limits.md section 3).  The
+ * shaded bits are the same; the table's size is not:
  * VSH_MATERIAL_ROW_WORDS (material.h) is the row's words and
  * vsh_material_table_size follows it, so a caller sizes a table as
  * rows * VSH_MATERIAL_ROW_WORDS words, not rows * VSH_NL_LEVELS.  The price:
