@@ -10,16 +10,19 @@
  * reads the shader's optional level table (vsh_shader_attach_lut_levels: per
  * code the material level, sides, clamp and rounding applied by set_light)
  * when one is attached, else the LUT with the tuned tail; same bits either way.
- * On x86-64 hosts vsh_kernel_lut is the SSE2 loop of src/host/kernel_lut_x86.c
- * (same bits, tests/test_lut_simd.c); the MIPS targets, the counted and traced
- * builds and VSH_OPT_TUNED = 0 keep these loops.
+ * On x86-64 hosts vsh_kernel_lut without a level table is the SSE2 loop of
+ * src/host/kernel_lut_x86.c (same bits, tests/test_lut_simd.c); with one it is
+ * the tuned loop below on every target, which measured faster there than the
+ * SSE2 and AVX2 level-table loops (docs/per-voxel-limits.md section 4).  The
+ * MIPS targets, the counted and traced builds and VSH_OPT_TUNED = 0 keep these
+ * loops for both.
  */
 #include "volshade/shade.h"
 #include "internal.h"
 #include "shade_word.h"
 #include "tuned_kernel.h"
 #if VSH_OPT_TUNED && defined(__x86_64__) && !defined(VSH_COUNT_MULS) && !defined(VSH_TRACE_MEM)
-#include "host/kernel_lut_x86.h" /* x86-64 hosts: the SSE2 loop, same bits (docs/per-voxel-limits.md section 4) */
+#include "host/kernel_lut_x86.h" /* x86-64 hosts: the SSE2 LUT loop, same bits (docs/per-voxel-limits.md section 4) */
 #define VSHI_LUT_SIMD 1
 #endif
 
@@ -131,11 +134,12 @@ static VSH_ALWAYS_INLINE void lut_levels_tuned(const vsh_shader *s, const uint32
 
 void VSH_VARIANT(vsh_kernel_lut)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
 {
-#if defined(VSHI_LUT_SIMD)
-    vshi_kernel_lut_x86(s, in, out, n); /* 8-36 % less time than the scalar loops below on Zen 4 */
-#else
     if (s->lut_levels != NULL)
-        lut_levels_tuned(s, in, out, n);
+        lut_levels_tuned(s, in, out, n); /* on x86-64 too: 13-25 % less time than its SSE2 loop on Zen 4 */
+#if defined(VSHI_LUT_SIMD)
+    else
+        vshi_kernel_lut_x86(s, in, out, n); /* 26-36 % less time than the scalar LUT loops below on Zen 4 */
+#else
     else if (s->sides == VSH_TWO_SIDED)
         lut_tuned(s, in, out, n, 1);
     else

@@ -277,10 +277,13 @@ int vshi_lut_x86_has_avx2(void)
     return __builtin_cpu_supports("avx2") ? 1 : 0;
 }
 
-/* What measured fastest (make bench, docs/per-voxel-limits.md section 4): the
- * SSE2 loop, with or without the level table.  The AVX2 loop beats the scalar
- * one too, but not SSE2 (Zen 4's vpgatherdd costs more than the scalar loads
- * it replaces), so it is not picked even when the CPU has it. */
+/* What measured fastest of the SIMD loops (make bench, docs/per-voxel-limits.md
+ * section 4): SSE2, with or without the level table.  The AVX2 loop beats the
+ * scalar LUT loop too, but not SSE2 (Zen 4's vpgatherdd costs more than the
+ * scalar loads it replaces), so it is not picked even when the CPU has it.
+ * vsh_kernel_lut calls this only without a level table: with one, the portable
+ * tuned loop of kernel_lut.c (no zero-gradient mask under VSH_OPT_ZERO_CODE,
+ * one load each) is faster than either SIMD loop. */
 void vshi_kernel_lut_x86(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
 {
     vshi_kernel_lut_sse2(s, in, out, n);

@@ -15,7 +15,10 @@
  *                          AVX2 (vshi_lut_x86_has_avx2)
  *   vshi_kernel_lut_x86    the pick, by what measured fastest: the SSE2 loop
  *                          on every x86-64 (AVX2 measured slower than SSE2 on
- *                          Zen 4 with and without the level table)
+ *                          Zen 4 with and without the level table).
+ *                          vsh_kernel_lut calls it only when no level table
+ *                          is attached: with one, kernel_lut.c's portable
+ *                          tuned loop measured faster than both SIMD loops.
  */
 #ifndef VSH_KERNEL_LUT_X86_H
 #define VSH_KERNEL_LUT_X86_H

@@ -50,7 +50,7 @@ private:
 };
 
 // floor, lookup_floor, trad_float, trad_fixed, paper768, paper128, quarter, lut, lut_levels, the *_ref loops, then on
-// x86-64 the SIMD loops (lut_sse2, lut_levels_sse2, and with AVX2 lut_avx2, lut_levels_avx2; lut_x86, lut_levels_x86: the pick), in that order.  The volume and
+// x86-64 the SIMD loops (lut_sse2, lut_levels_sse2, and with AVX2 lut_avx2, lut_levels_avx2; lut_x86: the pick), in that order.  The volume and
 // the tables must outlive the methods.
 std::vector<std::unique_ptr<Method>> make_volshade_methods(const BenchVolume &volume, const LayoutTables &tables);
 

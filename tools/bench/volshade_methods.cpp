@@ -179,11 +179,10 @@ const TableSpec avx2_specs[] = {
     {"lut_levels_avx2", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_avx2,
      "lut_levels, 8 voxels per step in AVX2: level entries and material words by vpgatherdd", true},
 };
-// The pick between them (vshi_kernel_lut_x86: SSE2, what measured fastest), as vsh_kernel_lut would call it.
+// The pick between them (vshi_kernel_lut_x86: SSE2, what measured fastest), as vsh_kernel_lut calls it when no
+// level table is attached (with one, vsh_kernel_lut is the portable tuned loop: the `lut_levels` method above).
 const TableSpec pick_specs[] = {
     {"lut_x86", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_x86, "lut through the x86 pick (SSE2)", false},
-    {"lut_levels_x86", VSH_KERNEL_LUT, lut_source_layout, vshi_kernel_lut_x86,
-     "lut_levels through the x86 pick (SSE2)", true},
 };
 #endif
 
