@@ -80,7 +80,8 @@ with tempfile.TemporaryDirectory() as d:
     check(p.returncode == 0, f"complete inputs: exit 0 ({p.stderr.strip()})")
     check("| old |" not in text and text.startswith("# x\n\nintro\n\n<!-- results:begin -->\n| | figure | command, page |\n|---|---|---|\n")
           and text.endswith("<!-- results:end -->\n\nkept text\n"), "only the table between the markers is replaced, header and all")
-    for want, what in [("`trad_fixed` 139.5, `paper768` 34.5, `lut_levels` 19.5 (sphere)", "R3000 cycles from crosscheck, shipped placement"),
+    for want, what in [("`trad_fixed` 139.5, `paper768` 34.5 / 39.5, `lut_levels` 19.5 / 24.5 (sphere / CT head)",
+                        "R3000 cycles from crosscheck, shipped placement, both volumes"),
                        ("4.04 sphere, 3.66 CT head; 7.15 / 5.90 with `lut_levels`", "the paper's ratio, computed"),
                        ("0, counted, static and executed alike (`trad_fixed`: 6)", "multiplication counts"),
                        ("0.0025 / 0.0025, 1.00× the floor", "RMSE and its floor ratio"),

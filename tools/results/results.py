@@ -230,7 +230,8 @@ def readme_rows(bench, xc, fc, cp):
         f"{xk('paper768', 'cthead', 'rmse_nl'):.4f}, {xk('paper768', 'sphere', 'floor_ratio_rmse_nl'):.2f}× "
         f"the floor of the 8+8-bit codes | `make crosscheck` |",
         f"| modelled R3000 cycles per voxel, shipped placement | `trad_fixed` {fmt(cyc[('trad_fixed', 'sphere')])}, `paper768` "
-        f"{fmt(cyc[('paper768', 'sphere')])}, `lut_levels` {fmt(cyc[('lut_levels', 'sphere')])} (sphere) | "
+        f"{fmt(cyc[('paper768', 'sphere')])} / {fmt(cyc[('paper768', 'cthead')])}, `lut_levels` "
+        f"{fmt(cyc[('lut_levels', 'sphere')])} / {fmt(cyc[('lut_levels', 'cthead')])} (sphere / CT head) | "
         f"`make crosscheck`, [tuned-kernels.md](docs/tuned-kernels.md) |",
         f"| the paper's 6× (`trad_fixed` / `paper768`, R3000) | "
         f"{cyc[('trad_fixed', 'sphere')] / cyc[('paper768', 'sphere')]:.2f} sphere, "
