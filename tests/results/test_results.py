@@ -85,7 +85,9 @@ with tempfile.TemporaryDirectory() as d:
                        ("4.04 sphere, 3.66 CT head; 7.15 / 5.90 with `lut_levels`", "the paper's ratio, computed"),
                        ("0, counted, static and executed alike (`trad_fixed`: 6)", "multiplication counts"),
                        ("0.0025 / 0.0025, 1.00× the floor", "RMSE and its floor ratio"),
-                       ("0.25× / 0.50× (`lut_levels`), 4.0–4.0× more accurate; 25–50 % of the lookup floor", "bench ratios"),
+                       ("0.25× / 0.50× (`lut_levels`), 4.0–4.0× more accurate |", "bench ratios"),
+                       ("`lut_levels` ≤ 20 R3000 cycles on the CT head missed, `paper768` ≤ 35 missed; host ≥ 80 % "
+                        "of the lookup floor missed (25 / 50 %)", "issue 19's targets, all missed"),
                        ("6.2 ms against VolPack's 2.5 ms (2.50×); run-length volume 0.75× its bytes", "the CT head frame"),
                        ("1.60 frames/s (25.0 M cycles), 80 % traversal and compositing", "the R3000 frame"),
                        ("`quarter`: 33,282, 0.062 table misses per voxel placed aligned", "the cache row (aligned)")]:
@@ -94,12 +96,34 @@ with tempfile.TemporaryDirectory() as d:
           "docs page: the frames table")
     check(page is not None and "- commit: " in page and "- machine: " in page, "docs page: stamped with commit and machine")
 
+    good = inputs()  # the same targets, met: CT head lut_levels 19.5 shipped, paper768 34.5, 80 / 90 % of the floor
+    for k in good["crosscheck/crosscheck.json"]["kernels"]:
+        if k["volume"] == "cthead" and k["name"] in ("lut_levels", "paper768"):
+            k["r3000_cycles_per_voxel_sim_shipped"] -= 5
+    for k in good["bench/results.json"]["kernels"]:
+        if k["name"] == "lut_levels":
+            k["fraction_of_lookup_floor"] = 0.8 if k["volume"] == "sphere" else 0.9
+    p, text, page = run(d, good)
+    check(p.returncode == 0 and "`lut_levels` ≤ 20 R3000 cycles on the CT head met, `paper768` ≤ 35 met; host ≥ 80 % "
+          "of the lookup floor met (80 / 90 %)" in text, "issue 19's targets, all met at their bounds")
+
     broken = inputs()
     del broken["framecost/frames_r3000.json"]["frames_r3000"][0]["fps_40mhz"]
     p, text, page = run(d, broken)
     check(p.returncode == 1 and "fps_40mhz" in p.stderr and "nothing written" in p.stderr,
           f"a missing field names itself and fails ({p.stderr.strip()})")
     check(text == README and page is None, "a missing field writes neither file")
+
+    good = inputs()  # the same targets, met: CT head lut_levels 19.5 shipped, paper768 34.5, 80 / 90 % of the floor
+    for k in good["crosscheck/crosscheck.json"]["kernels"]:
+        if k["volume"] == "cthead" and k["name"] in ("lut_levels", "paper768"):
+            k["r3000_cycles_per_voxel_sim_shipped"] -= 5
+    for k in good["bench/results.json"]["kernels"]:
+        if k["name"] == "lut_levels":
+            k["fraction_of_lookup_floor"] = 0.8 if k["volume"] == "sphere" else 0.9
+    p, text, page = run(d, good)
+    check(p.returncode == 0 and "`lut_levels` ≤ 20 R3000 cycles on the CT head met, `paper768` ≤ 35 met; host ≥ 80 % "
+          "of the lookup floor met (80 / 90 %)" in text, "issue 19's targets, all met at their bounds")
 
     broken = inputs()
     broken["crosscheck/crosscheck.json"]["kernels"] = [k for k in broken["crosscheck/crosscheck.json"]["kernels"]

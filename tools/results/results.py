@@ -54,6 +54,10 @@ def pick(rows, where, **match):
     raise MissingInput(f"{where}: no entry with {want}")
 
 
+def verdict(ok):
+    return "met" if ok else "missed"
+
+
 def fmt(x, digits=1):
     return f"{x:,.{digits}f}"
 
@@ -239,8 +243,11 @@ def readme_rows(bench, xc, fc, cp):
         f"{cyc[('trad_fixed', 'sphere')] / cyc[('lut_levels', 'sphere')]:.2f} / "
         f"{cyc[('trad_fixed', 'cthead')] / cyc[('lut_levels', 'cthead')]:.2f} with `lut_levels` | `make crosscheck` |",
         f"| host time per voxel against VolPack's lookup | {speed[0]:.2f}× / {speed[1]:.2f}× (`lut_levels`), "
-        f"{lo:.1f}–{hi:.1f}× more accurate; {min(lookup):.0f}–{max(lookup):.0f} % of the lookup floor | "
-        f"`make bench`, [benchmarks.md](docs/benchmarks.md) |",
+        f"{lo:.1f}–{hi:.1f}× more accurate | `make bench`, [benchmarks.md](docs/benchmarks.md) |",
+        f"| per-voxel targets (issue 19) | `lut_levels` ≤ 20 R3000 cycles on the CT head "
+        f"{verdict(cyc[('lut_levels', 'cthead')] <= 20)}, `paper768` ≤ 35 {verdict(cyc[('paper768', 'cthead')] <= 35)}; "
+        f"host ≥ 80 % of the lookup floor {verdict(min(lookup) >= 80)} ({lookup[0]:.0f} / {lookup[1]:.0f} %) | "
+        f"[per-voxel-limits.md](docs/per-voxel-limits.md) |",
         f"| a frame, CT head at 512², light orbit | {fmt(need(frame, 'volshade_table_ms', where))} ms against "
         f"VolPack's {fmt(need(frame, 'volpack_ms', where))} ms ({need(frame, 'ratio_table', where):.2f}×); "
         f"run-length volume {need(frame, 'rle_bytes', where) / need(frame, 'volpack_bytes', where):.2f}× its bytes | "
