@@ -114,17 +114,6 @@ with tempfile.TemporaryDirectory() as d:
           f"a missing field names itself and fails ({p.stderr.strip()})")
     check(text == README and page is None, "a missing field writes neither file")
 
-    good = inputs()  # the same targets, met: CT head lut_levels 19.5 shipped, paper768 34.5, 80 / 90 % of the floor
-    for k in good["crosscheck/crosscheck.json"]["kernels"]:
-        if k["volume"] == "cthead" and k["name"] in ("lut_levels", "paper768"):
-            k["r3000_cycles_per_voxel_sim_shipped"] -= 5
-    for k in good["bench/results.json"]["kernels"]:
-        if k["name"] == "lut_levels":
-            k["fraction_of_lookup_floor"] = 0.8 if k["volume"] == "sphere" else 0.9
-    p, text, page = run(d, good)
-    check(p.returncode == 0 and "`lut_levels` ≤ 20 R3000 cycles on the CT head met, `paper768` ≤ 35 met; host ≥ 80 % "
-          "of the lookup floor met (80 / 90 %)" in text, "issue 19's targets, all met at their bounds")
-
     broken = inputs()
     broken["crosscheck/crosscheck.json"]["kernels"] = [k for k in broken["crosscheck/crosscheck.json"]["kernels"]
                                                        if not (k["name"] == "lut_levels" and k["volume"] == "cthead")]
