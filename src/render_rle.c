@@ -7,7 +7,10 @@
  *             open before the slice (rows ov + r and ov + r + 1, columns
  *             ou + c and ou + c + 1), with where each stretch goes;
  *   shade     them in one call of the span function (one call per slice:
- *             the call's cost is not paid per stretch);
+ *             the call's cost is not paid per stretch), the colours written
+ *             right after the n voxels gathered, so the call reads and
+ *             writes 8 n bytes from the gather buffer's start (what a
+ *             cache-placement rule for the stream must cover);
  *   then per sample row r1 = 0 .. nj:
  *   scatter   row r1's colours into its scanline buffer;
  *   sample    the union of the sample columns that the gathered stretches
@@ -46,8 +49,8 @@ typedef struct rle_frame {
     uint16_t *links;    /* inter_w x inter_h */
     uint32_t *row_a;    /* row r1 - 1, ni + 2 words */
     uint32_t *row_b;    /* row r1 */
-    uint32_t *gather;   /* the slice's voxels to shade, then their colours: ni nj words each */
-    uint32_t *shaded;
+    uint32_t *gather;   /* the slice's voxels to shade (n_gather words), then at once their colours */
+    uint32_t *shaded;   /* gather + n_gather: set per slice, before the span call */
     uint32_t *segs;     /* where they go: (buffer index << 16) | words, row after row */
     uint32_t *row_seg;  /* nj + 1: each row's first segment */
     row_weights *weights; /* this slice's fj a9(a) and (256 - fj) a9(a) */
@@ -309,6 +312,9 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
         gather_row(f, line, p.ou, p.ov + r1);
     }
     VSH_ST(&f->row_seg[v->nj], f->n_segs);
+    /* the colours follow the voxels directly, so a slice's shading touches
+     * 8 n_gather bytes from f->gather, not ni nj words and then n_gather more */
+    f->shaded = f->gather + f->n_gather;
     if (f->n_gather != 0u) { /* one call shades the whole slice */
         st = f->span(f->ctx, k, f->gather, f->shaded, f->n_gather);
         if (st != VSH_OK)
@@ -334,7 +340,9 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
 }
 
 /* Workspace: intermediate image, links, the row-weight tables, two scanline
- * buffers, the slice's gathered voxels, colours and segments; 0 on overflow. */
+ * buffers, the slice's gathered voxels and colours (2 ni nj words: the worst
+ * case, every voxel gathered; a slice's colours start right after its
+ * n_gather voxels), and its segments; 0 on overflow. */
 static size_t rle_workspace_bytes(const vsh_render_view *v, size_t *inter_bytes, size_t *link_bytes)
 {
     size_t inter, links, rows, slice;
@@ -344,7 +352,7 @@ static size_t rle_workspace_bytes(const vsh_render_view *v, size_t *inter_bytes,
     links = ((size_t)v->inter_w * v->inter_h * sizeof(uint16_t) + 3u) & ~(size_t)3u;
     rows = sizeof(row_weights) + ((size_t)v->ni + 2u) * 2u * sizeof(uint32_t)
         + ((size_t)v->nj + 1u) * sizeof(uint32_t);
-    /* gathered words and colours (ni nj each), segments (at most (ni + 1) / 2 a row) */
+    /* gathered words and colours (at most ni nj each), segments (at most (ni + 1) / 2 a row) */
     if ((size_t)v->nj > SIZE_MAX / 12u / v->ni)
         return 0;
     slice = (size_t)v->ni * v->nj * 2u * sizeof(uint32_t) + (((size_t)v->ni + 1u) / 2u) * v->nj * sizeof(uint32_t);
@@ -461,8 +469,8 @@ vsh_status vsh_render_rle_composite(const vsh_render_view *view, const vsh_rle_v
     f.row_b = f.row_a + view->ni + 2u;
     f.row_seg = f.row_b + view->ni + 2u;
     f.gather = f.row_seg + view->nj + 1u;
-    f.shaded = f.gather + (size_t)view->ni * view->nj;
-    f.segs = f.shaded + (size_t)view->ni * view->nj;
+    f.shaded = f.gather; /* composite_slice moves it past each slice's voxels */
+    f.segs = f.gather + 2u * (size_t)view->ni * view->nj;
     f.n_gather = f.n_segs = 0;
     f.lines = lines;
     f.k_scale = k_scale;

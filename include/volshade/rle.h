@@ -58,7 +58,9 @@
  * (vsh_render_rle_workspace_size) holds render.h's intermediate image, a
  * uint16 link per intermediate pixel, the slice's two row-weight tables (256
  * uint32 each), two scanline buffers of ni + 2 RGBA words, and per slice the
- * voxels to shade, their colours and where they go: 10 inter_w inter_h
+ * voxels to shade, their colours (right after the voxels: a slice that
+ * gathers n voxels shades from and into the 8 n bytes at the buffer's start)
+ * and where they go: 10 inter_w inter_h
  * (rounded up to 4) + 2048 + 8 (ni + 2) + 4 (nj + 1) + 8 ni nj + 4 nj
  * floor((ni + 1) / 2) bytes.
  *
