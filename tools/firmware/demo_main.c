@@ -10,9 +10,11 @@
  * Console protocol, one item per line (build/host/fwcheck reads it):
  *   demo <machine> tables=<rom|ram>
  *   volume N^3 kept=K rle_bytes=B workspace=W
- *   placement way=W tables=0xT+TB materials=0xM+MB voxels=0xV+VB colours=0xC+CB
+ *   placement way=W tables=0xT+TB materials=0xM+MB streams=0xS+SB calls=N
  *                                      (FW_DEMO_PLACED: every address and the bytes the
- *                                      frames used of it; fwcheck --placement checks the rule)
+ *                                      frames used of it - streams: from the lowest to past
+ *                                      the furthest byte N shade calls read or wrote;
+ *                                      fwcheck --placement checks the rule)
  *   fault <what>: <status name> expected <status name>
  *   frame K WxH crc32=XXXXXXXX        (K = 0 .. FW_DEMO_FRAMES - 1)
  *   count K N                          (boards with a CP0 Count: Count ticks of frame K)
@@ -103,30 +105,34 @@ static const vsh_q14 *demo_tables(vsh_status *st)
 #endif
 }
 
-/* The span function the frames shade through: vsh_rle_span_shader, after noting the extent of the
- * voxel words it reads and the colours it writes (the streams the placement rule colours).  In
- * probe mode it only notes them and stops the render (VSH_ERR_RANGE): the first call names
- * where the library carved its gather buffer in the workspace. */
+/* The span function the frames shade through: vsh_rle_span_shader, after noting the bytes it
+ * reads (voxel words) and writes (colours): the streams the placement rule colours.  The note is
+ * one extent, from the lowest byte any call touched to one past the furthest, so it holds
+ * wherever the library puts a slice's colours (src/render_rle.c: right after that slice's
+ * voxels, so the extent is the gather buffer's start + 8 x the largest slice's voxels).  In probe
+ * mode it only notes them and stops the render (VSH_ERR_RANGE): the first call names where the
+ * library carved its gather buffer in the workspace. */
 typedef struct fw_streams {
     int probe;
-    uintptr_t voxels, colours;       /* the first call's pointers (0: no call yet) */
-    uint32_t voxel_bytes, colour_bytes; /* the largest extent from them a call used */
-    uint32_t moved;                  /* calls whose pointers differed from the first call's */
+    uintptr_t begin, end;            /* [begin, end): every byte a call read or wrote (0, 0: no call yet) */
+    uint32_t calls;
 } fw_streams;
 
 static fw_streams streams;
 
+static void note_stream(uintptr_t a, size_t bytes)
+{
+    if (streams.end == 0u || a < streams.begin)
+        streams.begin = a;
+    if (a + bytes > streams.end)
+        streams.end = a + bytes;
+}
+
 static vsh_status fw_span(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n)
 {
-    const uint32_t bytes = (uint32_t)n * 4u;
-    if (streams.voxels == 0u) {
-        streams.voxels = (uintptr_t)voxels;
-        streams.colours = (uintptr_t)rgba;
-    } else if ((uintptr_t)voxels != streams.voxels || (uintptr_t)rgba != streams.colours) {
-        ++streams.moved;
-    }
-    if (bytes > streams.voxel_bytes)
-        streams.voxel_bytes = streams.colour_bytes = bytes;
+    note_stream((uintptr_t)voxels, n * 4u);
+    note_stream((uintptr_t)rgba, n * 4u);
+    ++streams.calls;
     if (streams.probe)
         return VSH_ERR_RANGE;
     return vsh_rle_span_shader(ctx, k, voxels, rgba, n);
@@ -161,7 +167,8 @@ static void place_resident(void)
 }
 
 /* The workspace: a probe render finds the gather buffer's offset in it, then the workspace moves
- * so that the gather and colour buffers start at the stream window's start. */
+ * so that the gather buffer (a slice's voxels, then their colours) starts at the stream window's
+ * start. */
 static vsh_status place_workspace(const vsh_render_view *view, const vsh_rle_volume *rle, vsh_shader *shader,
                                   const vsh_q14 *tables, size_t need)
 {
@@ -172,13 +179,13 @@ static vsh_status place_workspace(const vsh_render_view *view, const vsh_rle_vol
     streams.probe = 1;
     st = vsh_render_rle(view, rle, fw_span, shader, workspace, need, image, sizeof image, NULL);
     streams.probe = 0;
-    if (st != VSH_ERR_RANGE || streams.voxels == 0u)
+    if (st != VSH_ERR_RANGE || streams.calls == 0u)
         return st == VSH_OK ? VSH_ERR_RANGE : st;
     (void)vsh_place_window(FW_WAY, FW_MATERIAL_BYTES, VSH_QUARTER_BYTES, &begin, &length);
     workspace = (uint32_t *)vsh_place_stream_base((uintptr_t)workspace, (uintptr_t)tables,
-                                                  (uint32_t)(streams.voxels - (uintptr_t)workspace), begin, FW_WAY);
-    streams.voxels = streams.colours = 0u;
-    streams.voxel_bytes = streams.colour_bytes = 0u;
+                                                  (uint32_t)(streams.begin - (uintptr_t)workspace), begin, FW_WAY);
+    streams.begin = streams.end = 0u;
+    streams.calls = 0u;
     return VSH_OK;
 #else
     (void)view, (void)rle, (void)shader, (void)tables, (void)need;
@@ -204,9 +211,10 @@ static void report_placement(const vsh_q14 *tables)
     bm_put_u32(FW_WAY);
     put_extent(" tables", (uintptr_t)tables, VSH_QUARTER_BYTES);
     put_extent(" materials", (uintptr_t)material_table, FW_MATERIAL_BYTES);
-    put_extent(" voxels", streams.voxels, streams.voxel_bytes);
-    put_extent(" colours", streams.colours, streams.colour_bytes);
-    bm_puts(streams.moved ? " moved\n" : "\n");
+    put_extent(" streams", streams.begin, (uint32_t)(streams.end - streams.begin));
+    bm_puts(" calls=");
+    bm_put_u32(streams.calls);
+    bm_puts("\n");
 }
 #else
 static void report_placement(const vsh_q14 *tables)

@@ -144,18 +144,17 @@ FwConsole read_fw_console(const std::string &path)
             c.stack_size = number(path, m, 10);
             c.stack_reported = true;
         } else if (word == "placement") {
-            std::string way, tables, materials, voxels, colours, moved;
-            in >> way >> tables >> materials >> voxels >> colours >> moved;
+            std::string way, tables, materials, streams, calls, rest;
+            in >> way >> tables >> materials >> streams >> calls >> rest;
             if (c.has_placement)
                 throw Error(path, "a second placement line");
+            if (!rest.empty())
+                throw Error(path, "placement line ends in \"" + rest + "\"");
             c.way = number(path, field(path, way, "way"), 10);
             c.tables = read_extent(path, tables, "tables");
             c.materials = read_extent(path, materials, "materials");
-            c.voxels = read_extent(path, voxels, "voxels");
-            c.colours = read_extent(path, colours, "colours");
-            if (!moved.empty() && moved != "moved")
-                throw Error(path, "placement line ends in \"" + moved + "\"");
-            c.streams_moved = moved == "moved";
+            c.streams = read_extent(path, streams, "streams");
+            c.stream_calls = number(path, field(path, calls, "calls"), 10);
             c.has_placement = true;
         } else if (word == "exception") {
             c.exception = line;

@@ -33,8 +33,9 @@ struct FwConsole {
     bool stack_reported = false;
     bool has_placement = false;              // the "placement ..." line (FW_DEMO_PLACED images)
     uint32_t way = 0;
-    FwExtent tables, materials, voxels, colours;
-    bool streams_moved = false;              // a shade call's streams were not where the first call's were
+    FwExtent tables, materials;
+    FwExtent streams;                        // every byte the shade calls read (voxels) or wrote (colours)
+    uint32_t stream_calls = 0;               // the shade calls that extent covers
     std::string exception;                   // the "exception ..." line, if any
     std::string failure;                     // a "demo failed: ..." line, if any
     bool ok = false;                         // "demo ok" seen

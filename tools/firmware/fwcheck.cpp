@@ -154,18 +154,16 @@ std::string check_placement(const std::string &log, const FwConsole &c)
     uint32_t begin = 0, length = 0;
     if (!vsh_place_window(way, c.materials.bytes, c.tables.bytes, &begin, &length))
         throw Error(log, "placement: material table and tables leave no window in a " + std::to_string(way) + " B way");
-    if (c.voxels.address == 0 || c.voxels.bytes == 0 || c.colours.bytes == 0)
+    const FwExtent &s = c.streams;
+    if (c.stream_calls == 0 || s.address == 0 || s.bytes == 0)
         throw Error(log, "placement: no shade call was seen");
-    if (c.streams_moved)
-        throw Error(log, "placement: the shade streams moved between calls (only the first call's were reported)");
-    for (const auto &[name, e] : {std::pair<const char *, FwExtent>{"voxels", c.voxels}, {"colours", c.colours}})
-        if (!vsh_place_in_window(e.address, e.bytes, t, begin, length, way))
-            throw Error(log, std::string("placement: the ") + name + " [set offset " +
-                                 std::to_string(vsh_place_offset(e.address, t, way)) + " + " + std::to_string(e.bytes) +
-                                 ") from the tables leave the window [" + std::to_string(begin) + " + " +
-                                 std::to_string(length) + ")");
+    if (!vsh_place_in_window(s.address, s.bytes, t, begin, length, way))
+        throw Error(log, "placement: the shade streams [set offset " +
+                             std::to_string(vsh_place_offset(s.address, t, way)) + " + " + std::to_string(s.bytes) +
+                             ") from the tables leave the window [" + std::to_string(begin) + " + " +
+                             std::to_string(length) + ")");
     return "placement checked (materials at -" + std::to_string(vsh_place_round(c.materials.bytes)) +
-           ", streams " + std::to_string(c.voxels.bytes) + " + " + std::to_string(c.colours.bytes) + " B in the " +
+           ", streams of " + std::to_string(c.stream_calls) + " calls: " + std::to_string(s.bytes) + " B in the " +
            std::to_string(length) + " B window at +" + std::to_string(begin) + " of every " + std::to_string(way) +
            " B from the tables)";
 }
