@@ -27,10 +27,12 @@
 
 /* VSH_OPT_NL_BITS: the material table resolves N.L in [0, 1] into
  * 2^VSH_OPT_NL_BITS + 1 levels (level i means N.L = i / 2^bits).  8 gives 257
- * levels, one per output colour step; the table then holds 257 words (1028
- * bytes) per material.  Range 4..9 (the exact integer shade arithmetic of
- * material.c needs 2^(23 + bits) * 255 < 2^32).  ABI: yes (VSH_NL_LEVELS sizes
- * the caller's material and level tables). */
+ * levels, one per output colour step; the table then holds 257 levels (1,028
+ * bytes) per material, in rows of VSH_MATERIAL_ROW_WORDS words (512 words,
+ * 2,048 bytes, with VSH_OPT_MATERIAL_STRIDE_POW2's default 1).  Range 4..9
+ * (the exact integer shade arithmetic of material.c needs
+ * 2^(23 + bits) * 255 < 2^32).  ABI: yes (VSH_NL_LEVELS sizes the caller's
+ * material and level tables). */
 #ifndef VSH_OPT_NL_BITS
 #define VSH_OPT_NL_BITS 8
 #endif
@@ -146,16 +148,21 @@
  * shaded bits are the same; the table's size is not:
  * VSH_MATERIAL_ROW_WORDS (material.h) is the row's words and
  * vsh_material_table_size follows it, so a caller sizes a table as
- * rows * VSH_MATERIAL_ROW_WORDS words, not rows * VSH_NL_LEVELS.  The price:
- * twice the table bytes (8 rows: 16,384 instead of 8,224) and twice the
- * set space in a direct-mapped data cache (budget.c reserves it).  Default
- * 0 by measurement: with it, the R3000 firmware demo's 8 padded rows and its
- * quarter tables leave a 15,808-byte stream window in the 64 KiB way, less
- * than the 20,284 bytes its frames' gather and colour buffers span, and its
- * placement check fails (docs/per-voxel-limits.md section 3).
- * ABI: yes (the material table's size and layout).  Default 0. */
+ * rows * VSH_MATERIAL_ROW_WORDS words, not rows * VSH_NL_LEVELS.
+ * Default 1: it is what brings lut_levels on the CT head with the shipped
+ * placement and the R3000's 4-byte lines under issue 19's 20 modelled
+ * cycles a voxel (docs/per-voxel-limits.md section 3).  The price: twice
+ * the table bytes (vsh_material_table_size: 8 rows 16,384 B instead of
+ * 8,224; 256 materials 524,288 B instead of 263,168) and twice the set
+ * space in a direct-mapped data cache (budget.c reserves it).  The R3000
+ * firmware demo's 8 padded rows and quarter tables leave a 15,808-byte
+ * stream window in its 64 KiB way; that holds its streams because
+ * render_rle.c puts each slice's colours right after its voxels (7,800 B
+ * for the largest slice, not the 20,284 of colours a fixed ni nj words on).
+ * 0 keeps the 257-word rows (the option matrix's fmt set builds it).
+ * ABI: yes (the material table's size and layout).  Default 1. */
 #ifndef VSH_OPT_MATERIAL_STRIDE_POW2
-#define VSH_OPT_MATERIAL_STRIDE_POW2 0
+#define VSH_OPT_MATERIAL_STRIDE_POW2 1
 #endif
 #if VSH_OPT_MATERIAL_STRIDE_POW2 != 0 && VSH_OPT_MATERIAL_STRIDE_POW2 != 1
 #error "VSH_OPT_MATERIAL_STRIDE_POW2 must be 0 or 1: set it in your VSH_CONFIG_FILE or with -D"

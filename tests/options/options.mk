@@ -14,8 +14,9 @@ OPTION_DEFS_nl6 := -DVSH_OPT_NL_BITS=6 -DVSH_OPT_SPEC_BITS=8 -DVSH_OPT_ASSERT=1 
                    -DVSH_OPT_PAPER768_UNROLL=1 -DVSH_OPT_PAPER128_UNROLL=1 -DVSH_OPT_QUARTER_UNROLL=1 -DVSH_OPT_LUT_UNROLL=1 \
                    -DVSH_OPT_ZERO_CODE=0
 OPTION_DEFS_ref := -DVSH_OPT_TUNED=0 -DVSH_OPT_PLAN_LAYOUTS=0x8u -DVSH_OPT_BUDGET_MATERIALS=8u
-# the padded material rows with the tuned loops at their default blocks (and VSH_OPT_ZERO_CODE's default, 1)
-OPTION_DEFS_fmt := -DVSH_OPT_MATERIAL_STRIDE_POW2=1
+# the unpadded 257-word material rows (the default pads them to 512) with the tuned loops at their
+# default blocks (and VSH_OPT_ZERO_CODE's default, 1)
+OPTION_DEFS_fmt := -DVSH_OPT_MATERIAL_STRIDE_POW2=0
 INSTALL_CHECK := $(BUILD)/install-check
 
 .PHONY: option-matrix install-check
