@@ -135,7 +135,7 @@ static VSH_ALWAYS_INLINE void lut_levels_tuned(const vsh_shader *s, const uint32
 void VSH_VARIANT(vsh_kernel_lut)(const vsh_shader *s, const uint32_t *in, uint32_t *out, size_t n)
 {
     if (s->lut_levels != NULL)
-        lut_levels_tuned(s, in, out, n); /* on x86-64 too: 13-25 % less time than its SSE2 loop on Zen 4 */
+        lut_levels_tuned(s, in, out, n); /* x86-64 too: 3-27 % less time than SSE2 (per-voxel-limits.md 5) */
 #if defined(VSHI_LUT_SIMD)
     else
         vshi_kernel_lut_x86(s, in, out, n); /* 26-36 % less time than the scalar LUT loops below on Zen 4 */

@@ -87,7 +87,7 @@ with tempfile.TemporaryDirectory() as d:
                        ("0.0025 / 0.0025, 1.00× the floor", "RMSE and its floor ratio"),
                        ("0.25× / 0.50× (`lut_levels`), 4.0–4.0× more accurate |", "bench ratios"),
                        ("`lut_levels` ≤ 20 R3000 cycles on the CT head missed, `paper768` ≤ 35 missed; host ≥ 80 % "
-                        "of the lookup floor missed (25 / 50 %)", "issue 19's targets, all missed"),
+                        "of the lookup floor missed (sphere 25 %, CT head 50 %)", "issue 19's targets, all missed"),
                        ("6.2 ms against VolPack's 2.5 ms (2.50×); run-length volume 0.75× its bytes", "the CT head frame"),
                        ("1.60 frames/s (25.0 M cycles), 80 % traversal and compositing", "the R3000 frame"),
                        ("`quarter`: 33,282, 0.062 table misses per voxel placed aligned", "the cache row (aligned)")]:
@@ -105,7 +105,7 @@ with tempfile.TemporaryDirectory() as d:
             k["fraction_of_lookup_floor"] = 0.8 if k["volume"] == "sphere" else 0.9
     p, text, page = run(d, good)
     check(p.returncode == 0 and "`lut_levels` ≤ 20 R3000 cycles on the CT head met, `paper768` ≤ 35 met; host ≥ 80 % "
-          "of the lookup floor met (80 / 90 %)" in text, "issue 19's targets, all met at their bounds")
+          "of the lookup floor met (sphere 80 %, CT head 90 %)" in text, "issue 19's targets, all met at their bounds")
 
     broken = inputs()
     del broken["framecost/frames_r3000.json"]["frames_r3000"][0]["fps_40mhz"]

@@ -246,7 +246,7 @@ def readme_rows(bench, xc, fc, cp):
         f"{lo:.1f}–{hi:.1f}× more accurate | `make bench`, [benchmarks.md](docs/benchmarks.md) |",
         f"| per-voxel targets (issue 19) | `lut_levels` ≤ 20 R3000 cycles on the CT head "
         f"{verdict(cyc[('lut_levels', 'cthead')] <= 20)}, `paper768` ≤ 35 {verdict(cyc[('paper768', 'cthead')] <= 35)}; "
-        f"host ≥ 80 % of the lookup floor {verdict(min(lookup) >= 80)} ({lookup[0]:.0f} / {lookup[1]:.0f} %) | "
+        f"host ≥ 80 % of the lookup floor {verdict(min(lookup) >= 80)} (sphere {lookup[0]:.0f} %, CT head {lookup[1]:.0f} %) | "
         f"[per-voxel-limits.md](docs/per-voxel-limits.md) |",
         f"| a frame, CT head at 512², light orbit | {fmt(need(frame, 'volshade_table_ms', where))} ms against "
         f"VolPack's {fmt(need(frame, 'volpack_ms', where))} ms ({need(frame, 'ratio_table', where):.2f}×); "
