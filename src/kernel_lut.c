@@ -13,7 +13,7 @@
  * On x86-64 hosts vsh_kernel_lut without a level table is the SSE2 loop of
  * src/host/kernel_lut_x86.c (same bits, tests/test_lut_simd.c); with one it is
  * the tuned loop below on every target, which measured faster there than the
- * SSE2 and AVX2 level-table loops (docs/per-voxel-limits.md section 4).  The
+ * SSE2 and AVX2 level-table loops (docs/per-voxel-limits.md section 5).  The
  * MIPS targets, the counted and traced builds and VSH_OPT_TUNED = 0 keep these
  * loops for both.
  */

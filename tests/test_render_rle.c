@@ -136,6 +136,35 @@ static const int dirs[10][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0
 static const int ups[10][3] = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0},
                                {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 1}, {0, 1, 0}};
 
+/* The 8 test materials, their table (returned: the caller frees it) and the
+ * fixture's table shaders over it, one-sided, lit from (300, -500, 800). */
+static uint32_t *lit_shaders(vsh_material m[NM], fx_shaders *sh)
+{
+    size_t mb = 0;
+    materials(m);
+    uint32_t *mt = fx_material_table(m, NM, &mb);
+    fx_shaders_init(sh, NULL, mt, mb, NM, VSH_ONE_SIDED);
+    vsh_light light;
+    assert_int_equal(vsh_light_from_vector(300, -500, 800, &light), VSH_OK);
+    fx_shaders_set_light(sh, light);
+    return mt;
+}
+
+/* The run-length volume of v (dims n, its opacity, NM materials) with the
+ * given copies, in memory of exactly the measured size (returned: the caller
+ * frees it); the build must use all of it. */
+static void *rle_of(const vol *v, const uint32_t n[3], uint32_t copies, vsh_rle_volume *rle)
+{
+    const size_t count = (size_t)n[0] * n[1] * n[2];
+    size_t bytes = 0;
+    assert_int_equal(vsh_rle_measure(v->words, count, n[0], n[1], n[2], v->opacity, NM, copies, &bytes), VSH_OK);
+    void *mem = tu_alloc(bytes);
+    assert_int_equal(vsh_rle_build(rle, v->words, count, n[0], n[1], n[2], v->opacity, NM, copies, mem, bytes),
+                     VSH_OK);
+    assert_int_equal(rle->bytes, bytes);
+    return mem;
+}
+
 /* Every view, threshold, volume kind and table kernel: bit-identical to render.h. */
 static void test_same_bits_shaders(void **state)
 {
@@ -143,14 +172,8 @@ static void test_same_bits_shaders(void **state)
     tu_rng r;
     tu_seed(&r, 0x51E1u);
     vsh_material m[NM];
-    materials(m);
-    size_t mb = 0;
-    uint32_t *mt = fx_material_table(m, NM, &mb);
     fx_shaders sh;
-    fx_shaders_init(&sh, NULL, mt, mb, NM, VSH_ONE_SIDED);
-    vsh_light light;
-    assert_int_equal(vsh_light_from_vector(300, -500, 800, &light), VSH_OK);
-    fx_shaders_set_light(&sh, light);
+    uint32_t *mt = lit_shaders(m, &sh);
     static const uint32_t thr[4] = {1u, 30000u, VSH_RENDER_ERT_DEFAULT, VSH_RENDER_ERT_MAX};
     static const unsigned spacing[2][3] = {{1, 1, 1}, {1, 2, 3}};
     tu_tally t;
@@ -164,14 +187,8 @@ static void test_same_bits_shaders(void **state)
             v.opacity[i] = m[i >> 8].a;
         /* two copies (axis y reads its slice's lines ny apart) and all three (axis y streams x runs by y) */
         const uint32_t copies = kind == 1 ? VSH_RLE_BOTH : VSH_RLE_ALL;
-        size_t bytes = 0;
-        assert_int_equal(vsh_rle_measure(v.words, (size_t)n[0] * n[1] * n[2], n[0], n[1], n[2], v.opacity, NM,
-                                         copies, &bytes), VSH_OK);
-        void *mem = tu_alloc(bytes);
         vsh_rle_volume rle;
-        assert_int_equal(vsh_rle_build(&rle, v.words, (size_t)n[0] * n[1] * n[2], n[0], n[1], n[2], v.opacity, NM,
-                                       copies, mem, bytes), VSH_OK);
-        TU_CHECK(&t, rle.bytes == bytes, "kind %d: used %zu of %zu bytes", kind, rle.bytes, bytes);
+        void *mem = rle_of(&v, n, copies, &rle);
         for (int s = 0; s < FX_NSH; s++)
             for (int d = 0; d < 10; d++)
                 for (int q = 0; q < 4; q++) {
@@ -651,6 +668,86 @@ static void test_copy_for_axis(void **state)
     assert_int_equal(copy, 0xC0FFEEu);
 }
 
+/* rle.h's span contract, checked on every call: the same gather buffer each
+ * time, the colours right after its n voxels (so a slice's shading touches
+ * 8 n bytes from the buffer's start: what the firmware's cache placement
+ * relies on), both inside the workspace; then vsh_rle_span_shader. */
+typedef struct span_check {
+    const vsh_shader *sh;
+    const unsigned char *ws_begin, *ws_end;
+    const uint32_t *first;
+    unsigned calls, moved, not_after, outside;
+    size_t most;
+} span_check;
+
+static vsh_status checked_span(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n)
+{
+    span_check *c = ctx;
+    if (c->first == NULL)
+        c->first = voxels;
+    c->calls++;
+    c->moved += voxels != c->first;
+    c->not_after += rgba != voxels + n;
+    c->outside += (const unsigned char *)(const void *)voxels < c->ws_begin
+               || (const unsigned char *)(const void *)(rgba + n) > c->ws_end;
+    if (n > c->most)
+        c->most = n;
+    return vsh_rle_span_shader((void *)(uintptr_t)c->sh, k, voxels, rgba, n);
+}
+
+/* The span contract in 30 renders (3 volumes, one opaque so slices gather
+ * whole, 10 views), each bit-identical to the plain span's render. */
+static void test_span_contract(void **state)
+{
+    (void)state;
+    tu_rng r;
+    tu_seed(&r, 0x5CA7u);
+    vsh_material m[NM];
+    fx_shaders sh;
+    uint32_t *mt = lit_shaders(m, &sh);
+    unsigned full_slices = 0;
+    for (int kind = 0; kind < 3; kind++) {
+        const uint32_t n[3] = {21u, 18u + (uint32_t)kind, 16u};
+        vol v;
+        vol_make(&v, kind, n, &r);
+        for (int i = 0; i < NM * 256; i++)
+            v.opacity[i] = kind == 2 ? 255u : m[i >> 8].a; /* kind 2 opaque: slices gathered whole */
+        vsh_rle_volume rle;
+        void *mem = rle_of(&v, n, VSH_RLE_ALL, &rle);
+        for (int d = 0; d < 10; d++) {
+            vsh_render_params p;
+            vsh_render_view view;
+            const unsigned sp[3] = {1, 1, 1};
+            params_of(&p, n, dirs[d], ups[d], VSH_RENDER_ERT_MAX, sp);
+            assert_int_equal(vsh_render_view_init(&view, &p), VSH_OK);
+            size_t wr = 0, ib = 0;
+            assert_int_equal(vsh_render_rle_workspace_size(&view, &wr), VSH_OK);
+            assert_int_equal(vsh_render_image_size(&view, &ib), VSH_OK);
+            uint32_t *ws = tu_alloc(wr);
+            uint8_t *img = tu_alloc(ib), *plain = tu_alloc(ib);
+            span_check c = {&sh.sh[0], (const unsigned char *)ws, (const unsigned char *)ws + wr, NULL, 0, 0, 0, 0, 0};
+            assert_int_equal(vsh_render_rle(&view, &rle, checked_span, &c, ws, wr, img, ib, NULL), VSH_OK);
+            assert_int_equal(vsh_render_rle(&view, &rle, vsh_rle_span_shader, &sh.sh[0], ws, wr, plain, ib, NULL),
+                             VSH_OK);
+            assert_true(c.calls > 0u);
+            if (c.moved != 0u || c.not_after != 0u || c.outside != 0u)
+                fail_msg("kind %d dir %d: %u calls, %u with the gather buffer moved, %u with the colours not right "
+                         "after the voxels, %u outside the workspace", kind, d, c.calls, c.moved, c.not_after,
+                         c.outside);
+            assert_memory_equal(img, plain, ib);
+            full_slices += c.most == (size_t)view.ni * view.nj; /* the worst case: colours end at the segments */
+            free(ws);
+            free(img);
+            free(plain);
+        }
+        free(mem);
+        free(v.words);
+    }
+    printf("  span contract held in 30 renders; %u of them had a slice gathered whole\n", full_slices);
+    fx_shaders_free(&sh);
+    free(mt);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -662,6 +759,7 @@ int main(void)
         cmocka_unit_test(test_nothing_visible),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_copy_for_axis),
+        cmocka_unit_test(test_span_contract),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

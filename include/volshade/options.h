@@ -158,7 +158,8 @@
  * firmware demo's 8 padded rows and quarter tables leave a 15,808-byte
  * stream window in its 64 KiB way; that holds its streams because
  * render_rle.c puts each slice's colours right after its voxels (7,800 B
- * for the largest slice, not the 20,284 of colours a fixed ni nj words on).
+ * for the largest slice, not the 20,284 B the voxels and colours spanned
+ * when the colours sat a fixed ni nj words after them).
  * 0 keeps the 257-word rows (the option matrix's fmt set builds it).
  * ABI: yes (the material table's size and layout).  Default 1. */
 #ifndef VSH_OPT_MATERIAL_STRIDE_POW2

@@ -149,8 +149,11 @@ vsh_status vsh_rle_build(vsh_rle_volume *rle, const uint32_t *voxels, size_t vox
                          size_t bytes);
 
 /* Shades n kept voxels of slice k (along the view's principal axis, k in
- * 0 .. nk - 1: for a depth cue) into n RGBA8 words.  A status other than
- * VSH_OK stops the render and is returned by it. */
+ * 0 .. nk - 1: for a depth cue) into n RGBA8 words.  The renderer passes
+ * the same `voxels` (its gather buffer) in every call and rgba = voxels + n,
+ * right after them: the function writes exactly those n words and nothing
+ * past them.  A status other than VSH_OK stops the render and is returned
+ * by it. */
 typedef vsh_status (*vsh_rle_span_fn)(void *ctx, uint32_t k, const uint32_t *voxels, uint32_t *rgba, size_t n);
 
 /* Span functions for the two shaders of the library: ctx is a const

@@ -11,7 +11,7 @@
  *   zero   magnitude code 0 (zero gradient) -> N.L = 0, ambient only
  *   level  (N.L + 2^(13 - NL_BITS)) >> (14 - NL_BITS), 0 .. 2^NL_BITS
  *          (round half up to the nearest material-table level)
- *   out    materials[(material & mask) * VSH_NL_LEVELS + level]
+ *   out    materials[(material & mask) * VSH_MATERIAL_ROW_WORDS + level] (material.h)
  *
  * The light only moves index offsets: vsh_shader_set_light writes no table.
  * The LUT kernel (the approach of VolPack and VTK) instead rebuilds a

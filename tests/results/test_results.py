@@ -107,6 +107,14 @@ with tempfile.TemporaryDirectory() as d:
     check(p.returncode == 0 and "`lut_levels` ≤ 20 R3000 cycles on the CT head met, `paper768` ≤ 35 met; host ≥ 80 % "
           "of the lookup floor met (sphere 80 %, CT head 90 %)" in text, "issue 19's targets, all met at their bounds")
 
+    mixed = inputs()  # the sphere under the bound by a fraction that rounding to nearest would hide
+    for k in mixed["bench/results.json"]["kernels"]:
+        if k["name"] == "lut_levels":
+            k["fraction_of_lookup_floor"] = 0.796 if k["volume"] == "sphere" else 0.9
+    p, text, page = run(d, mixed)
+    check(p.returncode == 0 and "host ≥ 80 % of the lookup floor missed (sphere 79 %, CT head 90 %)" in text,
+          "issue 19's host target: judged on the slower volume, percentages rounded down")
+
     broken = inputs()
     del broken["framecost/frames_r3000.json"]["frames_r3000"][0]["fps_40mhz"]
     p, text, page = run(d, broken)

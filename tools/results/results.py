@@ -58,6 +58,11 @@ def verdict(ok):
     return "met" if ok else "missed"
 
 
+def floor_pct(x):
+    """A percentage beside a >= verdict, rounded down: 79.6 must not print as 80."""
+    return str(int(x + 1e-9))
+
+
 def fmt(x, digits=1):
     return f"{x:,.{digits}f}"
 
@@ -246,7 +251,8 @@ def readme_rows(bench, xc, fc, cp):
         f"{lo:.1f}–{hi:.1f}× more accurate | `make bench`, [benchmarks.md](docs/benchmarks.md) |",
         f"| per-voxel targets (issue 19) | `lut_levels` ≤ 20 R3000 cycles on the CT head "
         f"{verdict(cyc[('lut_levels', 'cthead')] <= 20)}, `paper768` ≤ 35 {verdict(cyc[('paper768', 'cthead')] <= 35)}; "
-        f"host ≥ 80 % of the lookup floor {verdict(min(lookup) >= 80)} (sphere {lookup[0]:.0f} %, CT head {lookup[1]:.0f} %) | "
+        f"host ≥ 80 % of the lookup floor {verdict(min(lookup) >= 80)} (sphere {floor_pct(lookup[0])} %, "
+        f"CT head {floor_pct(lookup[1])} %) | "
         f"[per-voxel-limits.md](docs/per-voxel-limits.md) |",
         f"| a frame, CT head at 512², light orbit | {fmt(need(frame, 'volshade_table_ms', where))} ms against "
         f"VolPack's {fmt(need(frame, 'volpack_ms', where))} ms ({need(frame, 'ratio_table', where):.2f}×); "
