@@ -145,16 +145,24 @@ endif
 # The host checker: a program of its own (not a vsh subcommand, so its headers stay out of the
 # tool's), with the tool's PNG writer and the host library.
 FWCHECK     := $(BUILD)/host/fwcheck
-FWCHECK_SRC := tools/firmware/fwcheck.cpp tools/firmware/fw_console.cpp
+FWCHECK_SRC := tools/firmware/fwcheck.cpp tools/firmware/fw_console.cpp tools/firmware/fw_placement.cpp
 FWCHECK_VSH_OBJ := $(BUILD)/host/libvshtools.a
 # TOOL_LINK names the variant archive too (tools/variant/variant.mk, included before this file):
 # without it as a prerequisite a fresh tree's first firmware-boot fails to link fwcheck.
 FWCHECK_VSH_OBJ += $(VARIANT_HOST_LIB)
 
 ifeq ($(TARGET),host)
-$(FWCHECK): $(FWCHECK_SRC) tools/firmware/fw_console.hpp tools/firmware/demo_scene.h tools/crosscheck/frame_scene.h port/vsh_placement.h \
+$(FWCHECK): $(FWCHECK_SRC) tools/firmware/fw_console.hpp tools/firmware/fw_placement.hpp tools/firmware/demo_scene.h tools/crosscheck/frame_scene.h port/vsh_placement.h \
             $(FWCHECK_VSH_OBJ) $(HOST_LIB)
 	$(CXX) $(CXXFLAGS_TOOL) -Itools/firmware $(FWCHECK_SRC) $(TOOL_LINK) -o $@
+
+# fwcheck's console reader and placement rule on made-up logs (one of make test's programs: this
+# explicit rule, not the C++ tests' pattern, because it links those two files of fwcheck's).
+FW_PLACEMENT_TEST_SRC := tools/firmware/fw_console.cpp tools/firmware/fw_placement.cpp
+$(HOST)/tests/test_fw_placement: tests/test_fw_placement.cpp $(FW_PLACEMENT_TEST_SRC) tools/firmware/fw_console.hpp \
+                                 tools/firmware/fw_placement.hpp port/vsh_placement.h $(TOOL_ARCHIVE) $(HOST_LIB)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS_TOOL) -Itools/firmware -Itests $< $(FW_PLACEMENT_TEST_SRC) $(TOOL_LINK) -lcmocka -o $@
 
 .PHONY: baremetal-check
 baremetal-check: deps
