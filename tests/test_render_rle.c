@@ -744,6 +744,7 @@ static void test_span_contract(void **state)
         free(v.words);
     }
     printf("  span contract held in 30 renders; %u of them had a slice gathered whole\n", full_slices);
+    assert_true(full_slices > 0u); /* the worst case, colours ending at the segments, was among them */
     fx_shaders_free(&sh);
     free(mt);
 }
