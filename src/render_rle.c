@@ -50,7 +50,6 @@ typedef struct rle_frame {
     uint32_t *row_a;    /* row r1 - 1, ni + 2 words */
     uint32_t *row_b;    /* row r1 */
     uint32_t *gather;   /* the slice's voxels to shade (n_gather words), then at once their colours */
-    uint32_t *shaded;   /* gather + n_gather: set per slice, before the span call */
     uint32_t *segs;     /* where they go: (buffer index << 16) | words, row after row */
     uint32_t *row_seg;  /* nj + 1: each row's first segment */
     row_weights *weights; /* this slice's fj a9(a) and (256 - fj) a9(a) */
@@ -160,14 +159,15 @@ static void gather_row(rle_frame *f, uint32_t line, uint32_t ou, uint32_t row0)
     f->st.visited += visited;
 }
 
-/* Copies row r's shaded colours into its scanline buffer; from: the first colour. */
+/* Copies row r's shaded colours into its scanline buffer; from: the index in
+ * the gather buffer of its first colour (the colours start at n_gather). */
 static uint32_t scatter_row(const rle_frame *f, uint32_t r, uint32_t *buf, uint32_t from)
 {
     uint32_t i, j, first = VSH_LD(&f->row_seg[r]), last = VSH_LD(&f->row_seg[r + 1u]);
     for (i = first; i < last; ++i) {
         const uint32_t sg = VSH_LD(&f->segs[i]), at = sg >> 16, len = sg & 0xFFFFu;
         for (j = 0; j < len; ++j)
-            VSH_ST(&buf[at + j], VSH_LD(&f->shaded[from + j]));
+            VSH_ST(&buf[at + j], VSH_LD(&f->gather[from + j]));
         from += len;
     }
     return from;
@@ -298,7 +298,7 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     const vsh_render_view *v = f->v;
     const vsh_rle_lines *l = f->lines;
     slice_place p;
-    uint32_t r1, line = VSH_MUL(k, f->k_scale), from = 0; /* line: row 0's, then each row's */
+    uint32_t r1, line = VSH_MUL(k, f->k_scale), from; /* line: row 0's, then each row's */
     vsh_status st;
     vshi_slice_place(v, k, &p);
     vshi_row_weights(p.fj, f->weights);
@@ -314,9 +314,9 @@ static vsh_status composite_slice(rle_frame *f, uint32_t k)
     VSH_ST(&f->row_seg[v->nj], f->n_segs);
     /* the colours follow the voxels directly, so a slice's shading touches
      * 8 n_gather bytes from f->gather, not ni nj words and then n_gather more */
-    f->shaded = f->gather + f->n_gather;
+    from = f->n_gather;
     if (f->n_gather != 0u) { /* one call shades the whole slice */
-        st = f->span(f->ctx, k, f->gather, f->shaded, f->n_gather);
+        st = f->span(f->ctx, k, f->gather, f->gather + f->n_gather, f->n_gather);
         if (st != VSH_OK)
             return st;
         f->st.shaded += f->n_gather;
@@ -469,7 +469,6 @@ vsh_status vsh_render_rle_composite(const vsh_render_view *view, const vsh_rle_v
     f.row_b = f.row_a + view->ni + 2u;
     f.row_seg = f.row_b + view->ni + 2u;
     f.gather = f.row_seg + view->nj + 1u;
-    f.shaded = f.gather; /* composite_slice moves it past each slice's voxels */
     f.segs = f.gather + 2u * (size_t)view->ni * view->nj;
     f.n_gather = f.n_segs = 0;
     f.lines = lines;
